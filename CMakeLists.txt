@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+# C is needed by VTK's MPI dependency (see docs/building.md).
+project(InertiaLab VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(INERTIALAB_BUILD_GUI "Build the Qt/VTK workbench and its widgets" ON)
+option(INERTIALAB_BUILD_TESTS "Build the test suite" ON)
+option(INERTIALAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(AVUTIL REQUIRED IMPORTED_TARGET libavutil)
+
+if(INERTIALAB_BUILD_GUI OR INERTIALAB_BUILD_TESTS)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets PrintSupport Concurrent Test)
+  set(CMAKE_AUTOMOC ON)
+endif()
+
+if(INERTIALAB_BUILD_GUI)
+  # VTK's config refers to VTK::mpi; it resolves only after MPI's C component is found.
+  find_package(MPI COMPONENTS C)
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel FiltersSources RenderingCore RenderingOpenGL2
+    RenderingAnnotation InteractionStyle RenderingFreeType)
+  find_package(QCustomPlotQt6 REQUIRED)
+endif()
+
+add_subdirectory(core)
+if(INERTIALAB_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(app)
+
+if(INERTIALAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,24 @@
+# The command line tool: core only, no Qt.
+add_executable(inertialab-cli
+  cli/main.cpp
+  cli/CalibrateCommand.cpp
+  cli/DriftCommand.cpp
+  cli/InspectCommand.cpp
+  cli/TextTable.cpp
+)
+target_link_libraries(inertialab-cli PRIVATE inertialab_core CLI11::CLI11)
+
+if(INERTIALAB_BUILD_GUI)
+  # Everything of the GUI but main(), so tests can drive the real window.
+  add_library(inertialab_app STATIC
+    MainWindow.cpp
+    ScreenshotTaker.cpp
+    SessionDocument.cpp
+    SessionLoader.cpp
+  )
+  target_link_libraries(inertialab_app PUBLIC inertialab_widgets Qt6::Concurrent PkgConfig::AVUTIL)
+  target_compile_definitions(inertialab_app PUBLIC INERTIALAB_VERSION="${PROJECT_VERSION}")
+
+  add_executable(inertialab main.cpp)
+  target_link_libraries(inertialab PRIVATE inertialab_app)
+endif()

@@ -1,0 +1,42 @@
+#include "app/ScreenshotTaker.h"
+
+#include "app/MainWindow.h"
+
+#include <QApplication>
+#include <QPixmap>
+#include <QTimer>
+#include <cstdio>
+
+namespace inertialab {
+namespace {
+constexpr int kSettleMs = 400; ///< lets docks lay out and the GL view paint at least once
+}
+
+ScreenshotTaker::ScreenshotTaker(MainWindow* window, QString file, bool waitForSession)
+    : QObject(window), window_(window), file_(std::move(file))
+{
+    if (waitForSession) {
+        connect(window_, &MainWindow::sessionLoaded, this,
+                [this] { QTimer::singleShot(kSettleMs, this, &ScreenshotTaker::capture); });
+        connect(window_, &MainWindow::sessionFailed, this, [this](const QString& message) {
+            sessionFailed_ = true;
+            std::fprintf(stderr, "inertialab: %s\n", message.toLocal8Bit().constData());
+            QTimer::singleShot(kSettleMs, this, &ScreenshotTaker::capture);
+        });
+    } else {
+        QTimer::singleShot(kSettleMs, this, &ScreenshotTaker::capture);
+    }
+}
+
+void ScreenshotTaker::capture()
+{
+    const QPixmap pixmap = window_->grab();
+    const bool saved = pixmap.save(file_, "PNG");
+    if (!saved) {
+        std::fprintf(stderr, "inertialab: cannot write the screenshot %s\n",
+                     file_.toLocal8Bit().constData());
+    }
+    QApplication::exit(saved && !sessionFailed_ ? 0 : 1);
+}
+
+} // namespace inertialab

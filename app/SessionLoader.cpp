@@ -1,0 +1,44 @@
+#include "app/SessionLoader.h"
+
+#include "core/Error.h"
+
+#include <QtConcurrent/QtConcurrentRun>
+
+namespace inertialab {
+
+SessionLoader::SessionLoader(QObject* parent) : QObject(parent)
+{
+    connect(&watcher_, &QFutureWatcher<Outcome>::finished, this, [this] {
+        const Outcome outcome = watcher_.result();
+        if (outcome.document) {
+            emit loaded(outcome.document, folder_);
+        } else {
+            emit failed(outcome.error, folder_);
+        }
+    });
+}
+
+bool SessionLoader::isRunning() const { return watcher_.isRunning(); }
+
+void SessionLoader::load(const QString& folder)
+{
+    if (watcher_.isRunning()) {
+        return;
+    }
+    folder_ = folder;
+    const std::filesystem::path path = folder.toStdString();
+    watcher_.setFuture(QtConcurrent::run([this, path]() -> Outcome {
+        try {
+            auto onProgress = [this](std::size_t done, std::size_t total) {
+                QMetaObject::invokeMethod(this, [this, done, total] {
+                    emit progress(static_cast<int>(done), static_cast<int>(total));
+                });
+            };
+            return {SessionDocument::load(path, onProgress), {}};
+        } catch (const std::exception& e) {
+            return {nullptr, QString::fromStdString(e.what())};
+        }
+    }));
+}
+
+} // namespace inertialab

@@ -1,0 +1,68 @@
+// inertialab-cli: the workbench's science from the command line.
+#include "app/cli/Commands.h"
+#include "core/Error.h"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+int main(int argc, char** argv)
+{
+    using namespace inertialab::cli;
+    CLI::App app{"InertiaLab command line: inspect sessions, calibrate nodes, analyse drift."};
+    app.require_subcommand(1);
+
+    InspectOptions inspect;
+    auto* inspectCmd = app.add_subcommand("inspect", "List a session's nodes with durations, "
+                                                     "sample counts, timestamp gaps and clipping");
+    inspectCmd->add_option("SESSION", inspect.session, "Session folder (or its session.json)")
+        ->required();
+    inspectCmd->add_flag("--json", inspect.json, "Print a JSON object (docs/cli.md)");
+
+    CalibrateOptions calibrate;
+    auto* calibrateCmd = app.add_subcommand(
+        "calibrate", "Derive a node's calibration (thesis 5.1) from a recording of still poses");
+    calibrateCmd->add_option("RECORDING", calibrate.recording, "Raw node file")->required();
+    calibrateCmd->add_option("-o,--output", calibrate.output, "Calibration file to write")
+        ->required();
+    calibrateCmd->add_option("--rate", calibrate.rateHz, "Sampling rate, Hz")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    calibrateCmd->add_option("--min-still", calibrate.minStillS, "Shortest still pose, s")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    calibrateCmd->add_flag("--json", calibrate.json, "Print a JSON object (docs/cli.md)");
+
+    DriftOptions drift;
+    auto* driftCmd = app.add_subcommand(
+        "drift", "Analyse a long static recording for drift (thesis 5.2, Table 5.1)");
+    driftCmd->add_option("RECORDING", drift.recording, "Raw node file")->required();
+    driftCmd->add_option("--calibration", drift.calibration,
+                         "Node calibration file (default: factory sensitivities)");
+    driftCmd->add_option("--rate", drift.rateHz, "Sampling rate, Hz")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    driftCmd->add_option("--window", drift.windowS, "First/last window compared, s")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    driftCmd->add_flag("--json", drift.json, "Print a JSON object (docs/cli.md)");
+
+    CLI11_PARSE(app, argc, argv);
+    try {
+        if (*inspectCmd) {
+            return runInspect(inspect);
+        }
+        if (*calibrateCmd) {
+            return runCalibrate(calibrate);
+        }
+        if (*driftCmd) {
+            return runDrift(drift);
+        }
+    } catch (const inertialab::Error& e) {
+        std::cerr << "error: " << e.what() << '\n';
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << '\n';
+        return 1;
+    }
+    return 2;
+}

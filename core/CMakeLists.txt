@@ -1,0 +1,27 @@
+# inertialab_core: the science. C++20, Eigen, nlohmann-json and the standard library only;
+# tests/core/check_core_includes.cmake fails the suite if anything here includes Qt or VTK.
+add_library(inertialab_core STATIC
+  Error.cpp
+  Time.cpp
+  io/AtomicFile.cpp
+  io/BodyLocation.cpp
+  io/ConsensysReader.cpp
+  io/CounterClock.cpp
+  io/JsonText.cpp
+  io/ReaderRegistry.cpp
+  io/ShimmerCsvReader.cpp
+  io/TextFile.cpp
+  session/Session.cpp
+  session/SessionManifest.cpp
+  calibration/CalibrationEstimator.cpp
+  calibration/NodeCalibration.cpp
+  calibration/StaticWindowFinder.cpp
+  calibration/StreamCalibrator.cpp
+  analysis/DriftAnalysis.cpp
+  analysis/RecordingInspection.cpp
+)
+# Headers are included as "core/...", so the include root is the source root.
+target_include_directories(inertialab_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(inertialab_core PUBLIC cxx_std_20)
+target_link_libraries(inertialab_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+set_target_properties(inertialab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,66 @@
+#include "core/io/AtomicFile.h"
+
+#include "core/Error.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <random>
+#include <unistd.h>
+
+namespace inertialab {
+namespace {
+
+[[noreturn]] void fail(const std::string& what, const std::filesystem::path& file, int err)
+{
+    throw Error(what + " (" + std::strerror(err) + ").", file);
+}
+
+} // namespace
+
+void AtomicFile::write(const std::filesystem::path& target, std::string_view content)
+{
+    const std::filesystem::path folder =
+        target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+    std::random_device entropy;
+    const std::filesystem::path temp =
+        folder / ("." + target.filename().string() + ".tmp-" + std::to_string(entropy()));
+
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) {
+        fail("cannot create a file in the folder to save into", target, errno);
+    }
+    const char* p = content.data();
+    std::size_t left = content.size();
+    while (left > 0) {
+        const ssize_t n = ::write(fd, p, left);
+        if (n < 0 && errno == EINTR) {
+            continue;
+        }
+        if (n <= 0) {
+            const int err = errno;
+            ::close(fd);
+            ::unlink(temp.c_str());
+            fail("cannot write the file", target, err);
+        }
+        p += n;
+        left -= static_cast<std::size_t>(n);
+    }
+    if (::fsync(fd) != 0 || ::close(fd) != 0) {
+        const int err = errno;
+        ::unlink(temp.c_str());
+        fail("cannot flush the file to disk", target, err);
+    }
+    if (::rename(temp.c_str(), target.c_str()) != 0) {
+        const int err = errno;
+        ::unlink(temp.c_str());
+        fail("cannot replace the file", target, err);
+    }
+    const int dirFd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dirFd >= 0) {
+        ::fsync(dirFd); // makes the rename durable; failure here leaves a complete file anyway
+        ::close(dirFd);
+    }
+}
+
+} // namespace inertialab

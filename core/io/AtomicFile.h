@@ -1,0 +1,15 @@
+#pragma once
+
+#include <filesystem>
+#include <string_view>
+
+namespace inertialab {
+
+/// Saves that never leave a half-written file: write a temporary file beside the target, fsync
+/// it, rename it over the target, fsync the folder. Throws Error naming the file on failure.
+class AtomicFile {
+public:
+    static void write(const std::filesystem::path& target, std::string_view content);
+};
+
+} // namespace inertialab

@@ -1,0 +1,50 @@
+#include "core/io/BodyLocation.h"
+
+#include <algorithm>
+
+namespace inertialab {
+
+std::string_view toKey(BodyLocation location)
+{
+    switch (location) {
+    case BodyLocation::RightThigh: return "right_thigh";
+    case BodyLocation::RightUpperArm: return "right_upper_arm";
+    case BodyLocation::LeftLowerArm: return "left_lower_arm";
+    case BodyLocation::LeftThigh: return "left_thigh";
+    case BodyLocation::RightLowerArm: return "right_lower_arm";
+    case BodyLocation::Waist: return "waist";
+    case BodyLocation::LeftUpperArm: return "left_upper_arm";
+    case BodyLocation::RightCalf: return "right_calf";
+    case BodyLocation::Back: return "back";
+    case BodyLocation::LeftCalf: return "left_calf";
+    }
+    return "unknown";
+}
+
+std::string toLabel(BodyLocation location)
+{
+    std::string label(toKey(location));
+    std::replace(label.begin(), label.end(), '_', ' ');
+    return label;
+}
+
+std::optional<BodyLocation> bodyLocationFromKey(std::string_view key)
+{
+    for (BodyLocation location : kAllBodyLocations) {
+        if (toKey(location) == key) {
+            return location;
+        }
+    }
+    return std::nullopt;
+}
+
+std::string allBodyLocationKeys()
+{
+    std::string keys;
+    for (BodyLocation location : kAllBodyLocations) {
+        keys += (keys.empty() ? "" : ", ") + std::string(toKey(location));
+    }
+    return keys;
+}
+
+} // namespace inertialab

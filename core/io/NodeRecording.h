@@ -1,0 +1,29 @@
+#pragma once
+
+#include "core/io/CalibratedStream.h"
+#include "core/io/RawStream.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace inertialab {
+
+/// What a reader returns for one node file. SHIMMER SD-card logs carry raw counts (calibration is
+/// ours to do); Consensys exports are already in physical units with Unix time stamps.
+struct NodeRecording {
+    std::filesystem::path file;
+    std::string format;          ///< reader name, e.g. "SHIMMER CSV"
+    double nominalRateHz = 50.0; ///< sampling rate the file claims or the manifest states
+    std::optional<RawStream> raw;
+    std::optional<CalibratedStream> physical;
+    std::int64_t unixStartNs = 0; ///< Unix time of the first sample, 0 when unknown
+
+    std::size_t size() const
+    {
+        return raw ? raw->size() : (physical ? physical->size() : 0);
+    }
+};
+
+} // namespace inertialab

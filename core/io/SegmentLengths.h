@@ -1,0 +1,21 @@
+#pragma once
+
+namespace inertialab {
+
+/// A subject's body segment lengths in metres. Defaults are subject #1 of the thesis (Table 5.3).
+struct SegmentLengths {
+    double shoulderWidth = 0.39;
+    double hipWidth = 0.28;
+    double rightUpperArm = 0.30;
+    double leftUpperArm = 0.30;
+    double rightLowerArm = 0.28;
+    double leftLowerArm = 0.28;
+    double rightThigh = 0.38;
+    double leftThigh = 0.38;
+    double rightCalf = 0.425;
+    double leftCalf = 0.43;
+    double trunk = 0.53;     ///< upper chest to waist (points 6-13)
+    double hipHeight = 0.06; ///< waist to hip (points 13-14)
+};
+
+} // namespace inertialab

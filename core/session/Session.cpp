@@ -1,0 +1,102 @@
+#include "core/session/Session.h"
+
+#include "core/Error.h"
+#include "core/io/ReaderRegistry.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace inertialab {
+namespace {
+
+std::string nodeName(const ManifestNode& n)
+{
+    return "node " + std::to_string(n.id) + " (" + toLabel(n.location) + ")";
+}
+
+} // namespace
+
+std::filesystem::path Session::resolve(const std::filesystem::path& relative) const
+{
+    const std::filesystem::path manifestFile = folder_ / kManifestName;
+    const std::filesystem::path joined = folder_ / relative;
+    std::error_code ec;
+    const std::filesystem::path real = std::filesystem::weakly_canonical(joined, ec);
+    const std::filesystem::path root = std::filesystem::weakly_canonical(folder_, ec);
+    const auto mismatch = std::mismatch(root.begin(), root.end(), real.begin(), real.end());
+    if (mismatch.first != root.end()) {
+        throw SessionError("'" + relative.generic_string() +
+                               "' leads outside the session folder (through a link); a session "
+                               "may only refer to files inside it.",
+                           manifestFile);
+    }
+    return joined;
+}
+
+Session Session::open(const std::filesystem::path& folderOrManifest, const Progress& progress)
+{
+    Session s;
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(folderOrManifest, ec)) {
+        s.folder_ = folderOrManifest.parent_path();
+        if (s.folder_.empty()) {
+            s.folder_ = ".";
+        }
+    } else {
+        s.folder_ = folderOrManifest;
+    }
+    if (!std::filesystem::is_directory(s.folder_, ec)) {
+        throw SessionError("no session folder here.", folderOrManifest);
+    }
+    const std::filesystem::path manifestFile = s.folder_ / kManifestName;
+    if (!std::filesystem::exists(manifestFile, ec)) {
+        throw SessionError("the folder has no session.json, so it is not an InertiaLab session.",
+                           s.folder_);
+    }
+    s.manifest_ = SessionManifest::load(manifestFile);
+
+    const std::size_t total = s.manifest_.nodes.size();
+    for (const ManifestNode& entry : s.manifest_.nodes) {
+        const std::filesystem::path dataFile = s.resolve(entry.dataFile);
+        if (!std::filesystem::exists(dataFile, ec)) {
+            throw SessionError("the data file of " + nodeName(entry) + " named in session.json ('" +
+                                   entry.dataFile.generic_string() + "') does not exist.",
+                               dataFile);
+        }
+        SessionNode node{entry, ReaderRegistry::instance().read(dataFile), NodeCalibration::factory()};
+        if (node.recording.raw) {
+            node.recording.nominalRateHz = s.manifest_.samplingRateHz;
+        }
+        if (entry.calibrationFile) {
+            const std::filesystem::path calibrationFile = s.resolve(*entry.calibrationFile);
+            if (!std::filesystem::exists(calibrationFile, ec)) {
+                throw SessionError("the calibration file of " + nodeName(entry) +
+                                       " named in session.json ('" +
+                                       entry.calibrationFile->generic_string() +
+                                       "') does not exist.",
+                                   calibrationFile);
+            }
+            node.calibration = NodeCalibration::load(calibrationFile);
+        } else if (node.recording.raw) {
+            s.warnings_.push_back(nodeName(entry) +
+                                  " has no calibration file; using factory defaults (zero level "
+                                  "2048 counts and 0.0038 g per count for the accelerometer, 1843 "
+                                  "counts and 2.731 counts per deg/s for the gyroscope).");
+        }
+        if (node.recording.physical &&
+            std::abs(node.recording.nominalRateHz - s.manifest_.samplingRateHz) >
+                0.05 * s.manifest_.samplingRateHz) {
+            s.warnings_.push_back(nodeName(entry) + " was recorded at " +
+                                  std::to_string(node.recording.nominalRateHz) +
+                                  " Hz, not the session's " +
+                                  std::to_string(s.manifest_.samplingRateHz) + " Hz.");
+        }
+        s.nodes_.push_back(std::move(node));
+        if (progress) {
+            progress(s.nodes_.size(), total);
+        }
+    }
+    return s;
+}
+
+} // namespace inertialab

@@ -1,0 +1,15 @@
+# inertialab_widgets: Qt6 views over core results. No science here.
+add_library(inertialab_widgets STATIC
+  SignalPlotWidget.cpp
+  TimelineBar.cpp
+  TimelineController.cpp
+  VtkSceneWidget.cpp
+)
+target_link_libraries(inertialab_widgets
+  PUBLIC inertialab_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+         QCustomPlotQt6::QCustomPlotQt6
+         VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::RenderingCore
+         VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::InteractionStyle
+         VTK::RenderingFreeType)
+vtk_module_autoinit(TARGETS inertialab_widgets MODULES
+  VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)

@@ -1,0 +1,190 @@
+#include "widgets/VtkSceneWidget.h"
+
+#include <QMouseEvent>
+#include <QSurfaceFormat>
+#include <QWheelEvent>
+#include <vtkActor.h>
+#include <vtkAxesActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkOpenGLState.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+
+namespace inertialab {
+namespace {
+
+/// Lines of a square floor grid in the z = 0 plane, centred on the origin, metres.
+vtkSmartPointer<vtkPolyData> floorGrid(double halfSize, double spacing)
+{
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    auto lines = vtkSmartPointer<vtkCellArray>::New();
+    const int steps = static_cast<int>(2.0 * halfSize / spacing + 0.5);
+    for (int i = 0; i <= steps; ++i) {
+        const double v = -halfSize + i * spacing;
+        const vtkIdType a = points->InsertNextPoint(v, -halfSize, 0.0);
+        const vtkIdType b = points->InsertNextPoint(v, halfSize, 0.0);
+        const vtkIdType c = points->InsertNextPoint(-halfSize, v, 0.0);
+        const vtkIdType d = points->InsertNextPoint(halfSize, v, 0.0);
+        const vtkIdType ab[2] = {a, b};
+        const vtkIdType cd[2] = {c, d};
+        lines->InsertNextCell(2, ab);
+        lines->InsertNextCell(2, cd);
+    }
+    auto grid = vtkSmartPointer<vtkPolyData>::New();
+    grid->SetPoints(points);
+    grid->SetLines(lines);
+    return grid;
+}
+
+vtkSmartPointer<vtkActor> gridActor(double halfSize, double spacing, double gray, double width)
+{
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(floorGrid(halfSize, spacing));
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(gray, gray, gray);
+    actor->GetProperty()->SetLineWidth(static_cast<float>(width));
+    actor->PickableOff();
+    return actor;
+}
+
+} // namespace
+
+VtkSceneWidget::VtkSceneWidget(QWidget* parent) : QOpenGLWidget(parent)
+{
+    QSurfaceFormat format = QSurfaceFormat::defaultFormat();
+    format.setVersion(3, 2);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    format.setStencilBufferSize(8);
+    setFormat(format);
+    setMinimumSize(320, 240);
+    setFocusPolicy(Qt::StrongFocus);
+
+    window_->AddRenderer(renderer_);
+    interactor_->SetRenderWindow(window_);
+    // Renders only happen in paintGL; the interactor asks for them through update().
+    interactor_->EnableRenderOff();
+    auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
+    interactor_->SetInteractorStyle(style);
+    buildScene();
+}
+
+VtkSceneWidget::~VtkSceneWidget()
+{
+    makeCurrent();
+    window_->Finalize();
+    doneCurrent();
+}
+
+vtkRenderer* VtkSceneWidget::renderer() const { return renderer_.Get(); }
+
+void VtkSceneWidget::buildScene()
+{
+    renderer_->SetBackground(0.16, 0.17, 0.19);
+    renderer_->SetBackground2(0.33, 0.35, 0.39);
+    renderer_->GradientBackgroundOn();
+    renderer_->AddActor(gridActor(5.0, 0.25, 0.32, 1.0));
+    renderer_->AddActor(gridActor(5.0, 1.0, 0.55, 2.0));
+    auto axes = vtkSmartPointer<vtkAxesActor>::New();
+    axes->SetTotalLength(0.5, 0.5, 0.5); // m
+    axes->SetShaftTypeToCylinder();
+    axes->SetCylinderRadius(0.02);
+    axes->AxisLabelsOff();
+    renderer_->AddActor(axes);
+    resetCamera();
+}
+
+void VtkSceneWidget::resetCamera()
+{
+    // A person-height view of a standing subject at the origin, z up.
+    vtkCamera* camera = renderer_->GetActiveCamera();
+    camera->SetFocalPoint(0.0, 0.0, 0.8);
+    camera->SetPosition(4.0, -3.5, 2.6);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    camera->SetViewAngle(40.0);
+    renderer_->ResetCameraClippingRange();
+    update();
+}
+
+void VtkSceneWidget::initializeGL()
+{
+    window_->SetOwnContext(false);
+    window_->SetIsCurrent(true);
+    window_->SetFrameBlitModeToBlitToCurrent();
+    window_->OpenGLInitContext();
+}
+
+void VtkSceneWidget::resizeGL(int width, int height)
+{
+    const qreal ratio = devicePixelRatioF();
+    const int w = static_cast<int>(width * ratio);
+    const int h = static_cast<int>(height * ratio);
+    window_->SetSize(w, h);
+    interactor_->SetSize(w, h);
+}
+
+void VtkSceneWidget::paintGL()
+{
+    window_->SetIsCurrent(true);
+    window_->GetState()->Reset();
+    window_->Render();
+}
+
+void VtkSceneWidget::forwardMouse(QMouseEvent* event, unsigned long vtkEvent)
+{
+    const qreal ratio = devicePixelRatioF();
+    const QPointF p = event->position();
+    interactor_->SetEventInformationFlipY(static_cast<int>(p.x() * ratio),
+                                          static_cast<int>(p.y() * ratio),
+                                          (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
+                                          (event->modifiers() & Qt::ShiftModifier) ? 1 : 0);
+    interactor_->InvokeEvent(vtkEvent);
+    update();
+}
+
+void VtkSceneWidget::mousePressEvent(QMouseEvent* event)
+{
+    switch (event->button()) {
+    case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonPressEvent); break;
+    case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonPressEvent); break;
+    case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonPressEvent); break;
+    default: break;
+    }
+}
+
+void VtkSceneWidget::mouseReleaseEvent(QMouseEvent* event)
+{
+    switch (event->button()) {
+    case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonReleaseEvent); break;
+    case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonReleaseEvent); break;
+    case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonReleaseEvent); break;
+    default: break;
+    }
+}
+
+void VtkSceneWidget::mouseMoveEvent(QMouseEvent* event)
+{
+    forwardMouse(event, vtkCommand::MouseMoveEvent);
+}
+
+void VtkSceneWidget::wheelEvent(QWheelEvent* event)
+{
+    const qreal ratio = devicePixelRatioF();
+    const QPointF p = event->position();
+    interactor_->SetEventInformationFlipY(static_cast<int>(p.x() * ratio),
+                                          static_cast<int>(p.y() * ratio));
+    interactor_->InvokeEvent(event->angleDelta().y() > 0 ? vtkCommand::MouseWheelForwardEvent
+                                                         : vtkCommand::MouseWheelBackwardEvent);
+    update();
+}
+
+} // namespace inertialab
