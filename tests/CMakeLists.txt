@@ -1,1 +1,53 @@
-# placeholder replaced below
+# QtTest suites mirroring the folders they test; GUI suites need an X server (run-tests wraps
+# the whole CTest run in xvfb-run).
+add_library(inertialab_test_support STATIC
+  support/SyntheticRecording.cpp
+  support/TestSessionWriter.cpp
+)
+target_link_libraries(inertialab_test_support PUBLIC inertialab_core)
+
+function(inertialab_add_test name source)
+  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE inertialab_test_support Qt6::Test ${ARG_LIBS})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}"
+    ENVIRONMENT "INERTIALAB_CLI=$<TARGET_FILE:inertialab-cli>;QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
+endfunction()
+
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg-runtime)
+
+add_test(NAME core_includes_no_qt_or_vtk
+  COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/core/check_core_includes.cmake)
+
+inertialab_add_test(tst_time core/tst_time.cpp LABELS core)
+inertialab_add_test(tst_shimmer_csv_reader core/io/tst_shimmer_csv_reader.cpp LABELS core)
+inertialab_add_test(tst_consensys_reader core/io/tst_consensys_reader.cpp LABELS core)
+inertialab_add_test(tst_counter_clock core/io/tst_counter_clock.cpp LABELS core)
+inertialab_add_test(tst_atomic_file core/io/tst_atomic_file.cpp LABELS core)
+inertialab_add_test(tst_session core/session/tst_session.cpp LABELS core)
+inertialab_add_test(tst_calibration core/calibration/tst_calibration.cpp LABELS core)
+inertialab_add_test(tst_drift core/analysis/tst_drift.cpp LABELS core)
+inertialab_add_test(tst_inspection core/analysis/tst_inspection.cpp LABELS core)
+inertialab_add_test(tst_cli app/tst_cli.cpp LABELS cli)
+add_dependencies(tst_cli inertialab-cli)
+
+if(INERTIALAB_BUILD_GUI)
+  inertialab_add_test(tst_main_window app/tst_main_window.cpp LIBS inertialab_app LABELS gui)
+  set_property(TEST tst_main_window APPEND PROPERTY ENVIRONMENT
+    "INERTIALAB_GUI=$<TARGET_FILE:inertialab>")
+  add_dependencies(tst_main_window inertialab)
+endif()
+
+if(INERTIALAB_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_readers benchmarks/bench_readers.cpp)
+  target_link_libraries(bench_readers PRIVATE inertialab_test_support benchmark::benchmark)
+endif()
+
+# The include check itself must be able to fail: run it on a fixture that includes <QString>.
+add_test(NAME core_include_check_catches_qt
+  COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/core/fixtures/leaky_core
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/core/check_core_includes.cmake)
+set_tests_properties(core_include_check_catches_qt PROPERTIES WILL_FAIL TRUE)

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 
@@ -38,6 +39,40 @@ std::vector<std::string_view> splitTabs(std::string_view line)
 bool endsWith(std::string_view s, std::string_view suffix)
 {
     return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
+}
+
+/// Exact decimal milliseconds -> ns ("1600000000019.531" -> ...019531000): a double would lose
+/// ~10 ns at Unix-epoch magnitudes. Returns false for anything but [-]digits[.digits].
+bool parseMillisToNs(std::string_view text, std::int64_t& ns)
+{
+    bool negative = false;
+    if (!text.empty() && text.front() == '-') {
+        negative = true;
+        text.remove_prefix(1);
+    }
+    const std::size_t dot = text.find('.');
+    const std::string_view whole = text.substr(0, dot);
+    std::string_view fraction = dot == std::string_view::npos ? std::string_view{} : text.substr(dot + 1);
+    std::int64_t ms = 0;
+    auto [p, ec] = std::from_chars(whole.data(), whole.data() + whole.size(), ms);
+    if (whole.empty() || ec != std::errc() || p != whole.data() + whole.size() ||
+        ms > INT64_MAX / 1'000'000 - 1) {
+        return false;
+    }
+    std::int64_t sub = 0;
+    std::int64_t scale = 100'000; // ns per first fractional digit
+    for (const char c : fraction) {
+        if (c < '0' || c > '9') {
+            return false;
+        }
+        sub += (c - '0') * scale;
+        scale /= 10;
+    }
+    ns = ms * 1'000'000 + sub;
+    if (negative) {
+        ns = -ns;
+    }
+    return true;
 }
 
 struct Column {
@@ -108,7 +143,7 @@ NodeRecording ConsensysReader::parse(std::string_view text, const std::filesyste
     recording.format = "Shimmer Consensys export";
     CalibratedStream stream;
     stream.reserve(text.size() / 120 + 16);
-    double firstMs = 0.0;
+    std::int64_t firstNs = 0;
     constexpr double kRadPerDeg = std::numbers::pi / 180.0;
     while (cursor.next()) {
         if (cursor.line().empty()) {
@@ -116,6 +151,7 @@ NodeRecording ConsensysReader::parse(std::string_view text, const std::filesyste
         }
         const std::vector<std::string_view> cells = splitTabs(cursor.line());
         std::array<double, 7> v{};
+        std::int64_t unixNs = 0;
         for (std::size_t i = 0; i < columns.size(); ++i) {
             const std::size_t index = columns[i].index;
             if (index >= cells.size()) {
@@ -125,18 +161,24 @@ NodeRecording ConsensysReader::parse(std::string_view text, const std::filesyste
                                   file, cursor.lineNumber(), Error::Where::Line);
             }
             const std::string_view cell = cells[index];
+            if (i == 0 && parseMillisToNs(cell, unixNs)) {
+                continue;
+            }
             auto [ptr, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v[i]);
             if (ec != std::errc() || ptr != cell.data() + cell.size() || cell.empty() ||
-                !std::isfinite(v[i])) {
+                !std::isfinite(v[i]) || (i == 0 && std::abs(v[i]) > 9e12)) {
                 throw FormatError("the " + std::string(names[index]) + " value '" +
                                       std::string(cell) + "' is not a number.",
                                   file, cursor.lineNumber(), Error::Where::Line);
             }
+            if (i == 0) {
+                unixNs = std::llround(v[0] * 1e6); // exponent notation: double precision
+            }
         }
         if (stream.size() == 0) {
-            firstMs = v[0];
+            firstNs = unixNs;
         }
-        const auto t = static_cast<TimeNs>(std::llround((v[0] - firstMs) * 1e6));
+        const TimeNs t = unixNs - firstNs;
         if (stream.size() > 0 && t <= stream.time.back()) {
             throw FormatError("the time stamp does not increase from the previous sample.", file,
                               cursor.lineNumber(), Error::Where::Line);
@@ -149,7 +191,7 @@ NodeRecording ConsensysReader::parse(std::string_view text, const std::filesyste
         throw FormatError("the export has its header rows but no samples.", file, 3,
                           Error::Where::Line);
     }
-    recording.unixStartNs = std::llround(firstMs * 1e6);
+    recording.unixStartNs = firstNs;
     if (stream.size() > 1) {
         const double spanS = toSeconds(stream.time.back());
         recording.nominalRateHz = static_cast<double>(stream.size() - 1) / spanS;

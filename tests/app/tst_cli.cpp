@@ -1,0 +1,145 @@
+// Drives inertialab-cli as a user would, through its process boundary.
+#include "tests/support/SyntheticRecording.h"
+#include "tests/support/TestSessionWriter.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <fstream>
+
+using namespace inertialab;
+
+namespace {
+
+struct Run {
+    int exitCode = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+Run cli(const QStringList& args)
+{
+    QProcess p;
+    p.start(qEnvironmentVariable("INERTIALAB_CLI"), args);
+    if (!p.waitForFinished(120000)) {
+        p.kill();
+        return {};
+    }
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
+            p.readAllStandardError()};
+}
+
+} // namespace
+
+class TstCli : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QVERIFY2(!qEnvironmentVariable("INERTIALAB_CLI").isEmpty(), "set INERTIALAB_CLI"); }
+
+    void inspectJson()
+    {
+        QTemporaryDir dir;
+        test::TestSessionWriter::write(dir.path().toStdString(), 4, 10.0);
+        const Run r = cli({"inspect", dir.path(), "--json"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject root = QJsonDocument::fromJson(r.out).object();
+        const QJsonArray nodes = root["nodes"].toArray();
+        QCOMPARE(nodes.size(), 4);
+        QCOMPARE(nodes[0].toObject()["id"].toInt(), 1);
+        QCOMPARE(nodes[0].toObject()["location"].toString(), QString("right_thigh"));
+        QCOMPARE(nodes[3].toObject()["samples"].toInt(), 500);
+        QVERIFY(std::abs(nodes[3].toObject()["duration_s"].toDouble() - 9.98) < 1e-3);
+        QCOMPARE(nodes[3].toObject()["missing_samples"].toInt(), 0);
+        QCOMPARE(root["adl"].toInt(), 6);
+    }
+
+    void inspectTable()
+    {
+        QTemporaryDir dir;
+        test::TestSessionWriter::write(dir.path().toStdString(), 2, 10.0, false);
+        const Run r = cli({"inspect", dir.path()});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.out.contains("right upper arm"));
+        QVERIFY(r.out.contains("factory defaults"));
+        QVERIFY(r.out.contains("warning: node 1 (right thigh) has no calibration file"));
+    }
+
+    void calibrateWritesFile()
+    {
+        QTemporaryDir dir;
+        test::SyntheticRecording rec(50.0, 3);
+        for (int axis = 0; axis < 3; ++axis) {
+            for (const double level : {2311.0, 1785.0}) {
+                std::array<double, 6> v = {2048, 2048, 2048, 1840, 1845, 1838};
+                v[static_cast<std::size_t>(axis)] = level;
+                rec.hold(v, 8.0, 1.0);
+                rec.move(2.0);
+            }
+        }
+        const QString input = dir.filePath("cal.csv");
+        test::SyntheticRecording::writeCsv(rec.stream(), input.toStdString());
+        const QString output = dir.filePath("node1.json");
+        const Run r = cli({"calibrate", input, "-o", output, "--json"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject cal = QJsonDocument::fromJson(r.out).object()["calibration"].toObject();
+        const QJsonArray zero = cal["gyroscope"].toObject()["zero_level_counts"].toArray();
+        QVERIFY(std::abs(zero[1].toDouble() - 1845.0) < 0.2);
+        QVERIFY(QFile::exists(output));
+        const Run table = cli({"calibrate", input, "-o", output});
+        QCOMPARE(table.exitCode, 0);
+        QVERIFY(table.out.contains("Found 6 still poses"));
+    }
+
+    void driftJson()
+    {
+        QTemporaryDir dir;
+        test::SyntheticRecording rec(50.0, 4);
+        rec.hold({2060, 2048, 2311, 1836, 1843, 1850}, 600.0, 1.0, {6.0, 0, 0, -3.0, 0, 0});
+        const QString input = dir.filePath("night.csv");
+        test::SyntheticRecording::writeCsv(rec.stream(), input.toStdString());
+        const Run r = cli({"drift", input, "--window", "30", "--json"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonArray ch = QJsonDocument::fromJson(r.out).object()["channels"].toArray();
+        QCOMPARE(ch.size(), 6);
+        QCOMPARE(ch[0].toObject()["channel"].toString(), QString("accel_x"));
+        QVERIFY(std::abs(ch[0].toObject()["slope_counts_per_hour"].toDouble() - 6.0) < 0.5);
+        QVERIFY(std::abs(ch[3].toObject()["slope_counts_per_hour"].toDouble() + 3.0) < 0.5);
+        const Run table = cli({"drift", input});
+        QCOMPARE(table.exitCode, 0);
+        QVERIFY(table.out.contains("gyro_z"));
+    }
+
+    void errorsExitNonZeroWithSentence_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("phrase");
+        QTest::newRow("no session") << QStringList{"inspect", "/nonexistent/session"} << "no session folder here";
+        QTest::newRow("missing file") << QStringList{"drift", "/nonexistent/night.csv"} << "/nonexistent/night.csv";
+        QTest::newRow("no command") << QStringList{} << "";
+    }
+    void errorsExitNonZeroWithSentence()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, phrase);
+        const Run r = cli(args);
+        QVERIFY(r.exitCode > 0);
+        QVERIFY2(QString::fromUtf8(r.err).contains(phrase), r.err.constData());
+    }
+
+    void badCellIsReportedWithLine()
+    {
+        QTemporaryDir dir;
+        const QString input = dir.filePath("bad.csv");
+        std::ofstream(input.toStdString()) << "timestamp,accel_x,accel_y,accel_z,gyro_x,gyro_y,gyro_z\n1,2,3,4,5,6,7\n2,3,4,5,6,7,9999\n";
+        const Run r = cli({"calibrate", input, "-o", dir.filePath("out.json")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("bad.csv, line 3: the gyro_z value 9999 is outside"), r.err.constData());
+        QVERIFY(!QFile::exists(dir.filePath("out.json")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TstCli)
+#include "tst_cli.moc"

@@ -1,0 +1,164 @@
+// Drives the real workbench window under Xvfb as a user would.
+#include "app/MainWindow.h"
+#include "tests/support/TestSessionWriter.h"
+#include "widgets/SignalPlotWidget.h"
+#include "widgets/TimelineBar.h"
+#include "widgets/TimelineController.h"
+#include "widgets/VtkSceneWidget.h"
+
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QSurfaceFormat>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <set>
+
+using namespace inertialab;
+
+namespace {
+
+/// Distinct colours in an image, capped: a uniform (blank or failed) render has one.
+int distinctColours(const QImage& image, int cap = 64)
+{
+    std::set<QRgb> colours;
+    for (int y = 0; y < image.height(); y += 3) {
+        for (int x = 0; x < image.width(); x += 3) {
+            colours.insert(image.pixel(x, y));
+            if (static_cast<int>(colours.size()) >= cap) {
+                return cap;
+            }
+        }
+    }
+    return static_cast<int>(colours.size());
+}
+
+} // namespace
+
+class TstMainWindow : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName("InertiaLabTests");
+    }
+
+    void threeDViewRenders()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QTest::qWait(200);
+        const QImage frame = w.sceneView()->grabFramebuffer();
+        QVERIFY(frame.width() > 100);
+        QVERIFY2(distinctColours(frame) > 8, "the 3D view's pixels are uniform");
+    }
+
+    void menusAndAbout()
+    {
+        MainWindow w;
+        QStringList titles;
+        for (QAction* a : w.menuBar()->actions()) {
+            titles << a->text().remove('&');
+        }
+        QCOMPARE(titles, (QStringList{"File", "View", "Help"}));
+        QVERIFY(w.findChild<QAction*>("actionOpenSession") != nullptr);
+        QVERIFY(w.findChild<QAction*>("actionQuit") != nullptr);
+        QVERIFY(w.findChild<QMenu*>("recentMenu") != nullptr);
+        const QString about = MainWindow::aboutText();
+        QVERIFY(about.contains("Qt " + QString(qVersion())));
+        QVERIFY(about.contains("VTK 9.1"));
+        QVERIFY(about.contains(QRegularExpression("FFmpeg \\d")));
+    }
+
+    void opensSessionAndScrubs()
+    {
+        QTemporaryDir dir;
+        test::TestSessionWriter::write(dir.path().toStdString(), 3, 12.0);
+        MainWindow w;
+        w.show();
+        QSignalSpy loaded(&w, &MainWindow::sessionLoaded);
+        w.openSession(dir.path());
+        QVERIFY(loaded.wait(20000));
+        QCOMPARE(w.nodeTable()->rowCount(), 3);
+        QCOMPARE(w.nodeTable()->item(1, 1)->text(), QString("right upper arm"));
+        QCOMPARE(w.nodeTable()->item(0, 2)->text(), QString("600"));
+        QCOMPARE(w.signalPlot()->graphPointCount(), 6 * 600);
+        // Three nodes staggered by 0.4 s on the same counter: each spans 11.98 s.
+        QCOMPARE(w.timeline()->range().duration(), CounterClockNs(11.98));
+
+        auto* slider = w.findChild<QSlider*>("timelineSlider");
+        QVERIFY(slider->isEnabled());
+        slider->setFocus();
+        QTest::keyClick(slider, Qt::Key_PageUp);
+        QCOMPARE(w.timeline()->cursor(), kNanosPerSecond);
+        QTest::keyClick(slider, Qt::Key_Right);
+        QCOMPARE(w.timeline()->cursor(), kNanosPerSecond + 10 * kNanosPerMilli);
+        QVERIFY(w.findChild<TimelineBar*>()->timeLabel()->text().startsWith("0:01.010 / 0:11.980"));
+    }
+
+    void badSessionShowsErrorAndWindowKeepsWorking()
+    {
+        QTemporaryDir bad;
+        test::TestSessionWriter::write(bad.path().toStdString(), 2, 4.0);
+        QFile::remove(bad.filePath("nodes/node2.csv"));
+        MainWindow w;
+        w.show();
+        QSignalSpy failed(&w, &MainWindow::sessionFailed);
+        w.openSession(bad.path());
+        QVERIFY(failed.wait(20000));
+        QVERIFY(w.lastError().contains("node2.csv"));
+        QVERIFY(w.lastError().contains("does not exist"));
+        auto* box = w.findChild<QMessageBox*>("sessionErrorBox");
+        QVERIFY(box != nullptr);
+        QVERIFY(box->informativeText().contains("node 2 (right upper arm)"));
+        box->close();
+
+        QTemporaryDir good;
+        test::TestSessionWriter::write(good.path().toStdString(), 2, 4.0);
+        QSignalSpy loaded(&w, &MainWindow::sessionLoaded);
+        w.openSession(good.path());
+        QVERIFY(loaded.wait(20000));
+        QCOMPARE(w.nodeTable()->rowCount(), 2);
+    }
+
+    void screenshotCommandWritesPng()
+    {
+        QTemporaryDir dir;
+        test::TestSessionWriter::write(dir.filePath("session").toStdString(), 2, 6.0);
+        const QString png = dir.filePath("shot.png");
+        QProcess p;
+        p.start(qEnvironmentVariable("INERTIALAB_GUI"),
+                {"--screenshot", png, dir.filePath("session")});
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitCode(), 0);
+        QImage image(png);
+        QVERIFY(!image.isNull());
+        QCOMPARE(image.size(), QSize(1600, 1000));
+        QVERIFY(distinctColours(image) > 8);
+    }
+
+private:
+    static TimeNs CounterClockNs(double seconds)
+    {
+        return static_cast<TimeNs>(std::llround(seconds * 32768.0)) * 1953125 / 64;
+    }
+};
+
+int main(int argc, char** argv)
+{
+    QSurfaceFormat format;
+    format.setVersion(3, 2);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    QSurfaceFormat::setDefaultFormat(format);
+    QApplication app(argc, argv);
+    TstMainWindow test;
+    return QTest::qExec(&test, argc, argv);
+}
+#include "tst_main_window.moc"
