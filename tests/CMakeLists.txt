@@ -35,8 +35,12 @@ add_dependencies(tst_cli inertialab-cli)
 
 if(INERTIALAB_BUILD_GUI)
   inertialab_add_test(tst_main_window app/tst_main_window.cpp LIBS inertialab_app LABELS gui)
+  # Mesa's llvmpipe driver is unloaded at exit, so LeakSanitizer sees its allocations under an
+  # "<unknown module>" that no suppression can name: leak checking is off for GUI processes only
+  # (address and UB checks stay on). Core and CLI tests keep full leak checking.
   set_property(TEST tst_main_window APPEND PROPERTY ENVIRONMENT
-    "INERTIALAB_GUI=$<TARGET_FILE:inertialab>")
+    "INERTIALAB_GUI=$<TARGET_FILE:inertialab>"
+    "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   add_dependencies(tst_main_window inertialab)
 endif()
 
