@@ -33,13 +33,19 @@ namespace {
 constexpr int kMaxRecent = 8;
 constexpr const char* kRecentKey = "session/recent";
 
-QString noteStyle() { return QStringLiteral("color: palette(mid); padding: 12px;"); }
+QString noteStyle()
+{
+    return QStringLiteral("color: palette(mid); padding: 12px;");
+}
 
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), timeline_(new TimelineController(this)), loader_(new SessionLoader(this)),
-      scene_(new VtkSceneWidget(this)), timelineBar_(new TimelineBar(timeline_, this))
+    : QMainWindow(parent)
+    , timeline_(new TimelineController(this))
+    , loader_(new SessionLoader(this))
+    , scene_(new VtkSceneWidget(this))
+    , timelineBar_(new TimelineBar(timeline_, this))
 {
     setWindowTitle(tr("InertiaLab"));
     setObjectName("mainWindow");
@@ -69,7 +75,8 @@ MainWindow::MainWindow(QWidget* parent)
     connect(loader_, &SessionLoader::progress, this, [this](int done, int total) {
         progress_->setRange(0, total);
         progress_->setValue(done);
-        statusBar()->showMessage(tr("Reading node %1 of %2...").arg(done + 1 > total ? total : done + 1).arg(total));
+        statusBar()->showMessage(
+            tr("Reading node %1 of %2...").arg(done + 1 > total ? total : done + 1).arg(total));
     });
     connect(loader_, &SessionLoader::loaded, this, &MainWindow::onLoaded);
     connect(loader_, &SessionLoader::failed, this, &MainWindow::onFailed);
@@ -90,7 +97,8 @@ void MainWindow::buildDocks()
     plot_ = new SignalPlotWidget(signalsPanel);
     signalsLayout->addWidget(nodeChoice_);
     signalsLayout->addWidget(plot_, 1);
-    connect(nodeChoice_, qOverload<int>(&QComboBox::currentIndexChanged), this, &MainWindow::showNode);
+    connect(nodeChoice_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            &MainWindow::showNode);
 
     nodeTable_ = new QTableWidget(0, 8, this);
     nodeTable_->setObjectName("nodeTable");
@@ -102,8 +110,10 @@ void MainWindow::buildDocks()
     nodeTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     nodeTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
     nodeTable_->verticalHeader()->hide();
-    connect(nodeTable_, &QTableWidget::currentCellChanged, this,
-            [this](int row) { if (row >= 0) nodeChoice_->setCurrentIndex(row); });
+    connect(nodeTable_, &QTableWidget::currentCellChanged, this, [this](int row) {
+        if (row >= 0)
+            nodeChoice_->setCurrentIndex(row);
+    });
 
     videoNote_ = new QLabel(tr("No session open."), this);
     videoNote_->setObjectName("videoNote");
@@ -124,8 +134,10 @@ void MainWindow::buildDocks()
         addDockWidget(area, dock);
         return dock;
     };
-    QDockWidget* signalsDock = addDock(tr("Signals"), "signalsDock", signalsPanel, Qt::RightDockWidgetArea);
-    QDockWidget* nodesDock = addDock(tr("Nodes"), "nodesDock", nodeTable_, Qt::BottomDockWidgetArea);
+    QDockWidget* signalsDock =
+        addDock(tr("Signals"), "signalsDock", signalsPanel, Qt::RightDockWidgetArea);
+    QDockWidget* nodesDock =
+        addDock(tr("Nodes"), "nodesDock", nodeTable_, Qt::BottomDockWidgetArea);
     QDockWidget* videoDock = addDock(tr("Video"), "videoDock", videoNote_, Qt::RightDockWidgetArea);
     QDockWidget* annotationsDock =
         addDock(tr("Annotations"), "annotationsDock", annotationNote_, Qt::BottomDockWidgetArea);
@@ -156,7 +168,8 @@ void MainWindow::buildMenus()
         viewMenu_->addAction(dock->toggleViewAction());
     }
     viewMenu_->addSeparator();
-    QAction* reset = viewMenu_->addAction(tr("&Reset 3D camera"), scene_, &VtkSceneWidget::resetCamera);
+    QAction* reset =
+        viewMenu_->addAction(tr("&Reset 3D camera"), scene_, &VtkSceneWidget::resetCamera);
     reset->setShortcut(Qt::Key_Home);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -219,12 +232,20 @@ void MainWindow::onLoaded(const std::shared_ptr<const SessionDocument>& document
     }
     sessionLabel_->setText(label);
     const auto& warnings = document_->session.warnings();
-    statusBar()->showMessage(warnings.empty()
-                                 ? tr("Opened %1").arg(folder)
-                                 : tr("Opened %1 with %2 warning(s): %3")
-                                       .arg(folder)
-                                       .arg(warnings.size())
-                                       .arg(QString::fromStdString(warnings.front())));
+    if (warnings.empty()) {
+        statusBar()->showMessage(tr("Opened %1").arg(folder));
+        statusBar()->setToolTip({});
+    } else {
+        statusBar()->showMessage(
+            tr("Opened %1 with %n warning(s); hover here to read them", nullptr,
+               static_cast<int>(warnings.size()))
+                .arg(folder));
+        QStringList lines;
+        for (const std::string& w : warnings) {
+            lines << QString::fromStdString(w);
+        }
+        statusBar()->setToolTip(lines.join('\n'));
+    }
 
     fillNodeTable();
     {
@@ -273,16 +294,16 @@ void MainWindow::fillNodeTable()
     for (int row = 0; row < static_cast<int>(nodes.size()); ++row) {
         const SessionNode& node = nodes[static_cast<std::size_t>(row)];
         const RecordingInspection& r = document_->inspections[static_cast<std::size_t>(row)];
-        const QStringList cells = {
-            QString::number(node.entry.id),
-            QString::fromStdString(toLabel(node.entry.location)),
-            QString::number(r.samples),
-            QString::fromStdString(formatTime(r.duration)),
-            QString::number(r.measuredRateHz, 'f', 2),
-            QString::number(r.missingSamples),
-            QString::number(r.clippedSamples),
-            node.calibration.factoryDefaults ? tr("factory defaults (not calibrated)")
-                                             : QString::fromStdString(node.calibration.source)};
+        const QStringList cells = {QString::number(node.entry.id),
+                                   QString::fromStdString(toLabel(node.entry.location)),
+                                   QString::number(r.samples),
+                                   QString::fromStdString(formatTime(r.duration)),
+                                   QString::number(r.measuredRateHz, 'f', 2),
+                                   QString::number(r.missingSamples),
+                                   QString::number(r.clippedSamples),
+                                   node.calibration.factoryDefaults
+                                       ? tr("factory defaults (not calibrated)")
+                                       : QString::fromStdString(node.calibration.source)};
         for (int col = 0; col < cells.size(); ++col) {
             auto* item = new QTableWidgetItem(cells[col]);
             if (col == 7 && node.calibration.factoryDefaults && node.recording.raw) {

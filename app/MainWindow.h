@@ -3,6 +3,7 @@
 #include "app/SessionDocument.h"
 
 #include <QMainWindow>
+
 #include <memory>
 
 class QComboBox;

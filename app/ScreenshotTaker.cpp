@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QPixmap>
 #include <QTimer>
+
 #include <cstdio>
 
 namespace inertialab {
@@ -13,7 +14,9 @@ constexpr int kSettleMs = 400; ///< lets docks lay out and the GL view paint at 
 }
 
 ScreenshotTaker::ScreenshotTaker(MainWindow* window, QString file, bool waitForSession)
-    : QObject(window), window_(window), file_(std::move(file))
+    : QObject(window)
+    , window_(window)
+    , file_(std::move(file))
 {
     if (waitForSession) {
         connect(window_, &MainWindow::sessionLoaded, this,

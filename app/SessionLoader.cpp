@@ -6,7 +6,8 @@
 
 namespace inertialab {
 
-SessionLoader::SessionLoader(QObject* parent) : QObject(parent)
+SessionLoader::SessionLoader(QObject* parent)
+    : QObject(parent)
 {
     connect(&watcher_, &QFutureWatcher<Outcome>::finished, this, [this] {
         const Outcome outcome = watcher_.result();
@@ -18,7 +19,10 @@ SessionLoader::SessionLoader(QObject* parent) : QObject(parent)
     });
 }
 
-bool SessionLoader::isRunning() const { return watcher_.isRunning(); }
+bool SessionLoader::isRunning() const
+{
+    return watcher_.isRunning();
+}
 
 void SessionLoader::load(const QString& folder)
 {

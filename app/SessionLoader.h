@@ -5,6 +5,7 @@
 #include <QFutureWatcher>
 #include <QObject>
 #include <QString>
+
 #include <memory>
 
 namespace inertialab {

@@ -25,7 +25,8 @@ int main(int argc, char** argv)
     parser.setApplicationDescription("InertiaLab: inertial motion capture analysis workbench");
     parser.addHelpOption();
     parser.addVersionOption();
-    QCommandLineOption screenshot("screenshot", "Render the window to a PNG file and exit.", "FILE");
+    QCommandLineOption screenshot("screenshot", "Render the window to a PNG file and exit.",
+                                  "FILE");
     parser.addOption(screenshot);
     parser.addPositionalArgument("SESSION", "Session folder to open.", "[SESSION]");
     parser.process(app);

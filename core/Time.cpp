@@ -8,8 +8,8 @@ std::string formatTime(TimeNs t)
 {
     const bool negative = t < 0;
     // Round to the nearest millisecond, away from zero for halves.
-    const std::uint64_t magnitude = negative ? static_cast<std::uint64_t>(-(t + 1)) + 1
-                                             : static_cast<std::uint64_t>(t);
+    const std::uint64_t magnitude =
+        negative ? static_cast<std::uint64_t>(-(t + 1)) + 1 : static_cast<std::uint64_t>(t);
     const std::uint64_t ms = (magnitude + kNanosPerMilli / 2) / kNanosPerMilli;
     const std::uint64_t hours = ms / 3'600'000;
     const std::uint64_t minutes = (ms / 60'000) % 60;
@@ -17,11 +17,10 @@ std::string formatTime(TimeNs t)
     const std::uint64_t millis = ms % 1000;
     char buffer[48];
     if (hours > 0) {
-        std::snprintf(buffer, sizeof buffer, "%s%llu:%02llu:%02llu.%03llu", negative ? "-" : "",
-                      static_cast<unsigned long long>(hours),
-                      static_cast<unsigned long long>(minutes),
-                      static_cast<unsigned long long>(seconds),
-                      static_cast<unsigned long long>(millis));
+        std::snprintf(
+            buffer, sizeof buffer, "%s%llu:%02llu:%02llu.%03llu", negative ? "-" : "",
+            static_cast<unsigned long long>(hours), static_cast<unsigned long long>(minutes),
+            static_cast<unsigned long long>(seconds), static_cast<unsigned long long>(millis));
     } else {
         std::snprintf(buffer, sizeof buffer, "%s%llu:%02llu.%03llu", negative ? "-" : "",
                       static_cast<unsigned long long>(minutes),

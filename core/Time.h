@@ -27,6 +27,9 @@ struct TimeRange {
 std::string formatTime(TimeNs t);
 
 /// Seconds as double, for display and statistics only.
-constexpr double toSeconds(TimeNs t) { return static_cast<double>(t) / 1e9; }
+constexpr double toSeconds(TimeNs t)
+{
+    return static_cast<double>(t) / 1e9;
+}
 
 } // namespace inertialab

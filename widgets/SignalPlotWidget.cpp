@@ -1,8 +1,10 @@
 #include "widgets/SignalPlotWidget.h"
 
 #include <QVBoxLayout>
-#include <numbers>
+#include <algorithm>
 #include <qcustomplot.h>
+
+#include <numbers>
 
 namespace inertialab {
 namespace {
@@ -25,7 +27,8 @@ QCPItemStraightLine* makeCursor(QCustomPlot* plot, QCPAxisRect* rect)
 } // namespace
 
 SignalPlotWidget::SignalPlotWidget(QWidget* parent)
-    : QWidget(parent), plot_(new QCustomPlot(this))
+    : QWidget(parent)
+    , plot_(new QCustomPlot(this))
 {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -38,6 +41,10 @@ SignalPlotWidget::SignalPlotWidget(QWidget* parent)
     gyrRect_ = new QCPAxisRect(plot_);
     plot_->plotLayout()->addElement(0, 0, accRect_);
     plot_->plotLayout()->addElement(1, 0, gyrRect_);
+    // Equal left margins keep the two time axes aligned sample for sample.
+    auto* margins = new QCPMarginGroup(plot_);
+    accRect_->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
+    gyrRect_->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
     accRect_->axis(QCPAxis::atLeft)->setLabel(tr("acc (m/s²)"));
     gyrRect_->axis(QCPAxis::atLeft)->setLabel(tr("gyro (deg/s)"));
     gyrRect_->axis(QCPAxis::atBottom)->setLabel(tr("session time (s)"));
@@ -85,6 +92,9 @@ void SignalPlotWidget::setStream(const CalibratedStream& stream, TimeNs offset)
         for (QCPGraph* g : rect->graphs()) {
             g->rescaleAxes(g != rect->graphs().first());
         }
+        QCPAxis* y = rect->axis(QCPAxis::atLeft);
+        const double pad = 0.06 * std::max(y->range().size(), 1e-3); // keep peaks off the frame
+        y->setRange(y->range().lower - pad, y->range().upper + pad);
     }
     accCursor_->setVisible(n > 0);
     gyrCursor_->setVisible(n > 0);

@@ -13,8 +13,10 @@ constexpr TimeNs kStepNs = 10 * kNanosPerMilli;
 }
 
 TimelineBar::TimelineBar(TimelineController* timeline, QWidget* parent)
-    : QWidget(parent), timeline_(timeline), slider_(new QSlider(Qt::Horizontal, this)),
-      time_(new QLabel(this))
+    : QWidget(parent)
+    , timeline_(timeline)
+    , slider_(new QSlider(Qt::Horizontal, this))
+    , time_(new QLabel(this))
 {
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(6, 2, 6, 2);
@@ -29,9 +31,8 @@ TimelineBar::TimelineBar(TimelineController* timeline, QWidget* parent)
 
     connect(timeline_, &TimelineController::rangeChanged, this, &TimelineBar::syncFromController);
     connect(timeline_, &TimelineController::cursorChanged, this, &TimelineBar::syncFromController);
-    connect(slider_, &QSlider::valueChanged, this, [this](int step) {
-        timeline_->setCursor(timeline_->range().begin + step * kStepNs);
-    });
+    connect(slider_, &QSlider::valueChanged, this,
+            [this](int step) { timeline_->setCursor(timeline_->range().begin + step * kStepNs); });
     syncFromController();
 }
 
@@ -45,8 +46,8 @@ void TimelineBar::syncFromController()
     if (range.isEmpty()) {
         time_->setText(tr("no session"));
     } else {
-        time_->setText(QString::fromStdString(formatTime(timeline_->cursor() - range.begin) + " / " +
-                                              formatTime(range.duration())));
+        time_->setText(QString::fromStdString(formatTime(timeline_->cursor() - range.begin) +
+                                              " / " + formatTime(range.duration())));
     }
 }
 

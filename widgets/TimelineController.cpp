@@ -4,7 +4,10 @@
 
 namespace inertialab {
 
-TimelineController::TimelineController(QObject* parent) : QObject(parent) {}
+TimelineController::TimelineController(QObject* parent)
+    : QObject(parent)
+{
+}
 
 void TimelineController::setRange(TimeRange range)
 {
@@ -15,7 +18,8 @@ void TimelineController::setRange(TimeRange range)
 
 void TimelineController::setCursor(TimeNs t)
 {
-    const TimeNs clamped = range_.isEmpty() ? range_.begin : std::clamp(t, range_.begin, range_.end);
+    const TimeNs clamped =
+        range_.isEmpty() ? range_.begin : std::clamp(t, range_.begin, range_.end);
     if (clamped == cursor_) {
         return;
     }

@@ -58,7 +58,8 @@ vtkSmartPointer<vtkActor> gridActor(double halfSize, double spacing, double gray
 
 } // namespace
 
-VtkSceneWidget::VtkSceneWidget(QWidget* parent) : QOpenGLWidget(parent)
+VtkSceneWidget::VtkSceneWidget(QWidget* parent)
+    : QOpenGLWidget(parent)
 {
     QSurfaceFormat format = QSurfaceFormat::defaultFormat();
     format.setVersion(3, 2);
@@ -85,7 +86,10 @@ VtkSceneWidget::~VtkSceneWidget()
     doneCurrent();
 }
 
-vtkRenderer* VtkSceneWidget::renderer() const { return renderer_.Get(); }
+vtkRenderer* VtkSceneWidget::renderer() const
+{
+    return renderer_.Get();
+}
 
 void VtkSceneWidget::buildScene()
 {
@@ -93,7 +97,9 @@ void VtkSceneWidget::buildScene()
     renderer_->SetBackground2(0.33, 0.35, 0.39);
     renderer_->GradientBackgroundOn();
     renderer_->AddActor(gridActor(5.0, 0.25, 0.32, 1.0));
-    renderer_->AddActor(gridActor(5.0, 1.0, 0.55, 2.0));
+    auto major = gridActor(5.0, 1.0, 0.58, 2.0);
+    major->SetPosition(0.0, 0.0, 0.002); // 2 mm above the minor lines, so they never z-fight
+    renderer_->AddActor(major);
     auto axes = vtkSmartPointer<vtkAxesActor>::New();
     axes->SetTotalLength(0.5, 0.5, 0.5); // m
     axes->SetShaftTypeToCylinder();

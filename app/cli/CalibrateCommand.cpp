@@ -13,10 +13,10 @@ int runCalibrate(const CalibrateOptions& options)
 {
     const NodeRecording recording = ReaderRegistry::instance().read(options.recording);
     if (!recording.raw) {
-        throw CalibrationError("this recording is already in physical units (" +
-                                   recording.format +
-                                   "); calibration needs raw ADC counts as a SHIMMER node logs them.",
-                               options.recording);
+        throw CalibrationError(
+            "this recording is already in physical units (" + recording.format +
+                "); calibration needs raw ADC counts as a SHIMMER node logs them.",
+            options.recording);
     }
     CalibrationParams params;
     params.still.minDurationS = options.minStillS;
@@ -27,7 +27,8 @@ int runCalibrate(const CalibrateOptions& options)
     if (options.json) {
         nlohmann::json windows = nlohmann::json::array();
         for (const StaticWindow& w : result.windows) {
-            windows.push_back({{"begin_sample", w.begin}, {"end_sample", w.end}, {"mean_counts", w.mean}});
+            windows.push_back(
+                {{"begin_sample", w.begin}, {"end_sample", w.end}, {"mean_counts", w.mean}});
         }
         nlohmann::json out = {{"output", options.output.generic_string()},
                               {"calibration", result.calibration.toJson()},

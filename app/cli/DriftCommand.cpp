@@ -13,12 +13,13 @@ int runDrift(const DriftOptions& options)
 {
     const NodeRecording recording = ReaderRegistry::instance().read(options.recording);
     if (!recording.raw) {
-        throw CalibrationError("this recording is already in physical units (" +
-                                   recording.format + "); the drift test works on raw ADC counts.",
+        throw CalibrationError("this recording is already in physical units (" + recording.format +
+                                   "); the drift test works on raw ADC counts.",
                                options.recording);
     }
-    const NodeCalibration calibration =
-        options.calibration ? NodeCalibration::load(*options.calibration) : NodeCalibration::factory();
+    const NodeCalibration calibration = options.calibration
+                                            ? NodeCalibration::load(*options.calibration)
+                                            : NodeCalibration::factory();
     DriftParams params;
     params.windowS = options.windowS;
     const DriftReport report = DriftReport::analyse(*recording.raw, calibration, options.rateHz,
@@ -54,14 +55,15 @@ int runDrift(const DriftOptions& options)
               << " samples, " << TextTable::number(report.durationS / 3600.0, 2)
               << " h; first and last " << report.windowS << " s compared (thesis Table 5.1).\n"
               << "Sensitivity from " << calibration.source << ".\n\n";
-    TextTable table({"channel", "sensitivity", "begin mean", "end mean", "error raw",
-                     "error real", "slope counts/h", "slope real/h"});
+    TextTable table({"channel", "sensitivity", "begin mean", "end mean", "error raw", "error real",
+                     "slope counts/h", "slope real/h"});
     for (std::size_t c = 0; c < 6; ++c) {
         const ChannelDrift& d = report.channels[c];
         const std::string unit = c < 3 ? " g" : " deg/s";
         table.addRow({kNames[c], TextTable::number(d.sensitivity, 4) + unit,
-                      TextTable::number(d.beginMeanCounts, 4), TextTable::number(d.endMeanCounts, 4),
-                      TextTable::number(d.rawError, 4), TextTable::number(d.physicalError, 4) + unit,
+                      TextTable::number(d.beginMeanCounts, 4),
+                      TextTable::number(d.endMeanCounts, 4), TextTable::number(d.rawError, 4),
+                      TextTable::number(d.physicalError, 4) + unit,
                       TextTable::number(d.slopeCountsPerHour, 4),
                       TextTable::number(d.slopePhysicalPerHour, 5) + unit});
     }

@@ -15,7 +15,10 @@ bool looksNumeric(const std::string& s)
 
 } // namespace
 
-TextTable::TextTable(std::vector<std::string> header) : header_(std::move(header)) {}
+TextTable::TextTable(std::vector<std::string> header)
+    : header_(std::move(header))
+{
+}
 
 void TextTable::addRow(std::vector<std::string> row)
 {

@@ -64,8 +64,8 @@ DriftReport DriftReport::analyse(const RawStream& raw, const NodeCalibration& ca
         d.slopeCountsPerHour = sxx > 0.0 ? sxy / sxx : 0.0;
 
         const int axis = static_cast<int>(c % 3);
-        d.sensitivity = c < 3 ? calibration.accelGPerCount(axis)
-                              : 1.0 / calibration.gyroCountsPerDegS[axis];
+        d.sensitivity =
+            c < 3 ? calibration.accelGPerCount(axis) : 1.0 / calibration.gyroCountsPerDegS[axis];
         d.physicalError = d.rawError * d.sensitivity;
         d.slopePhysicalPerHour = d.slopeCountsPerHour * d.sensitivity;
     }

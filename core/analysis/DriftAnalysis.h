@@ -10,13 +10,13 @@ namespace inertialab {
 
 /// Table 5.1 for one channel of a long static recording.
 struct ChannelDrift {
-    double beginMeanCounts = 0.0; ///< mean of the first window
-    double endMeanCounts = 0.0;   ///< mean of the last window
-    double rawError = 0.0;        ///< begin - end, counts (the thesis's sign)
-    double physicalError = 0.0;   ///< rawError in g (accelerometer) or deg/s (gyroscope)
-    double slopeCountsPerHour = 0.0;  ///< least-squares line through every sample
+    double beginMeanCounts = 0.0;      ///< mean of the first window
+    double endMeanCounts = 0.0;        ///< mean of the last window
+    double rawError = 0.0;             ///< begin - end, counts (the thesis's sign)
+    double physicalError = 0.0;        ///< rawError in g (accelerometer) or deg/s (gyroscope)
+    double slopeCountsPerHour = 0.0;   ///< least-squares line through every sample
     double slopePhysicalPerHour = 0.0; ///< g/h or deg/s/h
-    double sensitivity = 0.0;     ///< g per count or deg/s per count used above
+    double sensitivity = 0.0;          ///< g per count or deg/s per count used above
 };
 
 struct DriftParams {

@@ -20,7 +20,8 @@ std::string counts(double v)
 } // namespace
 
 CalibrationEstimator::CalibrationEstimator(double rateHz, CalibrationParams params)
-    : rateHz_(rateHz), params_(params)
+    : rateHz_(rateHz)
+    , params_(params)
 {
 }
 
@@ -30,7 +31,8 @@ CalibrationResult CalibrationEstimator::estimate(const RawStream& raw,
     CalibrationResult result;
     result.windows = StaticWindowFinder(rateHz_, params_.still).find(raw);
     if (result.windows.empty()) {
-        throw CalibrationError("no still stretch of at least " + counts(params_.still.minDurationS) +
+        throw CalibrationError("no still stretch of at least " +
+                                   counts(params_.still.minDurationS) +
                                    " s was found; a calibration recording needs the node lying "
                                    "still with each axis up and then down.",
                                file);

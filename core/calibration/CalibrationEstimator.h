@@ -21,7 +21,7 @@ struct CalibrationParams {
 struct CalibrationResult {
     NodeCalibration calibration;
     std::vector<StaticWindow> windows;
-    std::array<std::size_t, 3> plusWindow{};  ///< index into windows, per accelerometer axis
+    std::array<std::size_t, 3> plusWindow{}; ///< index into windows, per accelerometer axis
     std::array<std::size_t, 3> minusWindow{};
     std::vector<std::string> warnings;
 };

@@ -12,8 +12,8 @@ namespace {
 
 constexpr const char* kAxisNames[3] = {"x", "y", "z"};
 
-std::array<double, 3> readTriple(const nlohmann::json& parent, const char* section,
-                                 const char* key, const std::filesystem::path& file)
+std::array<double, 3> readTriple(const nlohmann::json& parent, const char* section, const char* key,
+                                 const std::filesystem::path& file)
 {
     const std::string where = std::string(section) + "." + key;
     if (!parent.contains(key)) {
@@ -54,11 +54,11 @@ NodeCalibration NodeCalibration::factory()
 
 nlohmann::json NodeCalibration::toJson() const
 {
-    return {{"schema_version", kSchemaVersion},
-            {"source", source},
-            {"accelerometer", {{"plus_1g_counts", accelPlus1g}, {"minus_1g_counts", accelMinus1g}}},
-            {"gyroscope",
-             {{"zero_level_counts", gyroZero}, {"counts_per_deg_s", gyroCountsPerDegS}}}};
+    return {
+        {"schema_version", kSchemaVersion},
+        {"source", source},
+        {"accelerometer", {{"plus_1g_counts", accelPlus1g}, {"minus_1g_counts", accelMinus1g}}},
+        {"gyroscope", {{"zero_level_counts", gyroZero}, {"counts_per_deg_s", gyroCountsPerDegS}}}};
 }
 
 NodeCalibration NodeCalibration::fromJson(const nlohmann::json& json,
@@ -70,9 +70,8 @@ NodeCalibration NodeCalibration::fromJson(const nlohmann::json& json,
     if (!json.contains("schema_version") || !json["schema_version"].is_number_integer() ||
         json["schema_version"].get<int>() != kSchemaVersion) {
         throw CalibrationError("unsupported calibration schema_version " +
-                                   (json.contains("schema_version")
-                                        ? json["schema_version"].dump()
-                                        : std::string("(missing)")) +
+                                   (json.contains("schema_version") ? json["schema_version"].dump()
+                                                                    : std::string("(missing)")) +
                                    "; this InertiaLab reads version " +
                                    std::to_string(kSchemaVersion) + ".",
                                file);
@@ -100,9 +99,10 @@ NodeCalibration NodeCalibration::fromJson(const nlohmann::json& json,
                                    file);
         }
         if (!(c.gyroCountsPerDegS[i] > 0.0)) {
-            throw CalibrationError(std::string("the gyroscope ") + kAxisNames[i] +
-                                       " sensitivity must be a positive number of counts per deg/s.",
-                                   file);
+            throw CalibrationError(
+                std::string("the gyroscope ") + kAxisNames[i] +
+                    " sensitivity must be a positive number of counts per deg/s.",
+                file);
         }
     }
     return c;

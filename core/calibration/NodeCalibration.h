@@ -16,16 +16,16 @@ namespace inertialab {
 /// docs/calibration.md).
 struct NodeCalibration {
     static constexpr int kSchemaVersion = 1;
-    static constexpr double kFactoryAccelZero = 2048.0;       ///< counts
-    static constexpr double kFactoryAccelGPerCount = 0.0038;  ///< g per count (thesis 5.1)
-    static constexpr double kFactoryGyroZero = 1843.0;        ///< counts (thesis eq 5.2)
+    static constexpr double kFactoryAccelZero = 2048.0;        ///< counts
+    static constexpr double kFactoryAccelGPerCount = 0.0038;   ///< g per count (thesis 5.1)
+    static constexpr double kFactoryGyroZero = 1843.0;         ///< counts (thesis eq 5.2)
     static constexpr double kFactoryGyroCountsPerDegS = 2.731; ///< counts per deg/s (eq 5.2)
 
     std::array<double, 3> accelPlus1g{};  ///< counts, axis up
     std::array<double, 3> accelMinus1g{}; ///< counts, axis down
     std::array<double, 3> gyroZero{};     ///< counts at rest
     std::array<double, 3> gyroCountsPerDegS{};
-    std::string source;          ///< where the values came from, for people
+    std::string source;           ///< where the values came from, for people
     bool factoryDefaults = false; ///< true when no calibration recording was used
 
     static NodeCalibration factory();

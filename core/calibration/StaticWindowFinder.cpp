@@ -33,7 +33,8 @@ StaticWindow summarize(const RawStream& raw, std::size_t begin, std::size_t end)
 } // namespace
 
 StaticWindowFinder::StaticWindowFinder(double rateHz, StaticWindowParams params)
-    : rateHz_(rateHz), params_(params)
+    : rateHz_(rateHz)
+    , params_(params)
 {
     assert(rateHz > 0.0);
 }
@@ -41,7 +42,8 @@ StaticWindowFinder::StaticWindowFinder(double rateHz, StaticWindowParams params)
 std::vector<StaticWindow> StaticWindowFinder::find(const RawStream& raw) const
 {
     const std::size_t n = raw.size();
-    const auto window = std::max<std::size_t>(3, static_cast<std::size_t>(std::lround(params_.windowS * rateHz_)));
+    const auto window =
+        std::max<std::size_t>(3, static_cast<std::size_t>(std::lround(params_.windowS * rateHz_)));
     const auto minLength = static_cast<std::size_t>(std::lround(params_.minDurationS * rateHz_));
     std::vector<StaticWindow> found;
     if (n < window) {

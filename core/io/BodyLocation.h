@@ -23,9 +23,9 @@ enum class BodyLocation {
 };
 
 constexpr std::array<BodyLocation, 10> kAllBodyLocations = {
-    BodyLocation::RightThigh,    BodyLocation::RightUpperArm, BodyLocation::LeftLowerArm,
-    BodyLocation::LeftThigh,     BodyLocation::RightLowerArm, BodyLocation::Waist,
-    BodyLocation::LeftUpperArm,  BodyLocation::RightCalf,     BodyLocation::Back,
+    BodyLocation::RightThigh,   BodyLocation::RightUpperArm, BodyLocation::LeftLowerArm,
+    BodyLocation::LeftThigh,    BodyLocation::RightLowerArm, BodyLocation::Waist,
+    BodyLocation::LeftUpperArm, BodyLocation::RightCalf,     BodyLocation::Back,
     BodyLocation::LeftCalf};
 
 /// The manifest's spelling, e.g. "right_thigh".
@@ -34,7 +34,10 @@ std::string_view toKey(BodyLocation location);
 std::string toLabel(BodyLocation location);
 std::optional<BodyLocation> bodyLocationFromKey(std::string_view key);
 /// The thesis's sensor number (Table 5.2) for the location.
-constexpr int thesisSensorNumber(BodyLocation location) { return static_cast<int>(location); }
+constexpr int thesisSensorNumber(BodyLocation location)
+{
+    return static_cast<int>(location);
+}
 /// "right_thigh, right_upper_arm, ..." for error messages.
 std::string allBodyLocationKeys();
 

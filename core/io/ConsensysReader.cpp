@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace inertialab {
@@ -19,7 +19,8 @@ std::vector<std::string_view> splitTabs(std::string_view line)
     std::size_t start = 0;
     while (true) {
         const std::size_t tab = line.find('\t', start);
-        std::string_view cell = line.substr(start, tab == std::string_view::npos ? tab : tab - start);
+        std::string_view cell =
+            line.substr(start, tab == std::string_view::npos ? tab : tab - start);
         if (cell.size() >= 2 && cell.front() == '"' && cell.back() == '"') {
             cell = cell.substr(1, cell.size() - 2);
         }
@@ -52,7 +53,8 @@ bool parseMillisToNs(std::string_view text, std::int64_t& ns)
     }
     const std::size_t dot = text.find('.');
     const std::string_view whole = text.substr(0, dot);
-    std::string_view fraction = dot == std::string_view::npos ? std::string_view{} : text.substr(dot + 1);
+    std::string_view fraction =
+        dot == std::string_view::npos ? std::string_view{} : text.substr(dot + 1);
     std::int64_t ms = 0;
     auto [p, ec] = std::from_chars(whole.data(), whole.data() + whole.size(), ms);
     if (whole.empty() || ec != std::errc() || p != whole.data() + whole.size() ||

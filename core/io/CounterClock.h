@@ -12,9 +12,9 @@ namespace inertialab {
 /// A run of samples missing from a raw stream, found from a step of the 16-bit counter larger
 /// than one sampling period.
 struct CounterGap {
-    std::size_t afterSample = 0;   ///< index of the last sample before the gap
+    std::size_t afterSample = 0;     ///< index of the last sample before the gap
     std::int64_t missingSamples = 0; ///< whole sampling periods lost
-    TimeNs duration = 0;           ///< time between the two samples around the gap
+    TimeNs duration = 0;             ///< time between the two samples around the gap
 };
 
 /// Turns the 16-bit, 32768 Hz rolling counter into a monotonic time line. The counter wraps

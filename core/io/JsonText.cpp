@@ -19,9 +19,10 @@ nlohmann::json JsonText::parse(std::string_view text, const std::filesystem::pat
         return nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
         const std::size_t byte = std::min(e.byte, text.size());
-        const auto line = 1 + std::count(text.begin(),
-                                         text.begin() + static_cast<std::ptrdiff_t>(byte > 0 ? byte - 1 : 0),
-                                         '\n');
+        const auto line =
+            1 + std::count(text.begin(),
+                           text.begin() + static_cast<std::ptrdiff_t>(byte > 0 ? byte - 1 : 0),
+                           '\n');
         std::string detail = e.what();
         const std::size_t colon = detail.rfind(": ");
         if (colon != std::string::npos) {

@@ -20,10 +20,7 @@ struct NodeRecording {
     std::optional<CalibratedStream> physical;
     std::int64_t unixStartNs = 0; ///< Unix time of the first sample, 0 when unknown
 
-    std::size_t size() const
-    {
-        return raw ? raw->size() : (physical ? physical->size() : 0);
-    }
+    std::size_t size() const { return raw ? raw->size() : (physical ? physical->size() : 0); }
 };
 
 } // namespace inertialab

@@ -46,9 +46,8 @@ NodeRecording ReaderRegistry::read(const std::filesystem::path& file) const
         for (const auto& r : readers_) {
             known += (known.empty() ? "" : ", ") + r->name();
         }
-        throw FormatError("the file is not in a format InertiaLab reads (known formats: " + known +
-                              ").",
-                          file);
+        throw FormatError(
+            "the file is not in a format InertiaLab reads (known formats: " + known + ").", file);
     }
     return reader->read(file);
 }

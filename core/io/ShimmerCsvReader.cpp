@@ -44,9 +44,10 @@ std::string excerpt(std::string_view s)
                                  const std::filesystem::path& file)
 {
     const std::size_t found = countFields(cursor.line());
-    std::string sentence = "expected " + std::to_string(kFieldCount) +
-                           " comma-separated values (timestamp, accel x/y/z, gyro x/y/z) but found " +
-                           std::to_string(found) + ".";
+    std::string sentence =
+        "expected " + std::to_string(kFieldCount) +
+        " comma-separated values (timestamp, accel x/y/z, gyro x/y/z) but found " +
+        std::to_string(found) + ".";
     if (cursor.lineUnterminated() && found < kFieldCount) {
         sentence += " The last line is incomplete; the recording may have been cut off.";
     }
@@ -139,12 +140,11 @@ RawStream ShimmerCsvReader::parse(std::string_view text, const std::filesystem::
             }
             const std::uint32_t limit = field == 0 ? 65535U : kAdcMax;
             if (values[field] > limit) {
-                throw FormatError(
-                    "the " + std::string(kColumns[field]) + " value " +
-                        std::to_string(values[field]) + " is outside " +
-                        (field == 0 ? "the 16-bit counter range 0..65535."
-                                    : "the 12-bit ADC range 0..4095."),
-                    file, cursor.lineNumber(), Error::Where::Line);
+                throw FormatError("the " + std::string(kColumns[field]) + " value " +
+                                      std::to_string(values[field]) + " is outside " +
+                                      (field == 0 ? "the 16-bit counter range 0..65535."
+                                                  : "the 12-bit ADC range 0..4095."),
+                                  file, cursor.lineNumber(), Error::Where::Line);
             }
             p = fieldEnd == end ? end : fieldEnd + 1;
         }

@@ -20,7 +20,10 @@ public:
     /// Walks the lines of a buffer. line() is 1-based; the view excludes the line ending.
     class LineCursor {
     public:
-        explicit LineCursor(std::string_view text) : text_(text) {}
+        explicit LineCursor(std::string_view text)
+            : text_(text)
+        {
+        }
         /// Advances to the next line; false at the end of the text.
         bool next();
         std::string_view line() const { return line_; }

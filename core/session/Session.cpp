@@ -63,18 +63,18 @@ Session Session::open(const std::filesystem::path& folderOrManifest, const Progr
                                    entry.dataFile.generic_string() + "') does not exist.",
                                dataFile);
         }
-        SessionNode node{entry, ReaderRegistry::instance().read(dataFile), NodeCalibration::factory()};
+        SessionNode node{entry, ReaderRegistry::instance().read(dataFile),
+                         NodeCalibration::factory()};
         if (node.recording.raw) {
             node.recording.nominalRateHz = s.manifest_.samplingRateHz;
         }
         if (entry.calibrationFile) {
             const std::filesystem::path calibrationFile = s.resolve(*entry.calibrationFile);
             if (!std::filesystem::exists(calibrationFile, ec)) {
-                throw SessionError("the calibration file of " + nodeName(entry) +
-                                       " named in session.json ('" +
-                                       entry.calibrationFile->generic_string() +
-                                       "') does not exist.",
-                                   calibrationFile);
+                throw SessionError(
+                    "the calibration file of " + nodeName(entry) + " named in session.json ('" +
+                        entry.calibrationFile->generic_string() + "') does not exist.",
+                    calibrationFile);
             }
             node.calibration = NodeCalibration::load(calibrationFile);
         } else if (node.recording.raw) {

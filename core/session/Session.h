@@ -30,7 +30,8 @@ public:
 
     /// Opens a session folder (or its session.json). Throws SessionError, FormatError or
     /// CalibrationError naming the file at fault.
-    static Session open(const std::filesystem::path& folderOrManifest, const Progress& progress = {});
+    static Session open(const std::filesystem::path& folderOrManifest,
+                        const Progress& progress = {});
 
     const std::filesystem::path& folder() const { return folder_; }
     const SessionManifest& manifest() const { return manifest_; }

@@ -17,14 +17,19 @@ using nlohmann::json;
 class FieldReader {
 public:
     FieldReader(const json& object, std::string path, const std::filesystem::path& file)
-        : object_(object), path_(std::move(path)), file_(file)
+        : object_(object)
+        , path_(std::move(path))
+        , file_(file)
     {
         if (!object_.is_object()) {
             fail("'" + path_ + "' must be a JSON object.");
         }
     }
 
-    [[noreturn]] void fail(const std::string& sentence) const { throw SessionError(sentence, file_); }
+    [[noreturn]] void fail(const std::string& sentence) const
+    {
+        throw SessionError(sentence, file_);
+    }
 
     std::string keyPath(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
 
@@ -93,7 +98,8 @@ public:
         const std::string text = string(key, true);
         const std::filesystem::path p(text);
         if (text.empty()) {
-            fail("'" + keyPath(key) + "' is empty; expected a file path inside the session folder.");
+            fail("'" + keyPath(key) +
+                 "' is empty; expected a file path inside the session folder.");
         }
         if (p.is_absolute()) {
             fail("'" + keyPath(key) + "' is the absolute path '" + text +
@@ -177,7 +183,8 @@ SessionManifest SessionManifest::parse(std::string_view text, const std::filesys
                                   "subject.segment_lengths_cm", file);
         for (const LengthKey& k : kLengthKeys) {
             const double defaultCm = m.segmentLengths.*k.member * 100.0;
-            m.segmentLengths.*k.member = lengths.number(k.key, defaultCm, 0.1, kMaxSegmentCm) / 100.0;
+            m.segmentLengths.*k.member =
+                lengths.number(k.key, defaultCm, 0.1, kMaxSegmentCm) / 100.0;
         }
     }
 

@@ -25,7 +25,7 @@ struct ManifestNode {
 /// The recording protocol of thesis 5.4: still while the nodes start, still for zero-error
 /// compensation, then repetitions separated by standing still. Durations in seconds.
 struct ManifestProtocol {
-    std::optional<int> adl;     ///< thesis ADL number 1..10; empty when unknown
+    std::optional<int> adl; ///< thesis ADL number 1..10; empty when unknown
     std::string description;
     double nodeStartStillS = 5.0;
     double zeroErrorStillS = 5.0;

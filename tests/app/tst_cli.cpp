@@ -8,6 +8,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
+
 #include <fstream>
 
 using namespace inertialab;
@@ -37,7 +38,10 @@ Run cli(const QStringList& args)
 class TstCli : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase() { QVERIFY2(!qEnvironmentVariable("INERTIALAB_CLI").isEmpty(), "set INERTIALAB_CLI"); }
+    void initTestCase()
+    {
+        QVERIFY2(!qEnvironmentVariable("INERTIALAB_CLI").isEmpty(), "set INERTIALAB_CLI");
+    }
 
     void inspectJson()
     {
@@ -116,8 +120,10 @@ private slots:
     {
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<QString>("phrase");
-        QTest::newRow("no session") << QStringList{"inspect", "/nonexistent/session"} << "no session folder here";
-        QTest::newRow("missing file") << QStringList{"drift", "/nonexistent/night.csv"} << "/nonexistent/night.csv";
+        QTest::newRow("no session")
+            << QStringList{"inspect", "/nonexistent/session"} << "no session folder here";
+        QTest::newRow("missing file")
+            << QStringList{"drift", "/nonexistent/night.csv"} << "/nonexistent/night.csv";
         QTest::newRow("no command") << QStringList{} << "";
     }
     void errorsExitNonZeroWithSentence()
@@ -133,10 +139,12 @@ private slots:
     {
         QTemporaryDir dir;
         const QString input = dir.filePath("bad.csv");
-        std::ofstream(input.toStdString()) << "timestamp,accel_x,accel_y,accel_z,gyro_x,gyro_y,gyro_z\n1,2,3,4,5,6,7\n2,3,4,5,6,7,9999\n";
+        std::ofstream(input.toStdString()) << "timestamp,accel_x,accel_y,accel_z,gyro_x,gyro_y,"
+                                              "gyro_z\n1,2,3,4,5,6,7\n2,3,4,5,6,7,9999\n";
         const Run r = cli({"calibrate", input, "-o", dir.filePath("out.json")});
         QCOMPARE(r.exitCode, 1);
-        QVERIFY2(r.err.contains("bad.csv, line 3: the gyro_z value 9999 is outside"), r.err.constData());
+        QVERIFY2(r.err.contains("bad.csv, line 3: the gyro_z value 9999 is outside"),
+                 r.err.constData());
         QVERIFY(!QFile::exists(dir.filePath("out.json")));
     }
 };

@@ -15,8 +15,9 @@ namespace {
 /// Writes (once) a SHIMMER CSV of `seconds` at 50 Hz with realistic noisy values.
 std::filesystem::path fixture(double seconds)
 {
-    const std::filesystem::path file = std::filesystem::temp_directory_path() /
-                                       ("inertialab_bench_" + std::to_string(static_cast<long>(seconds)) + "s.csv");
+    const std::filesystem::path file =
+        std::filesystem::temp_directory_path() /
+        ("inertialab_bench_" + std::to_string(static_cast<long>(seconds)) + "s.csv");
     if (!std::filesystem::exists(file)) {
         test::SyntheticRecording rec(50.0, 77);
         rec.hold({2048, 2048, 2311, 1843, 1843, 1843}, seconds, 40.0);
@@ -35,14 +36,20 @@ void readFile(benchmark::State& state, double seconds)
         benchmark::DoNotOptimize(rows);
     }
     state.counters["rows"] = static_cast<double>(rows);
-    state.counters["rows_per_s"] =
-        benchmark::Counter(static_cast<double>(rows), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["rows_per_s"] = benchmark::Counter(
+        static_cast<double>(rows), benchmark::Counter::kIsIterationInvariantRate);
     state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
                             static_cast<std::int64_t>(std::filesystem::file_size(file)));
 }
 
-void BM_ShimmerCsv_Minute(benchmark::State& state) { readFile(state, 60.0); }
-void BM_ShimmerCsv_Day(benchmark::State& state) { readFile(state, 86400.0); }
+void BM_ShimmerCsv_Minute(benchmark::State& state)
+{
+    readFile(state, 60.0);
+}
+void BM_ShimmerCsv_Day(benchmark::State& state)
+{
+    readFile(state, 86400.0);
+}
 
 } // namespace
 

@@ -7,15 +7,18 @@
 
 namespace inertialab::test {
 
-SyntheticRecording::SyntheticRecording(double rateHz, std::uint32_t seed, std::uint16_t counterStart)
-    : rateHz_(rateHz), rng_(seed), counterStart_(counterStart)
+SyntheticRecording::SyntheticRecording(double rateHz, std::uint32_t seed,
+                                       std::uint16_t counterStart)
+    : rateHz_(rateHz)
+    , rng_(seed)
+    , counterStart_(counterStart)
 {
 }
 
 void SyntheticRecording::push(const std::array<double, 6>& values)
 {
-    const auto ticks = static_cast<std::uint64_t>(std::llround(static_cast<double>(sampleIndex_) *
-                                                              kCounterHz / rateHz_));
+    const auto ticks = static_cast<std::uint64_t>(
+        std::llround(static_cast<double>(sampleIndex_) * kCounterHz / rateHz_));
     stream_.counter.push_back(static_cast<std::uint16_t>((counterStart_ + ticks) & 0xFFFFU));
     AdcSample s{};
     for (std::size_t c = 0; c < kChannelCount; ++c) {
@@ -50,7 +53,10 @@ void SyntheticRecording::move(double seconds)
     }
 }
 
-void SyntheticRecording::drop(std::size_t samples) { sampleIndex_ += samples; }
+void SyntheticRecording::drop(std::size_t samples)
+{
+    sampleIndex_ += samples;
+}
 
 void SyntheticRecording::writeCsv(const RawStream& stream, const std::filesystem::path& file)
 {

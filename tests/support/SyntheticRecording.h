@@ -15,7 +15,8 @@ namespace inertialab::test {
 /// ADC values are a known level plus Gaussian noise, rounded and clipped to 0..4095.
 class SyntheticRecording {
 public:
-    explicit SyntheticRecording(double rateHz = 50.0, std::uint32_t seed = 1, std::uint16_t counterStart = 0);
+    explicit SyntheticRecording(double rateHz = 50.0, std::uint32_t seed = 1,
+                                std::uint16_t counterStart = 0);
 
     /// Appends `seconds` of samples at `level` counts with `noise` counts standard deviation and
     /// a linear ramp of `slopePerHour` counts/h on every channel.

@@ -3,6 +3,7 @@
 #include "tests/support/SyntheticRecording.h"
 
 #include <QtTest>
+
 #include <cmath>
 
 using namespace inertialab;
@@ -27,7 +28,8 @@ private slots:
             const double expectedBegin = level[c] + slope[c] * (30.0 - 0.01) / 3600.0;
             const double expectedEnd = level[c] + slope[c] * (7170.0 - 0.01) / 3600.0;
             // 3000 samples of 1-count noise plus rounding: the mean is good to ~0.05 counts.
-            QVERIFY2(std::abs(d.beginMeanCounts - expectedBegin) < 0.06, qPrintable(QString::number(c)));
+            QVERIFY2(std::abs(d.beginMeanCounts - expectedBegin) < 0.06,
+                     qPrintable(QString::number(c)));
             QVERIFY(std::abs(d.endMeanCounts - expectedEnd) < 0.06);
             QCOMPARE(d.rawError, d.beginMeanCounts - d.endMeanCounts);
             QVERIFY2(std::abs(d.slopeCountsPerHour - slope[c]) < 0.01,

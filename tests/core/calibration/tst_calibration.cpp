@@ -7,6 +7,7 @@
 
 #include <QTemporaryDir>
 #include <QtTest>
+
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -20,7 +21,10 @@ constexpr std::array<double, 3> kPlus = {2318.4, 2297.9, 2325.2};
 constexpr std::array<double, 3> kMinus = {1790.6, 1771.3, 1800.8};
 constexpr std::array<double, 3> kGyroZero = {1836.3, 1851.7, 1829.2};
 
-double mid(int a) { return 0.5 * (kPlus[a] + kMinus[a]); }
+double mid(int a)
+{
+    return 0.5 * (kPlus[a] + kMinus[a]);
+}
 
 /// Six 20 s poses (x up, x down, y up, ...) with handling in between, noise 1.5 counts.
 test::SyntheticRecording sixPoses(double poseS = 20.0)
@@ -29,8 +33,8 @@ test::SyntheticRecording sixPoses(double poseS = 20.0)
     rec.move(3.0);
     for (int axis = 0; axis < 3; ++axis) {
         for (const bool up : {true, false}) {
-            std::array<double, 6> level = {mid(0), mid(1), mid(2), kGyroZero[0], kGyroZero[1],
-                                           kGyroZero[2]};
+            std::array<double, 6> level = {mid(0),       mid(1),       mid(2),
+                                           kGyroZero[0], kGyroZero[1], kGyroZero[2]};
             level[axis] = up ? kPlus[axis] : kMinus[axis];
             rec.hold(level, poseS, 1.5);
             rec.move(4.0);
@@ -50,8 +54,10 @@ private slots:
         const CalibrationResult r = CalibrationEstimator(50.0).estimate(rec.stream(), "cal.csv");
         QCOMPARE(r.windows.size(), std::size_t(6));
         for (int a = 0; a < 3; ++a) {
-            // 1000 samples of 1.5-count noise: the mean is good to ~0.05 counts; 0.5 allows rounding.
-            QVERIFY2(std::abs(r.calibration.accelPlus1g[a] - kPlus[a]) < 0.5, qPrintable(QString::number(a)));
+            // 1000 samples of 1.5-count noise: the mean is good to ~0.05 counts; 0.5 allows
+            // rounding.
+            QVERIFY2(std::abs(r.calibration.accelPlus1g[a] - kPlus[a]) < 0.5,
+                     qPrintable(QString::number(a)));
             QVERIFY(std::abs(r.calibration.accelMinus1g[a] - kMinus[a]) < 0.5);
             QVERIFY(std::abs(r.calibration.gyroZero[a] - kGyroZero[a]) < 0.2);
             QCOMPARE(r.calibration.gyroCountsPerDegS[a], 2.731);
@@ -166,16 +172,22 @@ private slots:
     {
         QTest::addColumn<QString>("json");
         QTest::addColumn<QString>("phrase");
-        const QString good = R"("accelerometer":{"plus_1g_counts":[2311,2311,2311],"minus_1g_counts":[1785,1785,1785]},"gyroscope":{"zero_level_counts":[1843,1843,1843],"counts_per_deg_s":[2.731,2.731,2.731]})";
-        QTest::newRow("schema") << R"({"schema_version":9,)" + good + "}" << "unsupported calibration schema_version 9";
-        QTest::newRow("equal") << R"({"schema_version":1,"accelerometer":{"plus_1g_counts":[2311,2048,2311],"minus_1g_counts":[1785,2048,1785]},"gyroscope":{"zero_level_counts":[1843,1843,1843],"counts_per_deg_s":[2.731,2.731,2.731]}})"
-                               << "y axis has equal +1 g and -1 g readings";
-        QTest::newRow("two values") << R"({"schema_version":1,"accelerometer":{"plus_1g_counts":[2311,2311],"minus_1g_counts":[1785,1785,1785]},"gyroscope":{"zero_level_counts":[1843,1843,1843],"counts_per_deg_s":[2.731,2.731,2.731]}})"
-                                    << "must be an array of three numbers";
-        QTest::newRow("zero sensitivity") << R"({"schema_version":1,"accelerometer":{"plus_1g_counts":[2311,2311,2311],"minus_1g_counts":[1785,1785,1785]},"gyroscope":{"zero_level_counts":[1843,1843,1843],"counts_per_deg_s":[2.731,0,2.731]}})"
-                                          << "gyroscope y sensitivity must be a positive";
-        QTest::newRow("no gyro") << R"({"schema_version":1,"accelerometer":{"plus_1g_counts":[2311,2311,2311],"minus_1g_counts":[1785,1785,1785]}})"
-                                 << "no 'gyroscope' object";
+        const QString good =
+            R"("accelerometer":{"plus_1g_counts":[2311,2311,2311],"minus_1g_counts":[1785,1785,1785]},"gyroscope":{"zero_level_counts":[1843,1843,1843],"counts_per_deg_s":[2.731,2.731,2.731]})";
+        QTest::newRow("schema") << R"({"schema_version":9,)" + good + "}"
+                                << "unsupported calibration schema_version 9";
+        QTest::newRow("equal")
+            << R"({"schema_version":1,"accelerometer":{"plus_1g_counts":[2311,2048,2311],"minus_1g_counts":[1785,2048,1785]},"gyroscope":{"zero_level_counts":[1843,1843,1843],"counts_per_deg_s":[2.731,2.731,2.731]}})"
+            << "y axis has equal +1 g and -1 g readings";
+        QTest::newRow("two values")
+            << R"({"schema_version":1,"accelerometer":{"plus_1g_counts":[2311,2311],"minus_1g_counts":[1785,1785,1785]},"gyroscope":{"zero_level_counts":[1843,1843,1843],"counts_per_deg_s":[2.731,2.731,2.731]}})"
+            << "must be an array of three numbers";
+        QTest::newRow("zero sensitivity")
+            << R"({"schema_version":1,"accelerometer":{"plus_1g_counts":[2311,2311,2311],"minus_1g_counts":[1785,1785,1785]},"gyroscope":{"zero_level_counts":[1843,1843,1843],"counts_per_deg_s":[2.731,0,2.731]}})"
+            << "gyroscope y sensitivity must be a positive";
+        QTest::newRow("no gyro")
+            << R"({"schema_version":1,"accelerometer":{"plus_1g_counts":[2311,2311,2311],"minus_1g_counts":[1785,1785,1785]}})"
+            << "no 'gyroscope' object";
     }
     void rejectsBadCalibrationFiles()
     {

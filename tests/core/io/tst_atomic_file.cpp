@@ -18,7 +18,8 @@ private slots:
         AtomicFile::write(file, "second\n");
         QCOMPARE(TextFile::readAll(file), std::string("second\n"));
         int entries = 0;
-        for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path().toStdString())) {
+        for ([[maybe_unused]] const auto& e :
+             std::filesystem::directory_iterator(dir.path().toStdString())) {
             ++entries;
         }
         QCOMPARE(entries, 1);

@@ -4,6 +4,7 @@
 
 #include <QTemporaryDir>
 #include <QtTest>
+
 #include <cmath>
 #include <fstream>
 
@@ -63,18 +64,19 @@ private slots:
         QTest::addColumn<QString>("phrase");
         const QString h = QString::fromStdString(header());
         QTest::newRow("no sep line") << "a\tb\n" << 1 << "sep=<tab>";
-        QTest::newRow("missing gyro column")
-            << "\"sep=\t\"\nS_Timestamp_Unix_CAL\tS_Accel_LN_X_CAL\tS_Accel_LN_Y_CAL\tS_Accel_LN_Z_CAL\n"
-            << 2 << "_Gyro_X_CAL";
-        QTest::newRow("wrong unit") << QString::fromStdString(header("rad/s")) << 3
-                                    << "expected 'deg/s'";
+        QTest::newRow("missing gyro column") << "\"sep=\t\"\nS_Timestamp_Unix_CAL\tS_Accel_LN_X_"
+                                                "CAL\tS_Accel_LN_Y_CAL\tS_Accel_LN_Z_CAL\n"
+                                             << 2 << "_Gyro_X_CAL";
+        QTest::newRow("wrong unit")
+            << QString::fromStdString(header("rad/s")) << 3 << "expected 'deg/s'";
         QTest::newRow("header only") << h << 3 << "no samples";
-        QTest::newRow("non-numeric") << h + "1000\t0\tabc\t9.8\t0\t0\t0\t0\n" << 4
-                                     << "Accel_LN_Y_CAL value 'abc' is not a number";
-        QTest::newRow("missing column") << h + "1000\t0\t0\t9.8\t0\n" << 4
-                                        << "tab-separated values but found 5";
-        QTest::newRow("time goes back") << h + "1000\t0\t0\t9.8\t0\t0\t0\t0\n999\t0\t0\t9.8\t0\t0\t0\t0\n"
-                                        << 5 << "does not increase";
+        QTest::newRow("non-numeric") << h + "1000\t0\tabc\t9.8\t0\t0\t0\t0\n"
+                                     << 4 << "Accel_LN_Y_CAL value 'abc' is not a number";
+        QTest::newRow("missing column") << h + "1000\t0\t0\t9.8\t0\n"
+                                        << 4 << "tab-separated values but found 5";
+        QTest::newRow("time goes back")
+            << h + "1000\t0\t0\t9.8\t0\t0\t0\t0\n999\t0\t0\t9.8\t0\t0\t0\t0\n"
+            << 5 << "does not increase";
     }
     void rejects()
     {

@@ -4,6 +4,7 @@
 
 #include <QTemporaryDir>
 #include <QtTest>
+
 #include <fstream>
 
 using namespace inertialab;
@@ -56,29 +57,33 @@ private slots:
         QTest::newRow("empty file") << "" << 1 << "the file is empty";
         QTest::newRow("header only") << h << 1 << "header line but no samples";
         QTest::newRow("missing header column")
-            << "timestamp,accel_x,accel_y,accel_z,gyro_x,gyro_y\n1,2,3,4,5,6\n" << 1
-            << "expected the header";
-        QTest::newRow("extra header column") << "timestamp,accel_x,accel_y,accel_z,gyro_x,gyro_y,gyro_z,mag_x\n"
-                                             << 1 << "(8 columns)";
-        QTest::newRow("missing column") << h + "1,2,3,4,5,6,7\n2,3,4,5,6,7\n" << 3
+            << "timestamp,accel_x,accel_y,accel_z,gyro_x,gyro_y\n1,2,3,4,5,6\n"
+            << 1 << "expected the header";
+        QTest::newRow("extra header column")
+            << "timestamp,accel_x,accel_y,accel_z,gyro_x,gyro_y,gyro_z,mag_x\n"
+            << 1 << "(8 columns)";
+        QTest::newRow("missing column") << h + "1,2,3,4,5,6,7\n2,3,4,5,6,7\n"
+                                        << 3
                                         << "expected 7 comma-separated values (timestamp, accel "
                                            "x/y/z, gyro x/y/z) but found 6";
         QTest::newRow("extra column") << h + "1,2,3,4,5,6,7,8\n" << 2 << "but found 8";
         QTest::newRow("trailing comma") << h + "1,2,3,4,5,6,7,\n" << 2 << "but found 8";
-        QTest::newRow("non-numeric") << h + "1,2,3,4,5,6,7\n2,3,x4,5,6,7,8\n" << 3
-                                     << "the accel_y value 'x4' is not a whole number";
+        QTest::newRow("non-numeric") << h + "1,2,3,4,5,6,7\n2,3,x4,5,6,7,8\n"
+                                     << 3 << "the accel_y value 'x4' is not a whole number";
         QTest::newRow("decimal") << h + "1,2,3,4,5.5,6,7\n" << 2 << "gyro_x value '5.5'";
         QTest::newRow("negative") << h + "1,2,3,-4,5,6,7\n" << 2 << "accel_z value '-4'";
         QTest::newRow("empty cell") << h + "1,2,,4,5,6,7\n" << 2 << "accel_y value ''";
-        QTest::newRow("adc above 4095") << h + "1,2,3,4,4096,6,7\n" << 2
-                                        << "gyro_x value 4096 is outside the 12-bit ADC range 0..4095";
-        QTest::newRow("counter above 65535") << h + "65536,2,3,4,5,6,7\n" << 2
-                                             << "16-bit counter range";
-        QTest::newRow("truncated last line") << h + "1,2,3,4,5,6,7\n656,2,3" << 3
-                                             << "The last line is incomplete";
-        QTest::newRow("crlf bad cell") << "timestamp,accel_x,accel_y,accel_z,gyro_x,gyro_y,gyro_z\r\n"
-                                          "1,2,3,4,5,6,7\r\n1,2,3,4,5,6,abc\r\n"
-                                       << 3 << "gyro_z value 'abc'";
+        QTest::newRow("adc above 4095")
+            << h + "1,2,3,4,4096,6,7\n"
+            << 2 << "gyro_x value 4096 is outside the 12-bit ADC range 0..4095";
+        QTest::newRow("counter above 65535") << h + "65536,2,3,4,5,6,7\n"
+                                             << 2 << "16-bit counter range";
+        QTest::newRow("truncated last line")
+            << h + "1,2,3,4,5,6,7\n656,2,3" << 3 << "The last line is incomplete";
+        QTest::newRow("crlf bad cell")
+            << "timestamp,accel_x,accel_y,accel_z,gyro_x,gyro_y,gyro_z\r\n"
+               "1,2,3,4,5,6,7\r\n1,2,3,4,5,6,abc\r\n"
+            << 3 << "gyro_z value 'abc'";
     }
     void rejects()
     {

@@ -4,6 +4,7 @@
 
 #include <QTemporaryDir>
 #include <QtTest>
+
 #include <fstream>
 
 using namespace inertialab;
@@ -66,31 +67,62 @@ private slots:
 
     void rejects_data()
     {
-        QTest::addColumn<QString>("pointer");  // JSON pointer to change ("" = none)
-        QTest::addColumn<QString>("value");    // JSON value to put there ("DELETE" removes it)
+        QTest::addColumn<QString>("pointer"); // JSON pointer to change ("" = none)
+        QTest::addColumn<QString>("value");   // JSON value to put there ("DELETE" removes it)
         QTest::addColumn<QString>("phrase");
-        QTest::addColumn<QString>("file");     // which file the error must name
-        QTest::newRow("unknown schema") << "/schema_version" << "2" << "schema_version is 2" << "session.json";
-        QTest::newRow("no schema") << "/schema_version" << "DELETE" << "no 'schema_version'" << "session.json";
-        QTest::newRow("missing node file") << "/nodes/1/data" << "\"nodes/absent.csv\""
-                                           << "does not exist" << "absent.csv";
-        QTest::newRow("path leaves folder") << "/nodes/0/data" << "\"../outside.csv\""
-                                            << "leaves the session folder" << "session.json";
-        QTest::newRow("path leaves folder deeper") << "/nodes/0/data" << "\"nodes/../../x.csv\""
-                                                   << "leaves the session folder" << "session.json";
-        QTest::newRow("absolute path") << "/nodes/0/data" << "\"/etc/passwd\""
-                                       << "absolute path" << "session.json";
-        QTest::newRow("duplicate ids") << "/nodes/1/id" << "1" << "node id 1 appears more than once"
+        QTest::addColumn<QString>("file"); // which file the error must name
+        QTest::newRow("unknown schema") << "/schema_version"
+                                        << "2"
+                                        << "schema_version is 2"
+                                        << "session.json";
+        QTest::newRow("no schema") << "/schema_version"
+                                   << "DELETE"
+                                   << "no 'schema_version'"
+                                   << "session.json";
+        QTest::newRow("missing node file") << "/nodes/1/data"
+                                           << "\"nodes/absent.csv\""
+                                           << "does not exist"
+                                           << "absent.csv";
+        QTest::newRow("path leaves folder") << "/nodes/0/data"
+                                            << "\"../outside.csv\""
+                                            << "leaves the session folder"
+                                            << "session.json";
+        QTest::newRow("path leaves folder deeper") << "/nodes/0/data"
+                                                   << "\"nodes/../../x.csv\""
+                                                   << "leaves the session folder"
+                                                   << "session.json";
+        QTest::newRow("absolute path") << "/nodes/0/data"
+                                       << "\"/etc/passwd\""
+                                       << "absolute path"
                                        << "session.json";
-        QTest::newRow("unknown location") << "/nodes/0/location" << "\"left_ear\""
-                                          << "expected one of right_thigh" << "session.json";
-        QTest::newRow("no nodes") << "/nodes" << "[]" << "non-empty array" << "session.json";
-        QTest::newRow("missing calibration") << "/nodes/0/calibration" << "\"calibration/none.json\""
-                                             << "does not exist" << "none.json";
-        QTest::newRow("bad adl") << "/protocol/adl" << "11" << "protocol.adl' is 11" << "session.json";
-        QTest::newRow("bad length") << "/subject/segment_lengths_cm/trunk" << "-3"
-                                    << "subject.segment_lengths_cm.trunk" << "session.json";
-        QTest::newRow("wrong type") << "/sampling_rate_hz" << "\"fast\"" << "must be a number" << "session.json";
+        QTest::newRow("duplicate ids") << "/nodes/1/id"
+                                       << "1"
+                                       << "node id 1 appears more than once"
+                                       << "session.json";
+        QTest::newRow("unknown location") << "/nodes/0/location"
+                                          << "\"left_ear\""
+                                          << "expected one of right_thigh"
+                                          << "session.json";
+        QTest::newRow("no nodes") << "/nodes"
+                                  << "[]"
+                                  << "non-empty array"
+                                  << "session.json";
+        QTest::newRow("missing calibration") << "/nodes/0/calibration"
+                                             << "\"calibration/none.json\""
+                                             << "does not exist"
+                                             << "none.json";
+        QTest::newRow("bad adl") << "/protocol/adl"
+                                 << "11"
+                                 << "protocol.adl' is 11"
+                                 << "session.json";
+        QTest::newRow("bad length") << "/subject/segment_lengths_cm/trunk"
+                                    << "-3"
+                                    << "subject.segment_lengths_cm.trunk"
+                                    << "session.json";
+        QTest::newRow("wrong type") << "/sampling_rate_hz"
+                                    << "\"fast\""
+                                    << "must be a number"
+                                    << "session.json";
     }
     void rejects()
     {
@@ -113,7 +145,8 @@ private slots:
         } catch (const Error& e) {
             const QString what = QString::fromStdString(e.what());
             QVERIFY2(what.contains(phrase), qPrintable(what));
-            QVERIFY2(QString::fromStdString(e.file().filename().string()) == file, qPrintable(what));
+            QVERIFY2(QString::fromStdString(e.file().filename().string()) == file,
+                     qPrintable(what));
         }
     }
 
@@ -121,13 +154,15 @@ private slots:
     {
         QTemporaryDir dir;
         test::TestSessionWriter::write(path(dir), 1, 2.0);
-        std::ofstream(path(dir) / "session.json") << "{\n  \"schema_version\": 1,\n  \"nodes\": [,]\n}\n";
+        std::ofstream(path(dir) / "session.json")
+            << "{\n  \"schema_version\": 1,\n  \"nodes\": [,]\n}\n";
         try {
             Session::open(path(dir));
             QFAIL("expected a FormatError");
         } catch (const FormatError& e) {
             QCOMPARE(e.position(), std::int64_t(3));
-            QVERIFY(QString::fromStdString(e.what()).contains("session.json, line 3: the file is not valid JSON"));
+            QVERIFY(QString::fromStdString(e.what()).contains(
+                "session.json, line 3: the file is not valid JSON"));
         }
     }
 
@@ -137,7 +172,8 @@ private slots:
         QTemporaryDir dir;
         test::TestSessionWriter::write(path(dir), 1, 2.0);
         std::filesystem::rename(path(dir) / "nodes" / "node1.csv", path(outside) / "node1.csv");
-        std::filesystem::create_symlink(path(outside) / "node1.csv", path(dir) / "nodes" / "node1.csv");
+        std::filesystem::create_symlink(path(outside) / "node1.csv",
+                                        path(dir) / "nodes" / "node1.csv");
         try {
             Session::open(path(dir));
             QFAIL("expected a SessionError");
