@@ -86,6 +86,10 @@ NodeRecording ShimmerCsvReader::read(const std::filesystem::path& file) const
 
 RawStream ShimmerCsvReader::parse(std::string_view text, const std::filesystem::path& file)
 {
+    constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF"; // spreadsheet tools add it on export
+    if (text.substr(0, kUtf8Bom.size()) == kUtf8Bom) {
+        text.remove_prefix(kUtf8Bom.size());
+    }
     TextFile::LineCursor cursor(text);
     if (!cursor.next() || (cursor.line().empty() && !cursor.next())) {
         throw FormatError("the file is empty; expected the header line '" + header() +

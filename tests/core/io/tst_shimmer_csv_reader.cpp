@@ -41,6 +41,12 @@ private slots:
         QCOMPARE(noFinal.adc[0][5], std::uint16_t(7));
     }
 
+    void acceptsUtf8ByteOrderMark()
+    {
+        const RawStream s = ShimmerCsvReader::parse("\xEF\xBB\xBF" + kHeader + "1,2,3,4,5,6,7\n", "n.csv");
+        QCOMPARE(s.size(), std::size_t(1));
+    }
+
     void acceptsHeaderCaseAndSpaces()
     {
         const RawStream s = ShimmerCsvReader::parse(
