@@ -111,8 +111,9 @@ void MainWindow::buildDocks()
     nodeTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
     nodeTable_->verticalHeader()->hide();
     connect(nodeTable_, &QTableWidget::currentCellChanged, this, [this](int row) {
-        if (row >= 0)
+        if (row >= 0) {
             nodeChoice_->setCurrentIndex(row);
+        }
     });
 
     videoNote_ = new QLabel(tr("No session open."), this);
@@ -236,10 +237,9 @@ void MainWindow::onLoaded(const std::shared_ptr<const SessionDocument>& document
         statusBar()->showMessage(tr("Opened %1").arg(folder));
         statusBar()->setToolTip({});
     } else {
-        statusBar()->showMessage(
-            tr("Opened %1 with %n warning(s); hover here to read them", nullptr,
-               static_cast<int>(warnings.size()))
-                .arg(folder));
+        statusBar()->showMessage(tr("Opened %1 with %n warning(s); hover here to read them",
+                                    nullptr, static_cast<int>(warnings.size()))
+                                     .arg(folder));
         QStringList lines;
         for (const std::string& w : warnings) {
             lines << QString::fromStdString(w);

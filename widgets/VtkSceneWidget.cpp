@@ -18,6 +18,8 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 
+#include <cmath>
+
 namespace inertialab {
 namespace {
 
@@ -26,7 +28,7 @@ vtkSmartPointer<vtkPolyData> floorGrid(double halfSize, double spacing)
 {
     auto points = vtkSmartPointer<vtkPoints>::New();
     auto lines = vtkSmartPointer<vtkCellArray>::New();
-    const int steps = static_cast<int>(2.0 * halfSize / spacing + 0.5);
+    const auto steps = static_cast<int>(std::lround(2.0 * halfSize / spacing));
     for (int i = 0; i <= steps; ++i) {
         const double v = -halfSize + i * spacing;
         const vtkIdType a = points->InsertNextPoint(v, -halfSize, 0.0);

@@ -5,7 +5,9 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-int main(int argc, char** argv)
+namespace {
+
+int run(int argc, char** argv)
 {
     using namespace inertialab::cli;
     CLI::App app{"InertiaLab command line: inspect sessions, calibrate nodes, analyse drift."};
@@ -65,4 +67,19 @@ int main(int argc, char** argv)
         return 1;
     }
     return 2;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    try {
+        return run(argc, argv);
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << '\n';
+        return 1;
+    } catch (...) {
+        std::cerr << "error: an unexpected failure stopped inertialab-cli.\n";
+        return 1;
+    }
 }

@@ -19,7 +19,7 @@ std::string nodeName(const ManifestNode& n)
 std::filesystem::path Session::resolve(const std::filesystem::path& relative) const
 {
     const std::filesystem::path manifestFile = folder_ / kManifestName;
-    const std::filesystem::path joined = folder_ / relative;
+    std::filesystem::path joined = folder_ / relative;
     std::error_code ec;
     const std::filesystem::path real = std::filesystem::weakly_canonical(joined, ec);
     const std::filesystem::path root = std::filesystem::weakly_canonical(folder_, ec);

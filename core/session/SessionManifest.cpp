@@ -105,7 +105,7 @@ public:
             fail("'" + keyPath(key) + "' is the absolute path '" + text +
                  "'; paths in a session are relative to its folder.");
         }
-        const std::filesystem::path normal = p.lexically_normal();
+        std::filesystem::path normal = p.lexically_normal();
         if (normal.empty() || *normal.begin() == "..") {
             fail("'" + keyPath(key) + "' ('" + text +
                  "') leaves the session folder; a session may only refer to files inside it.");
