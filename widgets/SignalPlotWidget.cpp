@@ -1,9 +1,9 @@
 #include "widgets/SignalPlotWidget.h"
 
 #include <QVBoxLayout>
-#include <algorithm>
 #include <qcustomplot.h>
 
+#include <algorithm>
 #include <numbers>
 
 namespace inertialab {

@@ -43,7 +43,8 @@ private slots:
 
     void acceptsUtf8ByteOrderMark()
     {
-        const RawStream s = ShimmerCsvReader::parse("\xEF\xBB\xBF" + kHeader + "1,2,3,4,5,6,7\n", "n.csv");
+        const RawStream s =
+            ShimmerCsvReader::parse("\xEF\xBB\xBF" + kHeader + "1,2,3,4,5,6,7\n", "n.csv");
         QCOMPARE(s.size(), std::size_t(1));
     }
 
