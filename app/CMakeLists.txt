@@ -4,6 +4,7 @@ add_executable(inertialab-cli
   cli/CalibrateCommand.cpp
   cli/DriftCommand.cpp
   cli/InspectCommand.cpp
+  cli/SimulateCommand.cpp
   cli/TextTable.cpp
 )
 target_link_libraries(inertialab-cli PRIVATE inertialab_core CLI11::CLI11)

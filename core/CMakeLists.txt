@@ -3,13 +3,17 @@
 add_library(inertialab_core STATIC
   Error.cpp
   Time.cpp
+  body/BodyModel.cpp
+  body/Segment.cpp
   io/AtomicFile.cpp
+  io/BvhFile.cpp
   io/BodyLocation.cpp
   io/ConsensysReader.cpp
   io/CounterClock.cpp
   io/JsonText.cpp
   io/ReaderRegistry.cpp
   io/ShimmerCsvReader.cpp
+  io/ShimmerCsvWriter.cpp
   io/TextFile.cpp
   session/Session.cpp
   session/SessionManifest.cpp
@@ -19,6 +23,16 @@ add_library(inertialab_core STATIC
   calibration/StreamCalibrator.cpp
   analysis/DriftAnalysis.cpp
   analysis/RecordingInspection.cpp
+  simulate/AdlLibrary.cpp
+  simulate/BvhMotion.cpp
+  simulate/NodeClock.cpp
+  simulate/NodeErrorModel.cpp
+  simulate/NodeMount.cpp
+  simulate/NodeOrientationMotion.cpp
+  simulate/Posture.cpp
+  simulate/ProceduralMotion.cpp
+  simulate/SessionSimulator.cpp
+  simulate/VirtualNodeSampler.cpp
 )
 # Headers are included as "core/...", so the include root is the source root.
 target_include_directories(inertialab_core PUBLIC ${PROJECT_SOURCE_DIR})

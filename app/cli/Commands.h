@@ -1,7 +1,9 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
 
 namespace inertialab::cli {
 
@@ -26,9 +28,30 @@ struct DriftOptions {
     bool json = false;
 };
 
+struct SimulateOptions {
+    std::string adl = "10"; ///< 1..10 or "all"
+    std::uint64_t seed = 1;
+    std::optional<std::filesystem::path> bvh;
+    std::filesystem::path output;
+    bool noiseless = false;
+    bool noCalibration = false;
+    double dropProbability = 0.0;
+    double clockPpm = 0.0;
+    bool json = false;
+};
+
+struct SimulateDriftOptions {
+    double hours = 16.0;
+    std::uint64_t seed = 1;
+    int nodes = 10;
+    std::filesystem::path output;
+};
+
 /// Each returns the process exit code; errors propagate as inertialab::Error.
 int runInspect(const InspectOptions& options);
 int runCalibrate(const CalibrateOptions& options);
 int runDrift(const DriftOptions& options);
+int runSimulate(const SimulateOptions& options);
+int runSimulateDrift(const SimulateDriftOptions& options);
 
 } // namespace inertialab::cli

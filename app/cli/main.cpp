@@ -48,6 +48,40 @@ int run(int argc, char** argv)
         ->check(CLI::PositiveNumber);
     driftCmd->add_flag("--json", drift.json, "Print a JSON object (docs/cli.md)");
 
+    SimulateOptions simulate;
+    auto* simulateCmd = app.add_subcommand(
+        "simulate", "Write a simulated session with ground truth (docs/simulator.md)");
+    simulateCmd->add_option("--adl", simulate.adl, "Thesis ADL 1..10, or all")
+        ->capture_default_str();
+    simulateCmd->add_option("--seed", simulate.seed, "Random seed; same seed, same session")
+        ->capture_default_str();
+    simulateCmd->add_option("--bvh", simulate.bvh, "Drive the body with a BVH clip instead")
+        ->check(CLI::ExistingFile);
+    simulateCmd->add_option("-o,--output", simulate.output, "Session folder to write")->required();
+    simulateCmd->add_flag("--noiseless", simulate.noiseless,
+                          "Ideal nodes: no noise, bias or drift");
+    simulateCmd->add_flag("--no-calibration", simulate.noCalibration,
+                          "Skip the calibration recordings (nodes use factory values)");
+    simulateCmd
+        ->add_option("--drop-rate", simulate.dropProbability,
+                     "Chance per sample that a run of 1-5 samples is lost")
+        ->check(CLI::Range(0.0, 0.1));
+    simulateCmd->add_option("--clock-ppm", simulate.clockPpm, "Sigma of node clock error, ppm")
+        ->check(CLI::Range(0.0, 1000.0));
+    simulateCmd->add_flag("--json", simulate.json, "Print a JSON object");
+
+    SimulateDriftOptions simulateDrift;
+    auto* driftSimCmd = app.add_subcommand(
+        "simulate-drift", "Write static overnight recordings of simulated nodes (thesis 5.2)");
+    driftSimCmd->add_option("--hours", simulateDrift.hours, "Length, h")
+        ->capture_default_str()
+        ->check(CLI::Range(0.01, 100.0));
+    driftSimCmd->add_option("--seed", simulateDrift.seed, "Random seed")->capture_default_str();
+    driftSimCmd->add_option("--nodes", simulateDrift.nodes, "Number of nodes")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 10));
+    driftSimCmd->add_option("-o,--output", simulateDrift.output, "Folder to write")->required();
+
     CLI11_PARSE(app, argc, argv);
     try {
         if (*inspectCmd) {
@@ -58,6 +92,12 @@ int run(int argc, char** argv)
         }
         if (*driftCmd) {
             return runDrift(drift);
+        }
+        if (*simulateCmd) {
+            return runSimulate(simulate);
+        }
+        if (*driftSimCmd) {
+            return runSimulateDrift(simulateDrift);
         }
     } catch (const inertialab::Error& e) {
         std::cerr << "error: " << e.what() << '\n';

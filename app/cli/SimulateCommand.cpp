@@ -1,0 +1,100 @@
+#include "app/cli/Commands.h"
+#include "app/cli/TextTable.h"
+#include "core/Error.h"
+#include "core/simulate/SessionSimulator.h"
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+namespace inertialab::cli {
+namespace {
+
+std::vector<int> adlList(const std::string& text)
+{
+    if (text == "all") {
+        return {1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+    }
+    std::size_t used = 0;
+    int adl = 0;
+    try {
+        adl = std::stoi(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || adl < 1 || adl > 10) {
+        throw Error("--adl must be a thesis ADL number from 1 to 10, or 'all'; got '" + text +
+                    "'.");
+    }
+    return {adl};
+}
+
+} // namespace
+
+int runSimulate(const SimulateOptions& options)
+{
+    const std::vector<int> adls = options.bvh ? std::vector<int>{0} : adlList(options.adl);
+    nlohmann::json sessions = nlohmann::json::array();
+    for (int adl : adls) {
+        SimulationOptions o;
+        o.adl = adl == 0 ? 10 : adl;
+        o.bvh = options.bvh;
+        o.seed = options.seed;
+        o.noiseless = options.noiseless;
+        o.calibrationRecordings = !options.noCalibration;
+        o.dropProbability = options.dropProbability;
+        o.clockPpmSigma = options.clockPpm;
+        const std::filesystem::path folder =
+            adls.size() > 1
+                ? options.output / ("adl" + std::string(adl < 10 ? "0" : "") + std::to_string(adl))
+                : options.output;
+        const auto started = std::chrono::steady_clock::now();
+        const double duration = SessionSimulator(o).write(folder, [&](const std::string& what) {
+            if (!options.json) {
+                std::cerr << "  " << what << "...\n";
+            }
+        });
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        sessions.push_back({{"folder", folder.generic_string()},
+                            {"adl", options.bvh ? nlohmann::json(nullptr) : nlohmann::json(o.adl)},
+                            {"duration_s", duration},
+                            {"seed", o.seed},
+                            {"wall_time_s", seconds}});
+        if (!options.json) {
+            std::cout << "Wrote " << folder.generic_string() << ": "
+                      << TextTable::number(duration, 1) << " s of "
+                      << (options.bvh ? options.bvh->filename().string()
+                                      : "ADL " + std::to_string(o.adl))
+                      << ", seed " << o.seed << " (" << TextTable::number(seconds, 2) << " s)\n";
+        }
+    }
+    if (options.json) {
+        std::cout << nlohmann::json{{"sessions", sessions}}.dump(2) << '\n';
+    }
+    return 0;
+}
+
+int runSimulateDrift(const SimulateDriftOptions& options)
+{
+    std::filesystem::create_directories(options.output);
+    std::mt19937_64 rng(options.seed);
+    nlohmann::json truth = nlohmann::json::array();
+    for (int id = 1; id <= options.nodes; ++id) {
+        NodeErrorModel errors = NodeErrorModel::draw(NodeErrorParams{}, rng);
+        const std::filesystem::path file = options.output / ("node" + std::to_string(id) + ".csv");
+        SessionSimulator::writeStaticRecording(file, options.hours * 3600.0, errors,
+                                               options.seed * 1000 +
+                                                   static_cast<std::uint64_t>(id));
+        truth.push_back(
+            {{"id", id}, {"file", file.filename().string()}, {"errors", errors.toJson()}});
+        std::cout << "Wrote " << file.generic_string() << '\n';
+    }
+    const nlohmann::json out = {
+        {"schema_version", 1}, {"hours", options.hours}, {"seed", options.seed}, {"nodes", truth}};
+    std::ofstream(options.output / "truth.json") << out.dump(2) << '\n';
+    return 0;
+}
+
+} // namespace inertialab::cli

@@ -1,0 +1,244 @@
+#include "core/simulate/BvhMotion.h"
+
+#include "core/Error.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace inertialab {
+namespace {
+
+constexpr double kTailS = 3.0;
+
+/// Uniform cubic B-spline basis at u in [0, 1) for control points i-1, i, i+1, i+2.
+std::array<double, 4> bspline(double u)
+{
+    const double u2 = u * u;
+    const double u3 = u2 * u;
+    return {(1 - 3 * u + 3 * u2 - u3) / 6.0, (4 - 6 * u2 + 3 * u3) / 6.0,
+            (1 + 3 * u + 3 * u2 - 3 * u3) / 6.0, u3 / 6.0};
+}
+
+Eigen::Vector3d logMap(const Eigen::Quaterniond& q)
+{
+    Eigen::Quaterniond p = q;
+    if (p.w() < 0.0) {
+        p.coeffs() = -p.coeffs();
+    }
+    const Eigen::AngleAxisd a(p);
+    return a.axis() * a.angle();
+}
+
+Eigen::Quaterniond expMap(const Eigen::Vector3d& v)
+{
+    const double angle = v.norm();
+    if (angle < 1e-12) {
+        return Eigen::Quaterniond::Identity();
+    }
+    return Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle));
+}
+
+/// Joint that the bone of `joint` ends at: the child named for the next segment, else the
+/// first child, else the End Site.
+Eigen::Vector3d boneVector(const BvhFile& bvh, int joint, int preferredChild)
+{
+    const BvhFile::Joint& j = bvh.joints()[static_cast<std::size_t>(joint)];
+    if (preferredChild >= 0 &&
+        bvh.joints()[static_cast<std::size_t>(preferredChild)].parent == joint) {
+        return bvh.joints()[static_cast<std::size_t>(preferredChild)].offset;
+    }
+    for (int c : j.children) {
+        const Eigen::Vector3d o = bvh.joints()[static_cast<std::size_t>(c)].offset;
+        if (o.norm() > 1e-9) {
+            return o;
+        }
+    }
+    return j.endSite ? *j.endSite : Eigen::Vector3d(0, 1, 0);
+}
+
+/// Walks down from `from` through joints whose offset is zero (e.g. CMU's LHipJoint) until the
+/// joint named `to`; returns the summed offset along the way.
+double chainLength(const BvhFile& bvh, int from, int to)
+{
+    double length = 0.0;
+    for (int j = to; j >= 0 && j != from; j = bvh.joints()[static_cast<std::size_t>(j)].parent) {
+        length += bvh.joints()[static_cast<std::size_t>(j)].offset.norm();
+    }
+    return length;
+}
+
+} // namespace
+
+Eigen::Matrix3d BvhMotion::bvhToEarth()
+{
+    Eigen::Matrix3d c;
+    c << 0, 0, 1, // earth x (forward) = BVH z
+        1, 0, 0,  // earth y (left) = BVH x
+        0, 1, 0;  // earth z (up) = BVH y
+    return c;
+}
+
+const std::vector<std::string>& BvhMotion::candidateNames(Segment s)
+{
+    static const std::array<std::vector<std::string>, kSegmentCount> names = {{
+        {"Hips", "hip", "Hip", "pelvis", "Pelvis", "mixamorig:Hips"},
+        {"Spine", "Spine1", "Chest", "chest", "abdomen", "spine", "mixamorig:Spine"},
+        {"Neck", "Head", "neck", "head", "mixamorig:Neck"},
+        {"RightArm", "RightUpArm", "rShldr", "RightShoulder", "mixamorig:RightArm"},
+        {"RightForeArm", "RightLowArm", "rForeArm", "mixamorig:RightForeArm"},
+        {"LeftArm", "LeftUpArm", "lShldr", "LeftShoulder", "mixamorig:LeftArm"},
+        {"LeftForeArm", "LeftLowArm", "lForeArm", "mixamorig:LeftForeArm"},
+        {"RightUpLeg", "RightHip", "rThigh", "RightUpperLeg", "mixamorig:RightUpLeg"},
+        {"RightLeg", "RightKnee", "rShin", "RightLowerLeg", "mixamorig:RightLeg"},
+        {"RightFoot", "RightAnkle", "rFoot", "mixamorig:RightFoot"},
+        {"LeftUpLeg", "LeftHip", "lThigh", "LeftUpperLeg", "mixamorig:LeftUpLeg"},
+        {"LeftLeg", "LeftKnee", "lShin", "LeftLowerLeg", "mixamorig:LeftLeg"},
+        {"LeftFoot", "LeftAnkle", "lFoot", "mixamorig:LeftFoot"},
+    }};
+    return names[index(s)];
+}
+
+BvhMotion BvhMotion::load(const std::filesystem::path& file, const BodyModel& model, double leadInS)
+{
+    const BvhFile bvh = BvhFile::load(file);
+    try {
+        return BvhMotion(bvh, model, leadInS, file.filename().string());
+    } catch (const FormatError& e) {
+        throw FormatError(e.sentence(), file);
+    }
+}
+
+BvhMotion::BvhMotion(const BvhFile& bvh, const BodyModel& model, double leadInS, std::string name)
+    : frameTime_(bvh.frameTime())
+    , leadInS_(leadInS)
+{
+    for (Segment s : kAllSegments) {
+        int found = -1;
+        for (const std::string& candidate : candidateNames(s)) {
+            found = bvh.find(candidate);
+            if (found >= 0) {
+                break;
+            }
+        }
+        if (found < 0) {
+            std::string list;
+            for (const std::string& c : candidateNames(s)) {
+                list += (list.empty() ? "" : ", ") + c;
+            }
+            throw FormatError("no joint for the " + std::string(toKey(s)) +
+                              " segment; expected one named " + list + ".");
+        }
+        mapping_[index(s)] = found;
+    }
+    const Eigen::Matrix3d c = bvhToEarth();
+    // Rest alignment per segment: our neutral axis onto the BVH bone in the rest pose.
+    std::array<Eigen::Quaterniond, kSegmentCount> rest;
+    const std::array<Segment, kSegmentCount> next = {
+        Segment::Trunk,         Segment::Head,          Segment::Head,
+        Segment::RightLowerArm, Segment::RightLowerArm, Segment::LeftLowerArm,
+        Segment::LeftLowerArm,  Segment::RightCalf,     Segment::RightFoot,
+        Segment::RightFoot,     Segment::LeftCalf,      Segment::LeftFoot,
+        Segment::LeftFoot};
+    for (Segment s : kAllSegments) {
+        const int joint = mapping_[index(s)];
+        const int child = next[index(s)] == s ? -1 : mapping_[index(next[index(s)])];
+        Eigen::Vector3d bone = c * boneVector(bvh, joint, child);
+        if (s == Segment::Pelvis) {
+            bone = Eigen::Vector3d::UnitZ(); // the hips' children spread sideways; keep it upright
+        }
+        rest[index(s)] =
+            Eigen::Quaterniond::FromTwoVectors(model.axis(s).normalized(), bone.normalized());
+    }
+
+    // A first frame with every rotation exactly zero is a converter's rest pose (CMU), not motion.
+    std::size_t first = 0;
+    if (bvh.frameCount() > 2) {
+        bool allZero = true;
+        for (const BvhFile::Joint& j : bvh.joints()) {
+            for (std::size_t k = 0; k < j.channels.size(); ++k) {
+                const auto ch = j.channels[k];
+                const bool rotation = ch == BvhFile::Channel::Xrotation ||
+                                      ch == BvhFile::Channel::Yrotation ||
+                                      ch == BvhFile::Channel::Zrotation;
+                allZero = allZero && (!rotation || bvh.frame(0)[j.firstChannel + k] == 0.0);
+            }
+        }
+        first = allZero ? 1 : 0;
+    }
+
+    const int hips = mapping_[index(Segment::Pelvis)];
+    const double bvhLeg = chainLength(bvh, hips, mapping_[index(Segment::LeftFoot)]);
+    const double ourLeg = model.lengths().leftThigh + model.lengths().leftCalf;
+    const double scale = bvhLeg > 0.0 ? ourLeg / bvhLeg : 1.0;
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+    for (std::size_t f = first; f < bvh.frameCount(); ++f) {
+        const auto global = bvh.globalTransforms(f);
+        BodyPose pose;
+        for (Segment s : kAllSegments) {
+            const Eigen::Matrix3d g = global[static_cast<std::size_t>(mapping_[index(s)])].linear();
+            pose[s] = (Eigen::Quaterniond(c * g * c.transpose()) * rest[index(s)]).normalized();
+        }
+        const Eigen::Vector3d hip =
+            c * global[static_cast<std::size_t>(hips)].translation() * scale;
+        if (f == first) {
+            origin = Eigen::Vector3d(hip.x(), hip.y(), 0.0);
+        }
+        pose.root = hip - origin;
+        // Keep quaternion signs continuous from frame to frame, for the spline.
+        if (!frames_.empty()) {
+            for (Segment s : kAllSegments) {
+                if (frames_.back()[s].dot(pose[s]) < 0.0) {
+                    pose[s].coeffs() = -pose[s].coeffs();
+                }
+            }
+        }
+        frames_.push_back(pose);
+    }
+    description_ = "motion capture " + name + " (" + std::to_string(frames_.size()) +
+                   " frames at " + std::to_string(static_cast<int>(std::lround(1.0 / frameTime_))) +
+                   " Hz)";
+}
+
+double BvhMotion::duration() const
+{
+    return leadInS_ + static_cast<double>(frames_.size() - 1) * frameTime_ + kTailS;
+}
+
+std::vector<MotionPhase> BvhMotion::phases() const
+{
+    const double clipEnd = leadInS_ + static_cast<double>(frames_.size() - 1) * frameTime_;
+    return {{"still", 0.0, leadInS_},
+            {"motion capture clip", leadInS_, clipEnd},
+            {"still", clipEnd, duration()}};
+}
+
+BodyPose BvhMotion::pose(double t) const
+{
+    if (frames_.size() == 1) {
+        return frames_.front();
+    }
+    // Before and after the clip the spline is held at its ends, so the pose stays continuous.
+    const double last = static_cast<double>(frames_.size() - 1);
+    const double x = std::clamp((t - leadInS_) / frameTime_, 0.0, std::nextafter(last, 0.0));
+    const auto i = static_cast<std::size_t>(std::floor(x));
+    const std::array<double, 4> w = bspline(x - static_cast<double>(i));
+    const std::size_t idx[4] = {i == 0 ? 0 : i - 1, i, std::min(i + 1, frames_.size() - 1),
+                                std::min(i + 2, frames_.size() - 1)};
+    BodyPose out;
+    out.root.setZero();
+    for (int k = 0; k < 4; ++k) {
+        out.root += w[static_cast<std::size_t>(k)] * frames_[idx[k]].root;
+    }
+    for (Segment s : kAllSegments) {
+        // Spline in the tangent space at frame i.
+        const Eigen::Quaterniond base = frames_[i][s];
+        Eigen::Vector3d v = Eigen::Vector3d::Zero();
+        for (int k = 0; k < 4; ++k) {
+            v += w[static_cast<std::size_t>(k)] * logMap(base.conjugate() * frames_[idx[k]][s]);
+        }
+        out[s] = (base * expMap(v)).normalized();
+    }
+    return out;
+}
+
+} // namespace inertialab

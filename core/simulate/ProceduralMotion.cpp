@@ -1,0 +1,161 @@
+#include "core/simulate/ProceduralMotion.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numbers>
+
+namespace inertialab {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+/// Minimum-jerk blend 0 -> 1 with zero first and second derivatives at both ends.
+double minimumJerk(double u)
+{
+    u = std::clamp(u, 0.0, 1.0);
+    return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+}
+
+/// Walking speed of a minimum-jerk blend relative to its peak (30u^2(1-u)^2 / 1.875), in [0, 1].
+double relativeSpeed(double u)
+{
+    u = std::clamp(u, 0.0, 1.0);
+    return 16.0 * u * u * (1.0 - u) * (1.0 - u);
+}
+
+void addGait(Posture& p, Gait gait, double phase, double amplitude)
+{
+    const double a = amplitude;
+    const double sR = std::sin(phase);
+    const double sL = std::sin(phase + kPi);
+    const bool stairs = gait == Gait::Stairs;
+    const double hip = stairs ? 0.45 : (gait == Gait::Turn ? 0.15 : 0.32);
+    const double knee = stairs ? 0.55 : (gait == Gait::Turn ? 0.35 : 0.40);
+    auto leg = [&](Dof hipFlex, Dof kneeFlex, Dof ankle, double s, double shifted) {
+        p[hipFlex] += a * (hip * s + (stairs ? 0.35 : 0.05));
+        // The knee folds most in swing, a quarter cycle after the hip moves forward.
+        p[kneeFlex] += a * knee * (1.0 + std::sin(shifted)) * 0.5 + a * (stairs ? 0.3 : 0.08);
+        p[ankle] += a * 0.12 * std::sin(shifted - 0.8);
+    };
+    leg(Dof::RHipFlex, Dof::RKneeFlex, Dof::RAnkleFlex, sR, phase + 1.2);
+    leg(Dof::LHipFlex, Dof::LKneeFlex, Dof::LAnkleFlex, sL, phase + kPi + 1.2);
+    if (gait != Gait::Turn) {
+        // Arms swing against the legs.
+        p[Dof::RShoulderFlex] += a * 0.28 * sL;
+        p[Dof::LShoulderFlex] += a * 0.28 * sR;
+        p[Dof::RElbowFlex] += a * (0.25 + 0.1 * sL);
+        p[Dof::LElbowFlex] += a * (0.25 + 0.1 * sR);
+    }
+    p[Dof::TrunkTwist] += a * 0.06 * sR;
+    p[Dof::PelvisRoll] += a * 0.03 * std::sin(phase + 0.5 * kPi);
+    p[Dof::TrunkFlex] += a * (stairs ? 0.15 : 0.04);
+    // The hip centre bobs twice per stride, lowest at double support.
+    p[Dof::RootZ] += a * 0.022 * (std::cos(2.0 * phase) - 1.0) * 0.5;
+}
+
+} // namespace
+
+ProceduralMotion::ProceduralMotion(std::vector<Key> keys, std::string description)
+    : keys_(std::move(keys))
+    , description_(std::move(description))
+{
+    assert(!keys_.empty());
+}
+
+double ProceduralMotion::duration() const
+{
+    return keys_.back().time;
+}
+
+Posture ProceduralMotion::posture(double t) const
+{
+    if (t <= keys_.front().time) {
+        return keys_.front().posture;
+    }
+    if (t >= keys_.back().time) {
+        return keys_.back().posture;
+    }
+    const auto next = std::upper_bound(keys_.begin(), keys_.end(), t,
+                                       [](double v, const Key& k) { return v < k.time; });
+    const Key& b = *next;
+    const Key& a = *(next - 1);
+    const double span = b.time - a.time;
+    const double u = span > 0.0 ? (t - a.time) / span : 1.0;
+    const double s = minimumJerk(u);
+    Posture p;
+    for (std::size_t i = 0; i < kDofCount; ++i) {
+        p.dof[i] = a.posture.dof[i] + (b.posture.dof[i] - a.posture.dof[i]) * s;
+    }
+    if (a.gaitToNext != Gait::None) {
+        double cycles = 0.0;
+        if (a.gaitToNext == Gait::Turn) {
+            cycles = std::abs(b.posture[Dof::Heading] - a.posture[Dof::Heading]) / (0.5 * kPi);
+        } else {
+            const double dx = b.posture[Dof::RootX] - a.posture[Dof::RootX];
+            const double dy = b.posture[Dof::RootY] - a.posture[Dof::RootY];
+            const double stride = a.gaitToNext == Gait::Stairs ? 0.56 : 1.3;
+            cycles = std::hypot(dx, dy) / stride;
+        }
+        // Whole strides, so the legs end where they started; amplitude follows speed smoothly.
+        cycles = std::max(1.0, std::round(cycles));
+        addGait(p, a.gaitToNext, 2.0 * kPi * cycles * s, minimumJerk(relativeSpeed(u)));
+    }
+    return p;
+}
+
+BodyPose ProceduralMotion::pose(double t) const
+{
+    return posture(t).toPose();
+}
+
+std::vector<MotionPhase> ProceduralMotion::phases() const
+{
+    std::vector<MotionPhase> out;
+    for (std::size_t i = 0; i + 1 < keys_.size(); ++i) {
+        const Key& k = keys_[i];
+        if (!out.empty() && out.back().label == k.labelToNext) {
+            out.back().end = keys_[i + 1].time;
+        } else {
+            out.push_back({k.labelToNext, k.time, keys_[i + 1].time});
+        }
+    }
+    return out;
+}
+
+MotionBuilder::MotionBuilder(const BodyModel& model, const Posture& start)
+    : model_(model)
+{
+    keys_.push_back({0.0, start, Gait::None, {}});
+}
+
+MotionBuilder& MotionBuilder::hold(double seconds, const std::string& label)
+{
+    return moveTo(current(), seconds, label);
+}
+
+MotionBuilder& MotionBuilder::moveTo(const Posture& target, double seconds,
+                                     const std::string& label, Gait gait)
+{
+    keys_.back().gaitToNext = gait;
+    keys_.back().labelToNext = label;
+    keys_.push_back({time() + seconds, target, Gait::None, {}});
+    return *this;
+}
+
+MotionBuilder& MotionBuilder::moveInPlace(Posture target, double seconds, const std::string& label)
+{
+    const auto joints = model_.jointPositions(current().toPose());
+    const Eigen::Vector3d ankles =
+        0.5 * (joints[index(Segment::RightFoot)] + joints[index(Segment::LeftFoot)]);
+    return moveTo(
+        target.plantedAt(model_, ankles.x(), ankles.y(), ankles.z() - BodyModel::kAnkleHeight),
+        seconds, label);
+}
+
+ProceduralMotion MotionBuilder::build(const std::string& description) const
+{
+    return ProceduralMotion(keys_, description);
+}
+
+} // namespace inertialab

@@ -1,0 +1,66 @@
+#pragma once
+
+#include "core/simulate/MotionSource.h"
+#include "core/simulate/Posture.h"
+
+#include <string>
+#include <vector>
+
+namespace inertialab {
+
+/// How the legs move while the root travels between two key postures.
+enum class Gait {
+    None,   ///< the posture blends; feet as the postures put them
+    Walk,   ///< level walking, one stride per 1.3 m
+    Stairs, ///< stair climbing, one step per 0.28 m going, higher knee lift
+    Turn,   ///< stepping on the spot while the heading changes, one stride per 90 degrees
+};
+
+/// Key postures joined by minimum-jerk blends (each DOF follows 10u^3 - 15u^4 + 6u^5, so
+/// position, velocity and acceleration are continuous and zero-velocity at every key: C2 with
+/// human bell-shaped speed), with a gait pattern laid over travelling blends.
+class ProceduralMotion : public MotionSource {
+public:
+    struct Key {
+        double time = 0.0; ///< s from the start
+        Posture posture;
+        Gait gaitToNext = Gait::None;
+        std::string labelToNext; ///< phase label of the blend that starts here
+    };
+
+    ProceduralMotion(std::vector<Key> keys, std::string description);
+
+    double duration() const override;
+    BodyPose pose(double t) const override;
+    std::vector<MotionPhase> phases() const override;
+    std::string description() const override { return description_; }
+
+    /// The posture (joint angles) at time t, gait included.
+    Posture posture(double t) const;
+
+private:
+    std::vector<Key> keys_;
+    std::string description_;
+};
+
+/// Builds a ProceduralMotion one step at a time.
+class MotionBuilder {
+public:
+    MotionBuilder(const BodyModel& model, const Posture& start);
+
+    MotionBuilder& hold(double seconds, const std::string& label);
+    MotionBuilder& moveTo(const Posture& target, double seconds, const std::string& label,
+                          Gait gait = Gait::None);
+    /// moveTo with the target's feet planted where the current posture's are.
+    MotionBuilder& moveInPlace(Posture target, double seconds, const std::string& label);
+    const Posture& current() const { return keys_.back().posture; }
+    double time() const { return keys_.back().time; }
+    const BodyModel& model() const { return model_; }
+    ProceduralMotion build(const std::string& description) const;
+
+private:
+    const BodyModel& model_;
+    std::vector<ProceduralMotion::Key> keys_;
+};
+
+} // namespace inertialab

@@ -1,0 +1,87 @@
+#pragma once
+
+#include "core/io/RawStream.h"
+#include "core/io/SegmentLengths.h"
+#include "core/session/SessionManifest.h"
+#include "core/simulate/IdealSample.h"
+#include "core/simulate/MotionSource.h"
+#include "core/simulate/NodeClock.h"
+#include "core/simulate/NodeErrorModel.h"
+#include "core/simulate/NodeMount.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace inertialab {
+
+struct SimulationOptions {
+    int adl = 10;                             ///< thesis ADL 1..10 (ignored with a BVH file)
+    std::optional<std::filesystem::path> bvh; ///< drive the body with motion capture instead
+    std::uint64_t seed = 1;
+    std::string subjectId = "S01";
+    SegmentLengths lengths; ///< Table 5.3 by default
+    double rateHz = 50.0;
+    NodeErrorParams errors;
+    bool noiseless = false;            ///< ideal nodes: factory levels, no noise or bias
+    double minStartGapS = 0.3;         ///< nodes start one after another (thesis 5.4) ...
+    double maxStartGapS = 3.0;         ///< ... with a random gap in this range, s
+    double clockPpmSigma = 0.0;        ///< per-node crystal error, ppm (0: exact clocks)
+    double dropProbability = 0.0;      ///< per sample: chance a run of 1-5 samples is lost
+    bool calibrationRecordings = true; ///< simulate each node's calibration and estimate it
+    double backPitchDeg = 15.0;        ///< back node pitched against the spine (6.3.2)
+};
+
+/// One simulated node: how it was strapped, clocked and how wrong it is, and what it logged.
+struct SimulatedNode {
+    int id = 0;
+    BodyLocation location = BodyLocation::Waist;
+    NodeMount mount;
+    NodeClock clock;
+    NodeErrorModel errors;
+    std::vector<IdealSample> ideal;   ///< every sample, including dropped ones
+    RawStream raw;                    ///< what the node wrote (dropped samples missing)
+    std::vector<std::size_t> dropped; ///< indices into `ideal` that were not written
+    Eigen::Vector3d gyroBiasAtStartRadS = Eigen::Vector3d::Zero(); ///< vs its calibration file
+};
+
+/// Writes simulated sessions (docs/simulator.md): real-format node files and calibrations, plus
+/// ground_truth/ with segment orientations, joint positions and every node's true errors.
+class SessionSimulator {
+public:
+    using Progress = std::function<void(const std::string&)>;
+
+    explicit SessionSimulator(SimulationOptions options);
+
+    using FrameCallback = std::function<void(double, const BodyPose&)>;
+
+    /// Draws the ten nodes (Table 5.2): order and times they start, mounts, clocks, errors.
+    std::vector<SimulatedNode> plan() const;
+    /// Still time before the activity: until every node runs (at least 5 s), then the 5 s
+    /// zero-error window (thesis 5.4).
+    static double leadInS(const std::vector<SimulatedNode>& nodes);
+    /// The motion the options describe (procedural ADL or BVH clip), with the lead-in.
+    std::unique_ptr<MotionSource> makeMotion(double leadInS) const;
+    /// Records the motion with planned nodes until the motion ends: fills ideal, raw and
+    /// dropped. Ground-truth frames go to onFrame at the sampling rate.
+    void record(const MotionSource& motion, std::vector<SimulatedNode>& nodes,
+                const FrameCallback& onFrame = {}) const;
+    /// Writes a whole session folder; returns its duration in seconds.
+    double write(const std::filesystem::path& folder, const Progress& progress = {}) const;
+
+    /// Static recordings of one unit, streamed to disk with O(1) memory: the node lying z-up.
+    static void writeStaticRecording(const std::filesystem::path& file, double seconds,
+                                     NodeErrorModel errors, std::uint64_t seed,
+                                     double rateHz = 50.0);
+
+    const SimulationOptions& options() const { return options_; }
+
+private:
+    SimulationOptions options_;
+};
+
+} // namespace inertialab
