@@ -38,6 +38,7 @@ if(INERTIALAB_BUILD_GUI)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(resources)
 if(INERTIALAB_BUILD_GUI)
   add_subdirectory(widgets)
 endif()

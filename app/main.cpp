@@ -4,6 +4,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QFileInfo>
 #include <QSurfaceFormat>
 
 int main(int argc, char** argv)
@@ -28,12 +29,19 @@ int main(int argc, char** argv)
     QCommandLineOption screenshot("screenshot", "Render the window to a PNG file and exit.",
                                   "FILE");
     parser.addOption(screenshot);
+    QCommandLineOption empty("empty", "Start without opening the demo session.");
+    parser.addOption(empty);
     parser.addPositionalArgument("SESSION", "Session folder to open.", "[SESSION]");
     parser.process(app);
 
     inertialab::MainWindow window;
     const QStringList positional = parser.positionalArguments();
-    const QString session = positional.isEmpty() ? QString() : positional.first();
+    QString session = positional.isEmpty() ? QString() : positional.first();
+    // Started without a session: open the bundled demo (made at build time), if it is there.
+    const QString demo = QStringLiteral(INERTIALAB_DEMO_SESSION);
+    if (session.isEmpty() && !parser.isSet(empty) && QFileInfo::exists(demo + "/session.json")) {
+        session = demo;
+    }
     if (parser.isSet(screenshot)) {
         new inertialab::ScreenshotTaker(&window, parser.value(screenshot), !session.isEmpty());
     }

@@ -55,3 +55,10 @@ add_test(NAME core_include_check_catches_qt
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/core/fixtures/leaky_core
           -P ${CMAKE_CURRENT_SOURCE_DIR}/core/check_core_includes.cmake)
 set_tests_properties(core_include_check_catches_qt PROPERTIES WILL_FAIL TRUE)
+
+inertialab_add_test(tst_virtual_nodes core/simulate/tst_virtual_nodes.cpp LABELS core)
+inertialab_add_test(tst_error_model core/simulate/tst_error_model.cpp LABELS core)
+inertialab_add_test(tst_session_simulator core/simulate/tst_session_simulator.cpp LABELS core)
+inertialab_add_test(tst_bvh core/io/tst_bvh.cpp LABELS core)
+set_property(TEST tst_bvh APPEND PROPERTY ENVIRONMENT "INERTIALAB_CMU_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu")
+set_property(TEST tst_session_simulator APPEND PROPERTY ENVIRONMENT "INERTIALAB_CMU_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu")

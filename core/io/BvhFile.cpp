@@ -33,6 +33,7 @@ public:
         if (pos_ >= text_.size()) {
             fail(std::string("the file ends where ") + expected + " was expected.");
         }
+        tokenLine_ = line_;
         const std::size_t start = pos_;
         while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_])) == 0) {
             ++pos_;
@@ -64,7 +65,7 @@ public:
 
     [[noreturn]] void fail(const std::string& sentence) const
     {
-        throw FormatError(sentence, file_, line_, Error::Where::Line);
+        throw FormatError(sentence, file_, tokenLine_, Error::Where::Line);
     }
 
 private:
@@ -82,6 +83,7 @@ private:
     const std::filesystem::path& file_;
     std::size_t pos_ = 0;
     std::int64_t line_ = 1;
+    std::int64_t tokenLine_ = 1; ///< line of the last token read: where errors point
 };
 
 std::optional<BvhFile::Channel> channelFromName(std::string_view n)

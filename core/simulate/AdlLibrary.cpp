@@ -127,7 +127,7 @@ void getUpFromLying(MotionBuilder& b)
 {
     const BodyModel& m = b.model();
     b.moveTo(longSitting(), 2.2, "sit up");
-    b.moveTo(crouch(m), 2.0, "draw the knees up");
+    b.moveTo(crouch(m), 2.4, "draw the knees up and rise onto the feet");
     b.moveTo(Posture::standing(m, 0.25), 2.2, "stand up");
 }
 
@@ -135,7 +135,7 @@ void lieDown(MotionBuilder& b)
 {
     const BodyModel& m = b.model();
     b.moveTo(crouch(m), 2.0, "crouch");
-    b.moveTo(longSitting(), 2.2, "sit down on the mat");
+    b.moveTo(longSitting(), 2.4, "sit down on the mat");
     b.moveTo(supine(m), 2.0, "lie back");
 }
 

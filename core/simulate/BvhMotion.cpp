@@ -150,21 +150,29 @@ BvhMotion::BvhMotion(const BvhFile& bvh, const BodyModel& model, double leadInS,
             Eigen::Quaterniond::FromTwoVectors(model.axis(s).normalized(), bone.normalized());
     }
 
-    // A first frame with every rotation exactly zero is a converter's rest pose (CMU), not motion.
+    // Converters often write a rest pose as frame 0 (CMU's has most channels 0): a jump to
+    // frame 1 far larger than any later frame-to-frame change means it is not motion.
     std::size_t first = 0;
-    if (bvh.frameCount() > 2) {
-        bool allZero = true;
-        for (const BvhFile::Joint& j : bvh.joints()) {
-            for (std::size_t k = 0; k < j.channels.size(); ++k) {
-                const auto ch = j.channels[k];
-                const bool rotation = ch == BvhFile::Channel::Xrotation ||
-                                      ch == BvhFile::Channel::Yrotation ||
-                                      ch == BvhFile::Channel::Zrotation;
-                allZero = allZero && (!rotation || bvh.frame(0)[j.firstChannel + k] == 0.0);
+    if (bvh.frameCount() > 3) {
+        auto largestChange = [&](std::size_t a, std::size_t b) {
+            double change = 0.0;
+            for (const BvhFile::Joint& j : bvh.joints()) {
+                for (std::size_t k = 0; k < j.channels.size(); ++k) {
+                    const auto ch = j.channels[k];
+                    if (ch == BvhFile::Channel::Xrotation || ch == BvhFile::Channel::Yrotation ||
+                        ch == BvhFile::Channel::Zrotation) {
+                        change = std::max(change, std::abs(bvh.frame(a)[j.firstChannel + k] -
+                                                           bvh.frame(b)[j.firstChannel + k]));
+                    }
+                }
             }
-        }
-        first = allZero ? 1 : 0;
+            return change;
+        };
+        const double jump = largestChange(0, 1);
+        const double next = std::max(largestChange(1, 2), largestChange(2, 3));
+        first = jump > 10.0 && jump > 5.0 * next ? 1 : 0;
     }
+    skippedRestFrame_ = first == 1;
 
     const int hips = mapping_[index(Segment::Pelvis)];
     const double bvhLeg = chainLength(bvh, hips, mapping_[index(Segment::LeftFoot)]);

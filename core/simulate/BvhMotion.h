@@ -31,6 +31,8 @@ public:
     std::vector<MotionPhase> phases() const override;
     std::string description() const override { return description_; }
 
+    /// True when frame 0 was a converter's rest pose and was left out.
+    bool skippedRestFrame() const { return skippedRestFrame_; }
     /// The BVH joint index driving each segment.
     const std::array<int, kSegmentCount>& mapping() const { return mapping_; }
     /// Which candidate names map to a segment, for docs and error messages.
@@ -42,6 +44,7 @@ private:
     std::array<int, kSegmentCount> mapping_{};
     std::vector<BodyPose> frames_; ///< our poses at the clip's frames
     double frameTime_ = 0.0;
+    bool skippedRestFrame_ = false;
     double leadInS_ = 0.0;
     std::string description_;
 };

@@ -56,9 +56,11 @@ void addGait(Posture& p, Gait gait, double phase, double amplitude)
 
 } // namespace
 
-ProceduralMotion::ProceduralMotion(std::vector<Key> keys, std::string description)
+ProceduralMotion::ProceduralMotion(std::vector<Key> keys, std::string description,
+                                   const BodyModel& model)
     : keys_(std::move(keys))
     , description_(std::move(description))
+    , model_(model)
 {
     assert(!keys_.empty());
 }
@@ -106,7 +108,30 @@ Posture ProceduralMotion::posture(double t) const
 
 BodyPose ProceduralMotion::pose(double t) const
 {
-    return posture(t).toPose();
+    BodyPose pose = posture(t).toPose();
+    // Nothing goes far below the floor at z = 0: where a blend would push points under it
+    // (knees bending while the hips rise, say), the whole body is lifted, as a person pushes up.
+    // Both the lowest point (a soft minimum) and the lift (a C2 ramp) are smooth, so the lift
+    // adds no jolt to the accelerometers. Standing feet (at z = 0 and above) get no lift.
+    constexpr double kSoftness = 0.01; // m
+    constexpr double kRamp = 0.04;     // m, lift eases in over this depth
+    const auto joints = model_.jointPositions(pose);
+    double sum = 0.0;
+    for (const BodyPoint& p : model_.points()) {
+        sum += std::exp(-model_.pointPosition(pose, joints, p.segment, p.local).z() / kSoftness);
+    }
+    const double softLowest = -kSoftness * std::log(sum);
+    const double slack = kSoftness * std::log(static_cast<double>(model_.points().size()));
+    const double depth = -softLowest - slack;
+    double lift = 0.0;
+    if (depth >= kRamp) {
+        lift = depth - 0.5 * kRamp;
+    } else if (depth > 0.0) {
+        lift = depth * depth * depth / (kRamp * kRamp) -
+               depth * depth * depth * depth / (2.0 * kRamp * kRamp * kRamp);
+    }
+    pose.root.z() += lift;
+    return pose;
 }
 
 std::vector<MotionPhase> ProceduralMotion::phases() const
@@ -155,7 +180,7 @@ MotionBuilder& MotionBuilder::moveInPlace(Posture target, double seconds, const 
 
 ProceduralMotion MotionBuilder::build(const std::string& description) const
 {
-    return ProceduralMotion(keys_, description);
+    return ProceduralMotion(keys_, description, model_);
 }
 
 } // namespace inertialab

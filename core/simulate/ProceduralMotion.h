@@ -28,7 +28,9 @@ public:
         std::string labelToNext; ///< phase label of the blend that starts here
     };
 
-    ProceduralMotion(std::vector<Key> keys, std::string description);
+    /// `model` keeps the body above the floor: where a blend would push a point below it (knees
+    /// bending while the hips rise, say), the whole body is lifted, as the person pushes up.
+    ProceduralMotion(std::vector<Key> keys, std::string description, const BodyModel& model);
 
     double duration() const override;
     BodyPose pose(double t) const override;
@@ -41,6 +43,7 @@ public:
 private:
     std::vector<Key> keys_;
     std::string description_;
+    BodyModel model_;
 };
 
 /// Builds a ProceduralMotion one step at a time.

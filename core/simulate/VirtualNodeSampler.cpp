@@ -7,12 +7,15 @@ namespace inertialab {
 namespace {
 
 struct NodeState {
-    Eigen::Quaterniond q[3];    ///< node -> earth at grid m-1, m, m+1
-    Eigen::Vector3d p[3];       ///< mounting point at grid m-1, m, m+1
-    std::size_t next = 0;       ///< next sample index
-    std::int64_t windowEnd = 0; ///< grid index of the next sample's time
-    Eigen::Vector3d rateSum = Eigen::Vector3d::Zero();
-    Eigen::Vector3d forceSum = Eigen::Vector3d::Zero();
+    Eigen::Quaterniond q[3];                                 ///< node -> earth at grid m-1, m, m+1
+    Eigen::Vector3d p[3];                                    ///< mounting point at grid m-1, m, m+1
+    Eigen::Vector3d previousForce = Eigen::Vector3d::Zero(); ///< specific force at grid m-1
+    bool hasPreviousForce = false;
+    std::size_t next = 0;     ///< sample being accumulated
+    double windowBegin = 0.0; ///< s; samples cover (previous sample time, this sample's time]
+    double windowEnd = 0.0;
+    Eigen::Vector3d rateSum = Eigen::Vector3d::Zero();  ///< integral of rate over the window
+    Eigen::Vector3d forceSum = Eigen::Vector3d::Zero(); ///< integral of specific force
 };
 
 } // namespace
@@ -32,22 +35,21 @@ std::vector<std::vector<IdealSample>> VirtualNodeSampler::sample(const std::vect
     std::vector<std::vector<IdealSample>> out(nodes.size());
     std::vector<NodeState> state(nodes.size());
 
-    std::int64_t lastGrid = 0;
-    std::int64_t firstGrid = 0;
-    std::int64_t perWindow = 0;
+    double earliest = 0.0;
+    double latest = 0.0;
     for (std::size_t n = 0; n < nodes.size(); ++n) {
         out[n].reserve(nodes[n].samples);
         if (nodes[n].samples == 0) {
             continue;
         }
-        const auto endGrid = static_cast<std::int64_t>(
-            std::llround(nodes[n].clock.timeOf(nodes[n].samples - 1) * kGridHz));
-        lastGrid = std::max(lastGrid, endGrid);
-        perWindow = std::llround(kGridHz / nodes[n].clock.rateHz);
-        const std::int64_t startGrid = std::llround(nodes[n].clock.timeOf(0) * kGridHz);
-        firstGrid = std::min(firstGrid, startGrid - perWindow);
-        state[n].windowEnd = startGrid;
+        state[n].windowEnd = nodes[n].clock.timeOf(0);
+        state[n].windowBegin = state[n].windowEnd - 1.0 / nodes[n].clock.rateHz;
+        earliest = std::min(earliest, state[n].windowBegin);
+        latest = std::max(latest, nodes[n].clock.timeOf(nodes[n].samples - 1));
     }
+    // One grid step of margin before the first window, for the first specific force.
+    const auto firstGrid = static_cast<std::int64_t>(std::floor(earliest * kGridHz)) - 1;
+    const auto lastGrid = static_cast<std::int64_t>(std::ceil(latest * kGridHz)) + 1;
     const std::int64_t frameStep =
         frameRateHz > 0.0 ? std::llround(kGridHz / frameRateHz) : std::int64_t{0};
 
@@ -65,55 +67,54 @@ std::vector<std::vector<IdealSample>> VirtualNodeSampler::sample(const std::vect
         }
     };
 
-    // Slots rotate: 0 = m-1, 1 = m, 2 = m+1.
+    // Slots: 0 = grid m-1, 1 = m, 2 = m+1. Each step handles the interval (m-1, m]: the rate
+    // over it is constant (the 1 ms rotation), the specific force the mean of its two ends; both
+    // are integrated over the part of the interval inside each sample's window, so windows of
+    // any length and phase (node clocks are not on the grid) get exact shares.
     evaluate(firstGrid - 1, 0);
     evaluate(firstGrid, 1);
-    const double perWindowD = static_cast<double>(perWindow);
     for (std::int64_t m = firstGrid; m <= lastGrid; ++m) {
         evaluate(m + 1, 2);
+        const double lo = static_cast<double>(m - 1) * h;
+        const double hi = static_cast<double>(m) * h;
         for (std::size_t n = 0; n < nodes.size(); ++n) {
             NodeState& s = state[n];
-            if (s.next >= nodes[n].samples) {
-                continue;
-            }
-            const std::int64_t begin = s.windowEnd - perWindow;
-            if (m < begin) {
-                continue;
-            }
-            // Rate over (m-1, m]: the node-frame rotation vector of the step, per second.
-            if (m > begin) {
+            const Eigen::Vector3d a = (s.p[2] - 2.0 * s.p[1] + s.p[0]) / (h * h);
+            const Eigen::Vector3d force = s.q[1].conjugate() * (a - gravity);
+            if (s.hasPreviousForce && s.next < nodes[n].samples) {
                 Eigen::Quaterniond d = s.q[0].conjugate() * s.q[1];
                 if (d.w() < 0.0) {
                     d.coeffs() = -d.coeffs(); // same rotation, the short way round
                 }
                 const Eigen::AngleAxisd step(d);
-                s.rateSum += step.axis() * (step.angle() / h);
-            }
-            // Specific force at m, trapezoid weights over [begin, end].
-            const Eigen::Vector3d a = (s.p[2] - 2.0 * s.p[1] + s.p[0]) / (h * h);
-            const Eigen::Vector3d f = s.q[1].conjugate() * (a - gravity);
-            const double w = (m == begin || m == s.windowEnd) ? 0.5 : 1.0;
-            s.forceSum += w * f;
-            if (m == s.windowEnd) {
-                out[n].push_back({s.forceSum / perWindowD, s.rateSum / perWindowD});
-                s.rateSum.setZero();
-                // The next window starts at this grid point: carry its half weight over.
-                s.forceSum = 0.5 * f;
-                ++s.next;
-                if (s.next < nodes[n].samples) {
-                    s.windowEnd = std::llround(nodes[n].clock.timeOf(s.next) * kGridHz);
-                    if (s.windowEnd - perWindow != m) {
-                        // Clock error moved the window: start it afresh where it begins.
-                        s.forceSum.setZero();
+                const Eigen::Vector3d rate = step.axis() * (step.angle() / h);
+                const Eigen::Vector3d meanForce = 0.5 * (s.previousForce + force);
+                while (s.next < nodes[n].samples) {
+                    const double overlap = std::min(hi, s.windowEnd) - std::max(lo, s.windowBegin);
+                    if (overlap > 0.0) {
+                        s.rateSum += rate * overlap;
+                        s.forceSum += meanForce * overlap;
+                    }
+                    if (s.windowEnd > hi) {
+                        break; // the window goes on into the next interval
+                    }
+                    const double length = s.windowEnd - s.windowBegin;
+                    out[n].push_back({s.forceSum / length, s.rateSum / length});
+                    s.rateSum.setZero();
+                    s.forceSum.setZero();
+                    ++s.next;
+                    s.windowBegin = s.windowEnd;
+                    if (s.next < nodes[n].samples) {
+                        s.windowEnd = nodes[n].clock.timeOf(s.next);
                     }
                 }
             }
-        }
-        for (std::size_t n = 0; n < nodes.size(); ++n) {
-            state[n].q[0] = state[n].q[1];
-            state[n].q[1] = state[n].q[2];
-            state[n].p[0] = state[n].p[1];
-            state[n].p[1] = state[n].p[2];
+            s.previousForce = force;
+            s.hasPreviousForce = true;
+            s.q[0] = s.q[1];
+            s.q[1] = s.q[2];
+            s.p[0] = s.p[1];
+            s.p[1] = s.p[2];
         }
     }
     return out;

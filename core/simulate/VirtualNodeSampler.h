@@ -15,8 +15,9 @@ namespace inertialab {
 /// 50 Hz data: the body is evaluated on a 1 kHz grid; angular rate over each 1 ms step comes from
 /// the relative rotation of the node frame (2 log(q0^-1 q1) / h), specific force at each grid
 /// point from the second difference of the mounting point's position, R^T (a - g); each 50 Hz
-/// sample is the mean over its interval (t_k - T, t_k], as the node's analogue filter and ADC
-/// integrate. Sample times are rounded to the 1 kHz grid (within 0.5 ms).
+/// sample is the mean over its interval since the previous sample, (t_(k-1), t_k] (the first
+/// over one nominal period), as the node's analogue filter and ADC integrate. Windows need not
+/// sit on the grid: each 1 ms step contributes the part of it inside the window.
 class VirtualNodeSampler {
 public:
     static constexpr double kGridHz = 1000.0;

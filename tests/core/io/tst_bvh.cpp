@@ -1,0 +1,218 @@
+// BVH reading against forward kinematics computed independently from the file's offsets.
+#include "core/Error.h"
+#include "core/io/BvhFile.h"
+#include "core/simulate/BvhMotion.h"
+
+#include <QtTest>
+
+#include <cmath>
+#include <numbers>
+
+using namespace inertialab;
+
+namespace {
+
+std::filesystem::path clip(const char* name)
+{
+    return qEnvironmentVariable("INERTIALAB_CMU_DIR").toStdString() + "/" + name;
+}
+
+/// 4x4 homogeneous matrices, rotations built from the channel names directly.
+Eigen::Matrix4d localMatrix(const BvhFile::Joint& j, const std::vector<double>& frame)
+{
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    m.block<3, 1>(0, 3) = j.offset;
+    Eigen::Matrix4d rotation = Eigen::Matrix4d::Identity();
+    for (std::size_t c = 0; c < j.channels.size(); ++c) {
+        const double v = frame[j.firstChannel + c];
+        const double r = v * std::numbers::pi / 180.0;
+        Eigen::Matrix4d step = Eigen::Matrix4d::Identity();
+        switch (j.channels[c]) {
+        case BvhFile::Channel::Xposition: m(0, 3) += v; break;
+        case BvhFile::Channel::Yposition: m(1, 3) += v; break;
+        case BvhFile::Channel::Zposition: m(2, 3) += v; break;
+        case BvhFile::Channel::Xrotation:
+            step(1, 1) = std::cos(r);
+            step(1, 2) = -std::sin(r);
+            step(2, 1) = std::sin(r);
+            step(2, 2) = std::cos(r);
+            break;
+        case BvhFile::Channel::Yrotation:
+            step(0, 0) = std::cos(r);
+            step(0, 2) = std::sin(r);
+            step(2, 0) = -std::sin(r);
+            step(2, 2) = std::cos(r);
+            break;
+        case BvhFile::Channel::Zrotation:
+            step(0, 0) = std::cos(r);
+            step(0, 1) = -std::sin(r);
+            step(1, 0) = std::sin(r);
+            step(1, 1) = std::cos(r);
+            break;
+        }
+        rotation = rotation * step;
+    }
+    return m * rotation;
+}
+
+Eigen::Matrix4d globalMatrix(const BvhFile& bvh, int joint, const std::vector<double>& frame)
+{
+    const BvhFile::Joint& j = bvh.joints()[static_cast<std::size_t>(joint)];
+    const Eigen::Matrix4d local = localMatrix(j, frame);
+    return j.parent < 0 ? local : Eigen::Matrix4d(globalMatrix(bvh, j.parent, frame) * local);
+}
+
+} // namespace
+
+class TstBvh : public QObject {
+    Q_OBJECT
+private slots:
+    void readsCmuHierarchy()
+    {
+        const BvhFile bvh = BvhFile::load(clip("111_10.bvh"));
+        QCOMPARE(bvh.joints().size(), std::size_t(31));
+        QCOMPARE(bvh.channelCount(), std::size_t(96));
+        QCOMPARE(bvh.frameCount(), std::size_t(450));
+        QVERIFY(std::abs(bvh.frameTime() - 0.0083333) < 1e-9);
+        QCOMPARE(QString::fromStdString(bvh.joints()[0].name), QString("Hips"));
+        const int leftUpLeg = bvh.find("LeftUpLeg");
+        QCOMPARE(bvh.joints()[static_cast<std::size_t>(leftUpLeg)].parent, bvh.find("LHipJoint"));
+        QVERIFY(
+            bvh.joints()[static_cast<std::size_t>(bvh.find("LeftToeBase"))].endSite.has_value());
+        // With every rotation zero a joint sits at the sum of the offsets down to it.
+        BvhFile zeroed = BvhFile::parse(
+            "HIERARCHY\nROOT R\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition "
+            "Zrotation "
+            "Yrotation Xrotation\nJOINT A\n{\nOFFSET 2.36090 -1.39315 1.24752\nCHANNELS 3 "
+            "Zrotation "
+            "Yrotation Xrotation\nJOINT B\n{\nOFFSET 2.06810 -5.68207 0\nCHANNELS 3 Zrotation "
+            "Yrotation Xrotation\nEnd Site\n{\nOFFSET 0 -1 0\n}\n}\n}\n}\nMOTION\nFrames: 1\n"
+            "Frame Time: 0.01\n1 2 3 0 0 0 0 0 0 0 0 0\n",
+            "zero.bvh");
+        const Eigen::Vector3d expected = Eigen::Vector3d(1, 2, 3) +
+                                         Eigen::Vector3d(2.36090, -1.39315, 1.24752) +
+                                         Eigen::Vector3d(2.06810, -5.68207, 0.0);
+        QVERIFY((zeroed.globalPositions(0)[2] - expected).norm() < 1e-12);
+    }
+
+    void positionsMatchIndependentKinematics_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::newRow("111_10 get up from chair") << "111_10.bvh";
+        QTest::newRow("115_06 picking up a box") << "115_06.bvh";
+    }
+    void positionsMatchIndependentKinematics()
+    {
+        QFETCH(QString, file);
+        const BvhFile bvh = BvhFile::load(clip(file.toUtf8().constData()));
+        double worst = 0.0;
+        for (std::size_t f = 1; f < bvh.frameCount(); f += 23) {
+            const auto positions = bvh.globalPositions(f);
+            for (std::size_t j = 0; j < bvh.joints().size(); ++j) {
+                const Eigen::Matrix4d g = globalMatrix(bvh, static_cast<int>(j), bvh.frame(f));
+                worst = std::max(worst, (positions[j] - g.block<3, 1>(0, 3)).norm());
+            }
+        }
+        QVERIFY2(worst < 1e-9, qPrintable(QString::number(worst)));
+    }
+
+    void honoursChannelOrder()
+    {
+        // The same joint with its rotations listed in another order is another rotation.
+        const std::string zyx =
+            "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Yrotation Xrotation\n"
+            "JOINT B\n{\nOFFSET 0 1 0\nCHANNELS 0\nEnd Site\n{\nOFFSET 0 1 0\n}\n}\n}\n"
+            "MOTION\nFrames: 1\nFrame Time: 0.01\n90 0 90\n";
+        std::string xyz = zyx;
+        xyz.replace(xyz.find("Zrotation Yrotation Xrotation"), 29, "Xrotation Yrotation Zrotation");
+        const Eigen::Vector3d b1 = BvhFile::parse(zyx, "a.bvh").globalPositions(0)[1];
+        const Eigen::Vector3d b2 = BvhFile::parse(xyz, "b.bvh").globalPositions(0)[1];
+        // Rz(90) Rx(90) y = Rz(90) z = z; Rx(90) Rz(90) y = Rx(90) (-x) = -x.
+        QVERIFY((b1 - Eigen::Vector3d(0, 0, 1)).norm() < 1e-12);
+        QVERIFY((b2 - Eigen::Vector3d(-1, 0, 0)).norm() < 1e-12);
+    }
+
+    void rejectsBadFiles_data()
+    {
+        QTest::addColumn<QString>("text");
+        QTest::addColumn<int>("line");
+        QTest::addColumn<QString>("phrase");
+        const QString head = "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Yrotation "
+                             "Xrotation\n}\nMOTION\n";
+        QTest::newRow("not bvh") << "hello" << 1 << "expected 'HIERARCHY'";
+        QTest::newRow("bad channel")
+            << "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Wrotation\n}\n"
+            << 5 << "unknown channel 'Wrotation'";
+        QTest::newRow("short frame") << head + "Frames: 2\nFrame Time: 0.01\n1 2 3\n4 5\n"
+                                     << 11 << "ends in frame 1";
+        QTest::newRow("bad number") << head + "Frames: 1\nFrame Time: 0.01\n1 x 3\n"
+                                    << 10 << "found 'x'";
+        QTest::newRow("extra values") << head + "Frames: 1\nFrame Time: 0.01\n1 2 3 4\n"
+                                      << 10 << "more values follow";
+        QTest::newRow("bad frame time") << head + "Frames: 1\nFrame Time: 0\n1 2 3\n"
+                                        << 9 << "frame time must be a positive number";
+    }
+    void rejectsBadFiles()
+    {
+        QFETCH(QString, text);
+        QFETCH(int, line);
+        QFETCH(QString, phrase);
+        try {
+            BvhFile::parse(text.toStdString(), "clip.bvh");
+            QFAIL("expected a FormatError");
+        } catch (const FormatError& e) {
+            const QString what = QString::fromStdString(e.what());
+            QVERIFY2(what.contains(phrase), qPrintable(what));
+            QCOMPARE(e.position(), std::int64_t(line));
+        }
+    }
+
+    void mapsCmuJointsToSegments()
+    {
+        const BvhFile bvh = BvhFile::load(clip("115_06.bvh"));
+        const BodyModel model;
+        const BvhMotion motion(bvh, model, 2.0, "115_06.bvh");
+        QCOMPARE(
+            bvh.joints()[static_cast<std::size_t>(motion.mapping()[index(Segment::RightThigh)])]
+                .name,
+            std::string("RightUpLeg"));
+        QCOMPARE(
+            bvh.joints()[static_cast<std::size_t>(motion.mapping()[index(Segment::LeftLowerArm)])]
+                .name,
+            std::string("LeftForeArm"));
+        // Our segments point along the clip's bones: the right calf runs from knee to ankle.
+        for (std::size_t f : {std::size_t(1), std::size_t(200), std::size_t(357)}) {
+            const auto global = bvh.globalTransforms(f);
+            const Eigen::Matrix3d c = BvhMotion::bvhToEarth();
+            const Eigen::Vector3d knee =
+                c * global[static_cast<std::size_t>(bvh.find("RightLeg"))].translation();
+            const Eigen::Vector3d ankle =
+                c * global[static_cast<std::size_t>(bvh.find("RightFoot"))].translation();
+            const double t = 2.0 + static_cast<double>(f - 1) * bvh.frameTime();
+            const BodyPose pose = motion.pose(t);
+            const Eigen::Vector3d ours = pose[Segment::RightCalf] * model.axis(Segment::RightCalf);
+            const double angle = std::acos(
+                std::clamp(ours.normalized().dot((ankle - knee).normalized()), -1.0, 1.0));
+            // The B-spline smooths frame to frame; allow 3 degrees.
+            QVERIFY2(angle < 3.0 * std::numbers::pi / 180.0,
+                     qPrintable(QString("frame %1: %2 rad").arg(f).arg(angle)));
+        }
+    }
+
+    void missingSegmentIsNamed()
+    {
+        const std::string text =
+            "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Yrotation Xrotation\n}\n"
+            "MOTION\nFrames: 1\nFrame Time: 0.01\n0 0 0\n";
+        const BvhFile bvh = BvhFile::parse(text, "tiny.bvh");
+        try {
+            BvhMotion(bvh, BodyModel{}, 1.0, "tiny.bvh");
+            QFAIL("expected a FormatError");
+        } catch (const FormatError& e) {
+            QVERIFY(QString::fromStdString(e.what()).contains("no joint for the trunk segment"));
+        }
+    }
+};
+
+QTEST_APPLESS_MAIN(TstBvh)
+#include "tst_bvh.moc"
