@@ -35,6 +35,10 @@ void ScreenshotTaker::capture()
 {
     const QPixmap pixmap = window_->grab();
     const bool saved = pixmap.save(file_, "PNG");
+    // Says what was captured, for scripts and tests: the title names the open session.
+    std::printf("%s: %s\n", file_.toLocal8Bit().constData(),
+                window_->windowTitle().toLocal8Bit().constData());
+    std::fflush(stdout);
     if (!saved) {
         std::fprintf(stderr, "inertialab: cannot write the screenshot %s\n",
                      file_.toLocal8Bit().constData());

@@ -31,7 +31,8 @@ inertialab_add_test(tst_calibration core/calibration/tst_calibration.cpp LABELS 
 inertialab_add_test(tst_drift core/analysis/tst_drift.cpp LABELS core)
 inertialab_add_test(tst_inspection core/analysis/tst_inspection.cpp LABELS core)
 inertialab_add_test(tst_cli app/tst_cli.cpp LABELS cli)
-add_dependencies(tst_cli inertialab-cli)
+add_dependencies(tst_cli inertialab-cli demo_session)
+set_property(TEST tst_cli APPEND PROPERTY ENVIRONMENT "INERTIALAB_DEMO=${INERTIALAB_DEMO_DIR}")
 
 if(INERTIALAB_BUILD_GUI)
   inertialab_add_test(tst_main_window app/tst_main_window.cpp LIBS inertialab_app LABELS gui)
@@ -48,6 +49,8 @@ if(INERTIALAB_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(bench_readers benchmarks/bench_readers.cpp)
   target_link_libraries(bench_readers PRIVATE inertialab_test_support benchmark::benchmark)
+  add_executable(bench_simulator benchmarks/bench_simulator.cpp)
+  target_link_libraries(bench_simulator PRIVATE inertialab_core benchmark::benchmark)
 endif()
 
 # The include check itself must be able to fail: run it on a fixture that includes <QString>.

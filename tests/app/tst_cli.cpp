@@ -135,6 +135,38 @@ private slots:
         QVERIFY2(QString::fromUtf8(r.err).contains(phrase), r.err.constData());
     }
 
+    void demoSessionIsTheAdl10Sequence()
+    {
+        const Run r = cli({"inspect", qEnvironmentVariable("INERTIALAB_DEMO"), "--json"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject root = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(root["adl"].toInt(), 10);
+        QCOMPARE(root["nodes"].toArray().size(), 10);
+        QVERIFY(root["warnings"].toArray().isEmpty()); // every node calibrated
+        for (const auto& node : root["nodes"].toArray()) {
+            QVERIFY(node.toObject()["duration_s"].toDouble() > 60.0);
+        }
+    }
+
+    void simulateIsDeterministic()
+    {
+        QTemporaryDir dir;
+        const Run a =
+            cli({"simulate", "--adl", "7", "--seed", "42", "-o", dir.filePath("a"), "--json"});
+        const Run b = cli({"simulate", "--adl", "7", "--seed", "42", "-o", dir.filePath("b")});
+        QCOMPARE(a.exitCode, 0);
+        QCOMPARE(b.exitCode, 0);
+        const QJsonArray sessions = QJsonDocument::fromJson(a.out).object()["sessions"].toArray();
+        QCOMPARE(sessions[0].toObject()["adl"].toInt(), 7);
+        QFile fa(dir.filePath("a/nodes/node2.csv"));
+        QFile fb(dir.filePath("b/nodes/node2.csv"));
+        QVERIFY(fa.open(QIODevice::ReadOnly) && fb.open(QIODevice::ReadOnly));
+        QCOMPARE(fa.readAll(), fb.readAll());
+        const Run bad = cli({"simulate", "--adl", "11", "-o", dir.filePath("c")});
+        QCOMPARE(bad.exitCode, 1);
+        QVERIFY(bad.err.contains("--adl must be a thesis ADL number from 1 to 10"));
+    }
+
     void badCellIsReportedWithLine()
     {
         QTemporaryDir dir;

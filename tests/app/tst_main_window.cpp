@@ -144,6 +144,20 @@ private slots:
         QVERIFY(distinctColours(image) > 8);
     }
 
+    void startsOnTheDemoSession()
+    {
+        QTemporaryDir dir;
+        const QString png = dir.filePath("demo.png");
+        QProcess p;
+        p.start(qEnvironmentVariable("INERTIALAB_GUI"), {"--screenshot", png});
+        QVERIFY(p.waitForFinished(60000));
+        // Exit code 0: the session opened (a failed one exits 1); the title names it.
+        QCOMPARE(p.exitCode(), 0);
+        const QString out = QString::fromUtf8(p.readAllStandardOutput());
+        QVERIFY2(out.contains("InertiaLab - ") && out.contains("demo-session"), qPrintable(out));
+        QVERIFY(!QImage(png).isNull());
+    }
+
 private:
     static TimeNs CounterClockNs(double seconds)
     {
