@@ -124,7 +124,7 @@ nlohmann::json NodeErrorModel::toJson() const
             {"gyro_counts_per_deg_s", gyroCountsPerDegS},
             {"gyro_axes", matrix(gyroAxes)},
             {"gyro_noise_counts", noise ? params.gyroNoiseCounts : 0.0},
-            {"gyro_bias_rad_s", {bias.x(), bias.y(), bias.z()}},
+            {"gyro_offset_now_rad_s", {bias.x(), bias.y(), bias.z()}},
             {"gyro_bias_walk_deg_s_per_sqrt_s", params.gyroBiasWalk},
             {"accel_zero_walk_g_per_sqrt_s", params.accelZeroWalk}};
 }

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <numeric>
 
 namespace inertialab {
@@ -228,14 +229,14 @@ double SessionSimulator::write(const std::filesystem::path& folder, const Progre
     for (std::size_t i = 0; i < nodes.size(); ++i) {
         const NodeErrorModel& e = nodes[i].errors;
         const NodeCalibration& c = calibrations[i];
-        const Eigen::Vector3d turnOn = e.gyroBiasRadS() * 180.0 / M_PI;
+        const Eigen::Vector3d turnOn = e.gyroBiasRadS() * 180.0 / std::numbers::pi;
         Eigen::Vector3d biasDegS;
         for (int a = 0; a < 3; ++a) {
             // What the node reads at rest, through its calibration file (eq 5.2).
             const double restCounts = e.gyroZero[a] + turnOn[a] * e.gyroCountsPerDegS[a];
             biasDegS[a] = (restCounts - c.gyroZero[a]) / c.gyroCountsPerDegS[a];
         }
-        nodes[i].gyroBiasAtStartRadS = biasDegS * M_PI / 180.0;
+        nodes[i].gyroBiasAtStartRadS = biasDegS * std::numbers::pi / 180.0;
     }
 
     const double leadIn = leadInS(nodes);

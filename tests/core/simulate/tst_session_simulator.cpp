@@ -10,6 +10,7 @@
 #include <QtTest>
 
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 using namespace inertialab;
 using nlohmann::json;
@@ -205,7 +206,7 @@ private slots:
         for (const auto& w : thigh.gyr) {
             peak = std::max(peak, w.norm());
         }
-        QVERIFY2(peak > 30.0 * M_PI / 180.0, qPrintable(QString::number(peak)));
+        QVERIFY2(peak > 30.0 * std::numbers::pi / 180.0, qPrintable(QString::number(peak)));
     }
 
     void staticRecordingStreams()
@@ -214,7 +215,6 @@ private slots:
         std::mt19937_64 rng(3);
         const NodeErrorModel unit = NodeErrorModel::draw(NodeErrorParams{}, rng);
         SessionSimulator::writeStaticRecording(path(dir) / "night.csv", 120.0, unit, 8);
-        const Session::Progress none;
         const std::string text = TextFile::readAll(path(dir) / "night.csv");
         QCOMPARE(std::count(text.begin(), text.end(), '\n'), std::ptrdiff_t(6001));
     }
