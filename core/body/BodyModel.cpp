@@ -6,7 +6,7 @@ BodyModel::BodyModel(const SegmentLengths& l)
     : lengths_(l)
 {
     using V = Eigen::Vector3d;
-    auto set = [this](Segment s, std::optional<Segment> parent, V joint, V axis) {
+    auto set = [this](Segment s, std::optional<Segment> parent, const V& joint, const V& axis) {
         parent_[index(s)] = parent;
         jointInParent_[index(s)] = joint;
         axis_[index(s)] = axis;

@@ -89,18 +89,14 @@ private:
 std::optional<BvhFile::Channel> channelFromName(std::string_view n)
 {
     using C = BvhFile::Channel;
-    if (n == "Xposition")
-        return C::Xposition;
-    if (n == "Yposition")
-        return C::Yposition;
-    if (n == "Zposition")
-        return C::Zposition;
-    if (n == "Xrotation")
-        return C::Xrotation;
-    if (n == "Yrotation")
-        return C::Yrotation;
-    if (n == "Zrotation")
-        return C::Zrotation;
+    static constexpr std::pair<std::string_view, C> kNames[] = {
+        {"Xposition", C::Xposition}, {"Yposition", C::Yposition}, {"Zposition", C::Zposition},
+        {"Xrotation", C::Xrotation}, {"Yrotation", C::Yrotation}, {"Zrotation", C::Zrotation}};
+    for (const auto& [name, channel] : kNames) {
+        if (n == name) {
+            return channel;
+        }
+    }
     return std::nullopt;
 }
 
@@ -268,7 +264,7 @@ std::vector<Eigen::Vector3d> BvhFile::globalPositions(std::size_t f) const
 {
     std::vector<Eigen::Vector3d> positions;
     for (const Eigen::Isometry3d& g : globalTransforms(f)) {
-        positions.push_back(g.translation());
+        positions.emplace_back(g.translation());
     }
     return positions;
 }

@@ -48,7 +48,7 @@ Eigen::Vector3d boneVector(const BvhFile& bvh, int joint, int preferredChild)
         return bvh.joints()[static_cast<std::size_t>(preferredChild)].offset;
     }
     for (int c : j.children) {
-        const Eigen::Vector3d o = bvh.joints()[static_cast<std::size_t>(c)].offset;
+        const Eigen::Vector3d& o = bvh.joints()[static_cast<std::size_t>(c)].offset;
         if (o.norm() > 1e-9) {
             return o;
         }
@@ -102,13 +102,14 @@ BvhMotion BvhMotion::load(const std::filesystem::path& file, const BodyModel& mo
 {
     const BvhFile bvh = BvhFile::load(file);
     try {
-        return BvhMotion(bvh, model, leadInS, file.filename().string());
+        return {bvh, model, leadInS, file.filename().string()};
     } catch (const FormatError& e) {
         throw FormatError(e.sentence(), file);
     }
 }
 
-BvhMotion::BvhMotion(const BvhFile& bvh, const BodyModel& model, double leadInS, std::string name)
+BvhMotion::BvhMotion(const BvhFile& bvh, const BodyModel& model, double leadInS,
+                     const std::string& name)
     : frameTime_(bvh.frameTime())
     , leadInS_(leadInS)
 {
@@ -226,7 +227,7 @@ BodyPose BvhMotion::pose(double t) const
         return frames_.front();
     }
     // Before and after the clip the spline is held at its ends, so the pose stays continuous.
-    const double last = static_cast<double>(frames_.size() - 1);
+    const auto last = static_cast<double>(frames_.size() - 1);
     const double x = std::clamp((t - leadInS_) / frameTime_, 0.0, std::nextafter(last, 0.0));
     const auto i = static_cast<std::size_t>(std::floor(x));
     const std::array<double, 4> w = bspline(x - static_cast<double>(i));

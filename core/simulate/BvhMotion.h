@@ -24,7 +24,7 @@ public:
     /// Throws FormatError naming the file when a segment has no matching joint.
     static BvhMotion load(const std::filesystem::path& file, const BodyModel& model,
                           double leadInS);
-    BvhMotion(const BvhFile& bvh, const BodyModel& model, double leadInS, std::string name);
+    BvhMotion(const BvhFile& bvh, const BodyModel& model, double leadInS, const std::string& name);
 
     double duration() const override;
     BodyPose pose(double t) const override;

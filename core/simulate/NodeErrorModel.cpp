@@ -100,7 +100,7 @@ AdcSample NodeErrorModel::measure(const IdealSample& ideal, double dtS, std::mt1
         const double gyrNoise = noise ? params.gyroNoiseCounts * unit(rng) : 0.0;
         s[static_cast<std::size_t>(a)] =
             toAdc(accelZero[a] + accG[a] / accelGPerCount[a] + accNoise);
-        s[static_cast<std::size_t>(3 + a)] =
+        s[3 + static_cast<std::size_t>(a)] =
             toAdc(gyroZero[a] + gyrDegS[a] * gyroCountsPerDegS[a] + gyrNoise);
     }
     return s;

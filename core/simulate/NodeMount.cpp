@@ -56,7 +56,7 @@ NodeMount NodeMount::strap(BodyLocation location, const BodyModel& model, std::m
     m.location = location;
     m.segment = segmentOf(location);
     const Strap s = strapOf(location);
-    const Vector3d axis = model.axis(m.segment);
+    const Vector3d& axis = model.axis(m.segment);
     m.point = 0.5 * axis + s.surfaceDepth * s.outward;
 
     // Node axes in the segment frame: x towards the proximal joint, z out of the skin.

@@ -47,9 +47,9 @@ std::vector<MotionPhase> NodeOrientationMotion::phases() const
 {
     std::vector<MotionPhase> out;
     double start = 0.0;
-    for (std::size_t i = 0; i < holds_.size(); ++i) {
-        out.push_back({holds_[i].label, start, start + holds_[i].seconds});
-        start += holds_[i].seconds + turnSeconds_;
+    for (const Hold& hold : holds_) {
+        out.push_back({hold.label, start, start + hold.seconds});
+        start += hold.seconds + turnSeconds_;
     }
     return out;
 }

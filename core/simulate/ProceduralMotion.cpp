@@ -56,11 +56,10 @@ void addGait(Posture& p, Gait gait, double phase, double amplitude)
 
 } // namespace
 
-ProceduralMotion::ProceduralMotion(std::vector<Key> keys, std::string description,
-                                   const BodyModel& model)
+ProceduralMotion::ProceduralMotion(std::vector<Key> keys, std::string description, BodyModel model)
     : keys_(std::move(keys))
     , description_(std::move(description))
-    , model_(model)
+    , model_(std::move(model))
 {
     assert(!keys_.empty());
 }
@@ -180,7 +179,7 @@ MotionBuilder& MotionBuilder::moveInPlace(Posture target, double seconds, const 
 
 ProceduralMotion MotionBuilder::build(const std::string& description) const
 {
-    return ProceduralMotion(keys_, description, model_);
+    return {keys_, description, model_};
 }
 
 } // namespace inertialab

@@ -30,7 +30,7 @@ public:
 
     /// `model` keeps the body above the floor: where a blend would push a point below it (knees
     /// bending while the hips rise, say), the whole body is lifted, as the person pushes up.
-    ProceduralMotion(std::vector<Key> keys, std::string description, const BodyModel& model);
+    ProceduralMotion(std::vector<Key> keys, std::string description, BodyModel model);
 
     double duration() const override;
     BodyPose pose(double t) const override;

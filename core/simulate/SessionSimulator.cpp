@@ -311,8 +311,7 @@ double SessionSimulator::write(const std::filesystem::path& folder, const Progre
         firstStart = std::min(firstStart, n.clock.timeOf(0));
     }
     json truthNodes = json::array();
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-        const SimulatedNode& n = nodes[i];
+    for (const SimulatedNode& n : nodes) {
         const std::string data = "nodes/node" + std::to_string(n.id) + ".csv";
         ShimmerCsvWriter::write(n.raw, folder / data);
         ManifestNode entry;
