@@ -33,6 +33,8 @@ add_library(inertialab_core STATIC
   simulate/ProceduralMotion.cpp
   simulate/SessionSimulator.cpp
   simulate/VirtualNodeSampler.cpp
+  sync/MotionOnsetDetector.cpp
+  sync/ZeroErrorCompensation.cpp
 )
 # Headers are included as "core/...", so the include root is the source root.
 target_include_directories(inertialab_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -65,3 +65,4 @@ inertialab_add_test(tst_session_simulator core/simulate/tst_session_simulator.cp
 inertialab_add_test(tst_bvh core/io/tst_bvh.cpp LABELS core)
 set_property(TEST tst_bvh APPEND PROPERTY ENVIRONMENT "INERTIALAB_CMU_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu")
 set_property(TEST tst_session_simulator APPEND PROPERTY ENVIRONMENT "INERTIALAB_CMU_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu")
+inertialab_add_test(tst_synchronizer core/sync/tst_synchronizer.cpp LABELS core)

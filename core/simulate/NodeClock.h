@@ -6,15 +6,22 @@
 namespace inertialab {
 
 /// When a node samples. All counters are reset together at session time `resetS` (before the
-/// first node starts); the node's crystal runs `ppm` fast; it starts logging at `startS` and then
-/// takes a sample every 32768/rate of its own ticks (655.36 at 50 Hz, accumulated exactly and
-/// truncated to whole ticks as a timer interrupt does). Times are seconds of true session time.
+/// first node starts) and every node's sampling timer runs from that reset: sampling instants are
+/// the slots j = 0, 1, 2, ... at floor(j x 32768/rate) of the node's own ticks (655.36 at 50 Hz,
+/// so steps of 655 or 656). A node switched on at `startS` logs from the next slot on, so nodes
+/// that sample at the same instant log the same counter value (what the thesis's fine
+/// synchronization relies on, 6.1.2). The crystal runs `ppm` fast. Times are seconds of true
+/// session time.
 struct NodeClock {
     double resetS = 0.0;
     double startS = 0.0;
     double ppm = 0.0;
     double rateHz = 50.0;
 
+    /// Own ticks per sampling slot.
+    double periodTicks() const;
+    /// Slot index (since the reset) of the first sample.
+    std::int64_t firstSlot() const;
     /// Own ticks since the reset at the first sample.
     std::int64_t startTicks() const;
     /// Own ticks since the reset at sample k.

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <numeric>
@@ -21,6 +22,26 @@ namespace inertialab {
 namespace {
 
 using nlohmann::json;
+
+/// True motion start of a node: the first sample whose true |gx| + |gy| + |gz| passes 8 deg/s
+/// (eq 6.1's default H1), counted like the file's samples (dropped ones excluded); -1 if never.
+constexpr double kMotionStartDegS = 8.0;
+
+std::int64_t motionStart(const SimulatedNode& n)
+{
+    std::size_t dropped = 0;
+    for (std::size_t k = 0; k < n.ideal.size(); ++k) {
+        const bool isDropped = std::binary_search(n.dropped.begin(), n.dropped.end(), k);
+        if (isDropped) {
+            ++dropped;
+            continue;
+        }
+        if (n.ideal[k].angularRate.cwiseAbs().sum() * 180.0 / std::numbers::pi > kMotionStartDegS) {
+            return static_cast<std::int64_t>(k - dropped);
+        }
+    }
+    return -1;
+}
 
 std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream)
 {
@@ -307,8 +328,10 @@ double SessionSimulator::write(const std::filesystem::path& folder, const Progre
     manifest.protocol.repetitions = options_.adl == 10 || options_.bvh ? 1 : 5;
 
     double firstStart = 1e9;
+    std::int64_t firstSlot = std::numeric_limits<std::int64_t>::max();
     for (const SimulatedNode& n : nodes) {
         firstStart = std::min(firstStart, n.clock.timeOf(0));
+        firstSlot = std::min(firstSlot, n.clock.firstSlot());
     }
     json truthNodes = json::array();
     for (const SimulatedNode& n : nodes) {
@@ -336,9 +359,12 @@ double SessionSimulator::write(const std::filesystem::path& folder, const Progre
              {"serial", entry.serial},
              {"start_time_s", n.clock.timeOf(0)},
              {"start_delay_s", delayS},
-             {"start_delay_samples", std::llround(delayS * options_.rateHz)},
+             // Whole sampling slots: with exact clocks, sample k of this node and sample
+             // k + delay of the first node were taken at the same instant, same counter value.
+             {"start_delay_samples", n.clock.firstSlot() - firstSlot},
              {"first_counter", n.clock.counterAt(0)},
              {"clock_ppm", n.clock.ppm},
+             {"motion_start_sample", motionStart(n)},
              {"samples_simulated", n.ideal.size()},
              {"samples_written", n.raw.size()},
              {"dropped_samples", drops},

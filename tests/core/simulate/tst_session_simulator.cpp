@@ -111,8 +111,8 @@ private slots:
             // Dropped samples show as counter gaps of the same total.
             const RecordingInspection r = RecordingInspection::of(node.recording);
             QCOMPARE(static_cast<std::size_t>(r.missingSamples), t["dropped_samples"].size());
-            // The start delay: sample k of this node carries (within one period) the timestamp
-            // of sample k + delay of the first node, before any drop.
+            // The start delay: sample k of this node carries exactly the timestamp of sample
+            // k + delay of the first node (they were taken at the same instant).
             const auto delay = t["start_delay_samples"].get<std::size_t>();
             // Raw index of an undropped sample index, given a node's drop list.
             auto rawIndex = [](const json& drops, std::size_t k) {
@@ -134,10 +134,10 @@ private slots:
                 }
                 const auto diff = static_cast<std::int16_t>(static_cast<std::uint16_t>(
                     raw.counter[rawIndex(mine, k)] - ref.counter[rawIndex(theirs, k + delay)]));
-                QVERIFY2(std::abs(diff) <= 328, qPrintable(QString("node %1 sample %2: %3 ticks")
-                                                               .arg(node.entry.id)
-                                                               .arg(k)
-                                                               .arg(diff)));
+                QVERIFY2(diff == 0, qPrintable(QString("node %1 sample %2: %3 ticks")
+                                                   .arg(node.entry.id)
+                                                   .arg(k)
+                                                   .arg(diff)));
             }
             // gyro_bias_rad_s is what the calibrated gyro reads at rest: mean over the first 4 s.
             const CalibratedStream cal = StreamCalibrator::apply(node.recording, node.calibration);
