@@ -19,6 +19,11 @@ SessionLoader::SessionLoader(QObject* parent)
     });
 }
 
+SessionLoader::~SessionLoader()
+{
+    watcher_.waitForFinished();
+}
+
 bool SessionLoader::isRunning() const
 {
     return watcher_.isRunning();

@@ -16,6 +16,8 @@ class SessionLoader : public QObject {
     Q_OBJECT
 public:
     explicit SessionLoader(QObject* parent = nullptr);
+    /// Waits for a load still running: its worker reports progress through this object.
+    ~SessionLoader() override;
     bool isRunning() const;
 
 public slots:

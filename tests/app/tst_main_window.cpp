@@ -128,6 +128,21 @@ private slots:
         QCOMPARE(w.nodeTable()->rowCount(), 2);
     }
 
+    void closingWhileLoadingIsSafe()
+    {
+        // The loader's worker reports progress through the window's objects: closing the
+        // window mid-load must wait for it, not leave it writing to freed memory (asan run).
+        QTemporaryDir dir;
+        test::TestSessionWriter::write(dir.path().toStdString(), 10, 300.0);
+        auto* w = new MainWindow;
+        w->show();
+        QSignalSpy loaded(w, &MainWindow::sessionLoaded);
+        w->openSession(dir.path());
+        delete w;
+        QTest::qWait(200);
+        QCOMPARE(loaded.count(), 0);
+    }
+
     void screenshotCommandWritesPng()
     {
         QTemporaryDir dir;
