@@ -7,6 +7,7 @@ add_library(inertialab_core STATIC
   body/Segment.cpp
   io/AtomicFile.cpp
   io/BroadTrial.cpp
+  io/GroundTruth.cpp
   io/BvhFile.cpp
   io/BodyLocation.cpp
   io/ConsensysReader.cpp
@@ -23,6 +24,7 @@ add_library(inertialab_core STATIC
   calibration/StaticWindowFinder.cpp
   calibration/StreamCalibrator.cpp
   analysis/BroadEvaluation.cpp
+  analysis/SessionOrientationEvaluation.cpp
   analysis/DriftAnalysis.cpp
   analysis/OrientationError.cpp
   analysis/RecordingInspection.cpp
@@ -32,6 +34,7 @@ add_library(inertialab_core STATIC
   orientation/InitialAttitude.cpp
   orientation/OptimalOrderEstimator.cpp
   orientation/OrientationEstimator.cpp
+  orientation/RecordingSmoother.cpp
   orientation/RotationOrder.cpp
   orientation/SingleOrderEstimator.cpp
   simulate/AdlLibrary.cpp

@@ -43,6 +43,12 @@ struct BenchmarkBroadOptions {
     bool json = false;
 };
 
+struct BenchmarkSessionsOptions {
+    std::vector<std::filesystem::path> sessions; ///< folders with ground_truth/
+    std::vector<std::string> algorithms;         ///< ids; empty: all
+    bool json = false;
+};
+
 struct SimulateOptions {
     std::string adl = "10"; ///< 1..10 or "all"
     std::uint64_t seed = 1;
@@ -69,6 +75,7 @@ int runDrift(const DriftOptions& options);
 int runSimulate(const SimulateOptions& options);
 int runSync(const SyncOptions& options);
 int runBenchmarkBroad(const BenchmarkBroadOptions& options);
+int runBenchmarkSessions(const BenchmarkSessionsOptions& options);
 int runSimulateDrift(const SimulateDriftOptions& options);
 
 } // namespace inertialab::cli

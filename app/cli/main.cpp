@@ -107,6 +107,14 @@ int run(int argc, char** argv)
     broadCmd->add_option("--algorithms", broad.algorithms, "Estimator ids (default: all)")
         ->delimiter(',');
     broadCmd->add_flag("--json", broad.json, "Print a JSON object (docs/cli.md)");
+    BenchmarkSessionsOptions sessions;
+    auto* sessionsCmd = benchmarkCmd->add_subcommand(
+        "sessions", "Inclination RMSE per estimator and node on simulated sessions (ground truth)");
+    sessionsCmd->add_option("SESSIONS", sessions.sessions, "Session folders with ground_truth/")
+        ->required();
+    sessionsCmd->add_option("--algorithms", sessions.algorithms, "Estimator ids (default: all)")
+        ->delimiter(',');
+    sessionsCmd->add_flag("--json", sessions.json, "Print a JSON object (docs/cli.md)");
 
     CLI11_PARSE(app, argc, argv);
     try {
@@ -124,6 +132,9 @@ int run(int argc, char** argv)
         }
         if (*broadCmd) {
             return runBenchmarkBroad(broad);
+        }
+        if (*sessionsCmd) {
+            return runBenchmarkSessions(sessions);
         }
         if (*simulateCmd) {
             return runSimulate(simulate);

@@ -4,13 +4,14 @@
 #include "core/orientation/ExactIntegrator.h"
 #include "core/orientation/GravityFilter.h"
 #include "core/orientation/OptimalOrderEstimator.h"
+#include "core/orientation/RecordingSmoother.h"
 #include "core/orientation/SingleOrderEstimator.h"
 
 namespace inertialab {
 
 std::vector<std::string> EstimatorRegistry::ids()
 {
-    return {"single", "optimal", "exact", "filter"};
+    return {"single", "optimal", "exact", "filter", "smoother"};
 }
 
 std::unique_ptr<OrientationEstimator> EstimatorRegistry::create(const std::string& id,
@@ -21,6 +22,9 @@ std::unique_ptr<OrientationEstimator> EstimatorRegistry::create(const std::strin
     }
     if (id == "filter") {
         return std::make_unique<GravityFilter>(periodS);
+    }
+    if (id == "smoother") {
+        return std::make_unique<RecordingSmoother>(periodS);
     }
     if (id == "optimal") {
         return std::make_unique<OptimalOrderEstimator>(periodS);

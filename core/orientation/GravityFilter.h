@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/orientation/ButterworthLowPass.h"
 #include "core/orientation/OrientationEstimator.h"
 
 namespace inertialab {
@@ -7,7 +8,7 @@ namespace inertialab {
 /// Parameters of the `filter` estimator (docs/algorithms.md). Times in seconds, rates in deg/s,
 /// accelerations in m/s^2.
 struct GravityFilterParams {
-    double tauAccS = 3.0;         ///< low-pass of the accelerometer in the almost-inertial frame
+    double tauAccS = 5.0;         ///< low-pass of the accelerometer in the almost-inertial frame
     double restGyrDegS = 2.0;     ///< rest: low-passed |w - bias| below this ...
     double restAccMs2 = 0.5;      ///< ... and |a - low-passed a| below this ...
     double restMinS = 1.5;        ///< ... for at least this long
@@ -16,6 +17,7 @@ struct GravityFilterParams {
     double biasTauMotionS = 30.0; ///< in motion the inclination correction feeds the bias back
                                   ///< with this time constant (0: off); bias wanders over minutes
     double biasClipDegS = 2.0;    ///< the bias estimate never exceeds this per axis
+    bool coningCorrection = true; ///< add the two-sample coning term to each increment
 };
 
 /// `filter`: a causal 6D estimator. The gyroscope is integrated (less the estimated bias) into
@@ -40,14 +42,11 @@ private:
     Eigen::Quaterniond strapdown_ = Eigen::Quaterniond::Identity();  ///< node to inertial
     Eigen::Quaterniond correction_ = Eigen::Quaterniond::Identity(); ///< inertial to earth
     Eigen::Vector3d accInertial_ = Eigen::Vector3d::Zero();          ///< low-passed, m/s^2
-    // Second-order Butterworth low-pass of the inertial-frame accelerometer (transposed direct
-    // form II): coefficients and the two state vectors.
-    double b0_ = 0, b1_ = 0, b2_ = 0, a1_ = 0, a2_ = 0;
-    Eigen::Vector3d z1_ = Eigen::Vector3d::Zero();
-    Eigen::Vector3d z2_ = Eigen::Vector3d::Zero();
+    ButterworthLowPass<Eigen::Vector3d> accLowPass_; ///< of the inertial-frame accelerometer
     Eigen::Vector3d bias_ = Eigen::Vector3d::Zero(); ///< rad/s
     Eigen::Vector3d gyrLow_ = Eigen::Vector3d::Zero();
     Eigen::Vector3d accLow_ = Eigen::Vector3d::Zero();
+    Eigen::Vector3d previousTheta_ = Eigen::Vector3d::Zero(); ///< last increment, rad
     double restS_ = 0.0;
     bool first_ = true;
 };

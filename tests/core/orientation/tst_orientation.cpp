@@ -8,14 +8,17 @@
 #include "core/orientation/GravityFilter.h"
 #include "core/orientation/InitialAttitude.h"
 #include "core/orientation/OptimalOrderEstimator.h"
+#include "core/orientation/RecordingSmoother.h"
 #include "core/orientation/SingleOrderEstimator.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <random>
 
 using namespace inertialab;
 
@@ -55,6 +58,84 @@ double worstOnConing(OrientationEstimator& e, double rateHz, double seconds, dou
     }
     return worst;
 }
+
+/// The mean body rate over [t, t + dt] of a motion, as an averaging gyroscope reports it: the
+/// sum of 50 sub-step rotation vectors, divided by dt. Unlike the rotation vector over the
+/// whole period, it misses the coning term.
+template <typename Motion> Eigen::Vector3d meanRate(const Motion& q, double t, double dt)
+{
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    constexpr int kSteps = 50;
+    for (int k = 0; k < kSteps; ++k) {
+        const Eigen::AngleAxisd step(q(t + k * dt / kSteps).conjugate() *
+                                     q(t + (k + 1) * dt / kSteps));
+        sum += step.axis() * step.angle();
+    }
+    return sum / dt;
+}
+
+/// A hand-held recording with known truth: 10 s still, 80 s of turning about every axis with
+/// bursts of linear acceleration, 10 s still. The gyroscope bias (not compensated) ramps from
+/// (0.3, -0.2, 0.25) to (0.6, 0.1, -0.15) deg/s over the recording; 50 Hz, noise 0.1 deg/s and
+/// 0.02 m/s^2 (deterministic).
+struct SyntheticRecording {
+    std::vector<Eigen::Vector3d> gyr;
+    std::vector<Eigen::Vector3d> acc;
+    std::vector<Eigen::Quaterniond> truth;
+    static constexpr double kDt = 0.02;
+
+    static Eigen::Quaterniond at(double t)
+    {
+        // Smooth envelope: 0 before 10 s and after 90 s, 1 in between, C2 at the ends.
+        auto ramp = [](double x) {
+            x = std::clamp(x, 0.0, 1.0);
+            return x * x * x * (10 - 15 * x + 6 * x * x);
+        };
+        const double w = ramp((t - 10) / 3) * ramp((90 - t) / 3);
+        return Eigen::Quaterniond(
+                   Eigen::AngleAxisd(w * 1.5 * std::sin(0.31 * t), Eigen::Vector3d::UnitZ())) *
+               Eigen::Quaterniond(
+                   Eigen::AngleAxisd(w * 0.9 * std::sin(0.83 * t), Eigen::Vector3d::UnitY())) *
+               Eigen::Quaterniond(
+                   Eigen::AngleAxisd(w * 1.2 * std::sin(1.37 * t), Eigen::Vector3d::UnitX()));
+    }
+
+    SyntheticRecording()
+    {
+        std::mt19937_64 rng(5);
+        std::normal_distribution<double> unit(0.0, 1.0);
+        const int n = 5000;
+        const Eigen::Vector3d b0 = Eigen::Vector3d(0.3, -0.2, 0.25) * kDeg;
+        const Eigen::Vector3d b1 = Eigen::Vector3d(0.6, 0.1, -0.15) * kDeg;
+        for (int k = 0; k < n; ++k) {
+            const double t = k * kDt;
+            const double f = static_cast<double>(k) / n;
+            const Eigen::Vector3d noiseW(unit(rng), unit(rng), unit(rng));
+            const Eigen::Vector3d noiseA(unit(rng), unit(rng), unit(rng));
+            gyr.push_back(meanRate(at, t, kDt) + (1 - f) * b0 + f * b1 + 0.1 * kDeg * noiseW);
+            // Linear acceleration: 2 m/s^2 horizontal bursts, 1.5 s every 7 s, in motion only.
+            const double tm = t + kDt / 2;
+            const bool burst = tm > 12 && tm < 88 && std::fmod(tm, 7.0) < 1.5;
+            const Eigen::Vector3d linear =
+                burst ? Eigen::Vector3d(2.0 * std::sin(4 * tm), 2.0 * std::cos(3 * tm), 0.5)
+                      : Eigen::Vector3d::Zero();
+            acc.push_back(at(tm).conjugate() * (Eigen::Vector3d(0, 0, 9.81) + linear) +
+                          0.02 * noiseA);
+            truth.push_back(at(t + kDt));
+        }
+    }
+
+    /// Inclination RMSE (deg) of a track over the whole recording.
+    double inclinationRmse(const std::vector<Eigen::Quaterniond>& q) const
+    {
+        double sum = 0;
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            const double e = OrientationError::between(q[i], truth[i]).inclinationDeg;
+            sum += e * e;
+        }
+        return std::sqrt(sum / static_cast<double>(q.size()));
+    }
+};
 
 std::filesystem::path broadFile(const char* name)
 {
@@ -180,7 +261,7 @@ private slots:
     void filterRejectsABriefLinearAcceleration()
     {
         // A 1 s push of 2 m/s^2 forward while level: the accelerometer tilts by 11.5 deg, the
-        // estimate (3 s low-pass in the inertial frame) by a quarter of that at most (2.5
+        // estimate (5 s low-pass in the inertial frame) by less than a fifth of that (1.61
         // measured).
         GravityFilter f(0.02);
         f.reset(Eigen::Quaterniond::Identity());
@@ -192,13 +273,81 @@ private slots:
                 worst, OrientationError::between(f.orientation(), Eigen::Quaterniond::Identity())
                            .inclinationDeg);
         }
-        QVERIFY2(worst < 3.0, qPrintable(QString::number(worst)));
+        qInfo("a 1 s push of 2 m/s^2 tilts the estimate by %.2f deg at most", worst);
+        QVERIFY2(worst < 2.0, qPrintable(QString::number(worst)));
+    }
+
+    void filterAddsTheConingTermOfAveragedRates()
+    {
+        // A gyroscope that averages the rate over each period loses the second-order coning
+        // part of the rotation; the filter adds it back (two-sample term). Heading cannot be
+        // corrected from gravity, so the total error shows it: 20 s of 1.5 rev/s coning.
+        auto truth = [](double t) { return coning(t, 1.5, 0.5); };
+        auto run = [&](bool coningTerm) {
+            GravityFilterParams p;
+            p.coningCorrection = coningTerm;
+            GravityFilter f(0.02, p);
+            f.reset(truth(0));
+            double worst = 0;
+            for (int k = 0; k < 1000; ++k) {
+                const double t = k * 0.02;
+                f.update(meanRate(truth, t, 0.02),
+                         truth(t + 0.01).conjugate() * Eigen::Vector3d(0, 0, 9.81));
+                worst = std::max(
+                    worst, OrientationError::between(f.orientation(), truth(t + 0.02)).totalDeg);
+            }
+            return worst;
+        };
+        const double with = run(true);
+        const double without = run(false);
+        qInfo("coning, worst total error: %.3f deg with the coning term, %.3f without", with,
+              without);
+        QVERIFY(with < 0.5 * without);
+    }
+
+    void smootherBeatsTheFilterWithAWanderingBias()
+    {
+        // The smoother knows both rests, so the bias ramp between them is known at every
+        // sample, and its gravity estimate does not lag.
+        const SyntheticRecording r;
+        const Eigen::Quaterniond initial = InitialAttitude::fromStillWindow(r.acc, 0, 250);
+        const double filter =
+            r.inclinationRmse(GravityFilter(SyntheticRecording::kDt).track(r.gyr, r.acc, initial));
+        const double smoother = r.inclinationRmse(
+            RecordingSmoother(SyntheticRecording::kDt).track(r.gyr, r.acc, initial));
+        const double exact = r.inclinationRmse(
+            ExactIntegrator(SyntheticRecording::kDt).track(r.gyr, r.acc, initial));
+        qInfo("synthetic 100 s, inclination RMSE: exact %.3f, filter %.3f, smoother %.3f deg",
+              exact, filter, smoother);
+        // Measured 12.3, 1.01 and 0.47: the bursts (11 deg of apparent tilt) dominate both.
+        QVERIFY(exact > 5.0);
+        QVERIFY(filter < 1.2);
+        QVERIFY(smoother < 0.6 * filter);
+        QVERIFY(smoother < 0.55);
+    }
+
+    void smootherAloneIsTheFilterLive()
+    {
+        // Fed one sample at a time (a live stream has no future) the smoother is the filter.
+        const SyntheticRecording r;
+        GravityFilter f(SyntheticRecording::kDt);
+        RecordingSmoother s(SyntheticRecording::kDt);
+        f.reset(Eigen::Quaterniond::Identity());
+        s.reset(Eigen::Quaterniond::Identity());
+        for (std::size_t i = 0; i < 1000; ++i) {
+            f.update(r.gyr[i], r.acc[i]);
+            s.update(r.gyr[i], r.acc[i]);
+        }
+        QVERIFY(f.orientation().isApprox(s.orientation(), 1e-12));
     }
 
     void registryKnowsTheEstimatorsAndOrders()
     {
         QCOMPARE(EstimatorRegistry::create("single", 0.02)->id(), std::string("single"));
         QCOMPARE(EstimatorRegistry::create("optimal", 0.02)->id(), std::string("optimal"));
+        for (const std::string& id : EstimatorRegistry::ids()) {
+            QCOMPARE(EstimatorRegistry::create(id, 0.02)->id(), id);
+        }
         auto zyx = EstimatorRegistry::create("single:Z-Y-X", 0.02);
         QVERIFY(dynamic_cast<SingleOrderEstimator*>(zyx.get())->order() == RotationOrder::ZYX);
         QVERIFY_THROWS_EXCEPTION(Error, EstimatorRegistry::create("single:Q-R-S", 0.02));
@@ -245,16 +394,19 @@ private slots:
 
     void nonFiniteInputNamesTheSample()
     {
-        auto e = EstimatorRegistry::create("exact", 0.02);
-        std::vector<Eigen::Vector3d> gyr(10, Eigen::Vector3d::Zero());
-        std::vector<Eigen::Vector3d> acc(10, Eigen::Vector3d(0, 0, 9.81));
-        gyr[7].y() = std::numeric_limits<double>::quiet_NaN();
-        try {
-            e->track(gyr, acc, Eigen::Quaterniond::Identity());
-            QFAIL("NaN accepted");
-        } catch (const FormatError& err) {
-            QCOMPARE(err.position(), std::int64_t(7));
-            QVERIFY(err.where() == Error::Where::Sample);
+        for (const std::string& id : EstimatorRegistry::ids()) {
+            auto e = EstimatorRegistry::create(id, 0.02);
+            std::vector<Eigen::Vector3d> gyr(10, Eigen::Vector3d::Zero());
+            std::vector<Eigen::Vector3d> acc(10, Eigen::Vector3d(0, 0, 9.81));
+            gyr[7].y() = std::numeric_limits<double>::quiet_NaN();
+            acc[8].x() = std::numeric_limits<double>::infinity();
+            try {
+                e->track(gyr, acc, Eigen::Quaterniond::Identity());
+                QFAIL(qPrintable(QString::fromStdString(id) + " accepted NaN"));
+            } catch (const FormatError& err) {
+                QCOMPARE(err.position(), std::int64_t(7));
+                QVERIFY(err.where() == Error::Where::Sample);
+            }
         }
         QVERIFY_THROWS_EXCEPTION(Error, EstimatorRegistry::create("nonsense", 0.02));
     }
@@ -303,14 +455,16 @@ private slots:
         // plus about 10 %. Fast rotations are where a fixed rotation order fails.
         const char* fast = "07_undisturbed_fast_rotation_B.hdf5";
         const char* tapping = "24_disturbed_tapping_A.hdf5";
-        QTest::newRow("07 single") << fast << "single" << 93.0;     // 84.90
-        QTest::newRow("07 optimal") << fast << "optimal" << 5.0;    // 4.52
-        QTest::newRow("07 exact") << fast << "exact" << 3.9;        // 3.565
-        QTest::newRow("24 single") << tapping << "single" << 19.3;  // 17.52
-        QTest::newRow("24 optimal") << tapping << "optimal" << 1.2; // 1.081
-        QTest::newRow("24 exact") << tapping << "exact" << 2.2;     // 1.962
-        QTest::newRow("07 filter") << fast << "filter" << 1.65;     // 1.494
-        QTest::newRow("24 filter") << tapping << "filter" << 0.73;  // 0.663
+        QTest::newRow("07 single") << fast << "single" << 93.0;        // 84.90
+        QTest::newRow("07 optimal") << fast << "optimal" << 5.0;       // 4.52
+        QTest::newRow("07 exact") << fast << "exact" << 3.9;           // 3.565
+        QTest::newRow("24 single") << tapping << "single" << 19.3;     // 17.52
+        QTest::newRow("24 optimal") << tapping << "optimal" << 1.2;    // 1.081
+        QTest::newRow("24 exact") << tapping << "exact" << 2.2;        // 1.962
+        QTest::newRow("07 filter") << fast << "filter" << 1.13;        // 1.027
+        QTest::newRow("24 filter") << tapping << "filter" << 0.73;     // 0.659
+        QTest::newRow("07 smoother") << fast << "smoother" << 1.06;    // 0.966
+        QTest::newRow("24 smoother") << tapping << "smoother" << 0.56; // 0.509
     }
     void estimatorsOnBroadMatchTheirMeasuredFigures()
     {

@@ -1,0 +1,47 @@
+#pragma once
+
+#include "core/io/BodyLocation.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace inertialab {
+
+/// One estimator on one node of a session with ground truth.
+struct NodeOrientationScore {
+    int id = 0;
+    BodyLocation location = BodyLocation::Waist;
+    double inclinationRmseDeg = 0.0; ///< BROAD's inclination error, RMS over every sample
+    double inclinationMaxDeg = 0.0;
+    std::size_t samples = 0;
+};
+
+/// Runs estimators on a simulated session the way the workbench does (calibration files,
+/// synchronization with zero-error compensation, initial orientation from the rest before the
+/// first motion) and scores each node against the simulator's truth (docs/algorithms.md).
+class SessionOrientationEvaluation {
+public:
+    struct Node {
+        int id = 0;
+        BodyLocation location = BodyLocation::Waist;
+        std::vector<Eigen::Vector3d> gyr;      ///< rad/s, synchronized, zero error removed
+        std::vector<Eigen::Vector3d> acc;      ///< m/s^2
+        std::vector<Eigen::Quaterniond> truth; ///< node to earth, per sample
+        Eigen::Quaterniond initial = Eigen::Quaterniond::Identity();
+    };
+    struct Prepared {
+        double rateHz = 50.0;
+        std::vector<Node> nodes;
+    };
+    /// Throws the loaders' errors, SyncError, or FormatError when the session has no
+    /// ground_truth/ or a node is missing from it.
+    static Prepared prepare(const std::filesystem::path& sessionFolder);
+    /// Per node, in the session's order. Throws Error for an unknown estimator id.
+    static std::vector<NodeOrientationScore> score(const Prepared& data,
+                                                   const std::string& estimatorId);
+};
+
+} // namespace inertialab

@@ -1,0 +1,135 @@
+#include "core/io/GroundTruth.h"
+
+#include "core/Error.h"
+#include "core/io/JsonText.h"
+#include "core/io/TextFile.h"
+
+#include <charconv>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace inertialab {
+
+namespace {
+
+std::filesystem::path truthFolder(const std::filesystem::path& session)
+{
+    return session / "ground_truth";
+}
+
+Eigen::Quaterniond quaternionFrom(const nlohmann::json& wxyz, const std::filesystem::path& file,
+                                  int id)
+{
+    if (!wxyz.is_array() || wxyz.size() != 4) {
+        throw FormatError("node " + std::to_string(id) +
+                              ": mount_rotation_wxyz should be four numbers (w, x, y, z).",
+                          file);
+    }
+    return Eigen::Quaterniond(wxyz[0].get<double>(), wxyz[1].get<double>(), wxyz[2].get<double>(),
+                              wxyz[3].get<double>())
+        .normalized();
+}
+
+} // namespace
+
+bool GroundTruth::existsIn(const std::filesystem::path& sessionFolder)
+{
+    return std::filesystem::is_regular_file(truthFolder(sessionFolder) / "truth.json");
+}
+
+const GroundTruthNode* GroundTruth::node(int id) const
+{
+    for (const GroundTruthNode& n : nodes_) {
+        if (n.id == id) {
+            return &n;
+        }
+    }
+    return nullptr;
+}
+
+GroundTruth GroundTruth::load(const std::filesystem::path& sessionFolder)
+{
+    GroundTruth truth;
+    const std::filesystem::path jsonFile = truthFolder(sessionFolder) / "truth.json";
+    const nlohmann::json j = JsonText::load(jsonFile);
+    try {
+        truth.rateHz_ = j.at("rate_hz").get<double>();
+        for (const nlohmann::json& n : j.at("nodes")) {
+            GroundTruthNode node;
+            node.id = n.at("id").get<int>();
+            const auto location = bodyLocationFromKey(n.at("location").get<std::string>());
+            const auto segment = segmentFromKey(n.at("segment").get<std::string>());
+            if (!location || !segment) {
+                throw FormatError("node " + std::to_string(node.id) +
+                                      " has an unknown location or segment.",
+                                  jsonFile);
+            }
+            node.location = *location;
+            node.segment = *segment;
+            node.startTimeS = n.at("start_time_s").get<double>();
+            node.mountRotation = quaternionFrom(n.at("mount_rotation_wxyz"), jsonFile, node.id);
+            truth.nodes_.push_back(node);
+        }
+    } catch (const nlohmann::json::exception& e) {
+        throw FormatError(std::string("not a ground-truth file as the simulator writes it (") +
+                              e.what() + ").",
+                          jsonFile);
+    }
+
+    // segments.csv: frame, time_ns, then w x y z per segment in kAllSegments order.
+    const std::filesystem::path csvFile = truthFolder(sessionFolder) / "segments.csv";
+    const std::string text = TextFile::readAll(csvFile);
+    TextFile::LineCursor lines(text);
+    std::string expected = "frame,time_ns";
+    for (Segment s : kAllSegments) {
+        for (const char* c : {"qw", "qx", "qy", "qz"}) {
+            expected.append(",").append(toKey(s)).append("_").append(c);
+        }
+    }
+    if (!lines.next() || lines.line() != expected) {
+        throw FormatError("the header should be \"frame,time_ns,pelvis_qw,...\" with w, x, y, z "
+                          "for every segment.",
+                          csvFile, 1, Error::Where::Line);
+    }
+    constexpr std::size_t kColumns = 2 + 4 * kSegmentCount;
+    double values[kColumns];
+    while (lines.next()) {
+        const std::string_view line = lines.line();
+        if (line.empty()) {
+            continue;
+        }
+        std::size_t column = 0;
+        const char* p = line.data();
+        const char* end = line.data() + line.size();
+        while (column < kColumns) {
+            const auto [next, ec] = std::from_chars(p, end, values[column]);
+            if (ec != std::errc() || (next != end && *next != ',')) {
+                throw FormatError("value " + std::to_string(column + 1) +
+                                      " is not a number; expected " + std::to_string(kColumns) +
+                                      " numbers.",
+                                  csvFile, lines.lineNumber(), Error::Where::Line);
+            }
+            ++column;
+            p = next == end ? end : next + 1;
+            if (next == end) {
+                break;
+            }
+        }
+        if (column != kColumns || p != end) {
+            throw FormatError("expected " + std::to_string(kColumns) + " values.", csvFile,
+                              lines.lineNumber(), Error::Where::Line);
+        }
+        if (static_cast<std::size_t>(values[0]) != truth.frames()) {
+            throw FormatError("frames should count up from 0 without gaps; expected frame " +
+                                  std::to_string(truth.frames()) + ".",
+                              csvFile, lines.lineNumber(), Error::Where::Line);
+        }
+        for (std::size_t s = 0; s < kSegmentCount; ++s) {
+            const double* q = values + 2 + 4 * s;
+            truth.segments_.emplace_back(Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized());
+        }
+    }
+    return truth;
+}
+
+} // namespace inertialab
