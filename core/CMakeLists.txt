@@ -35,6 +35,7 @@ add_library(inertialab_core STATIC
   orientation/OptimalOrderEstimator.cpp
   orientation/OrientationEstimator.cpp
   orientation/RecordingSmoother.cpp
+  orientation/SessionOrientation.cpp
   orientation/RotationOrder.cpp
   orientation/SingleOrderEstimator.cpp
   simulate/AdlLibrary.cpp
@@ -56,7 +57,9 @@ add_library(inertialab_core STATIC
 # Headers are included as "core/...", so the include root is the source root.
 target_include_directories(inertialab_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(inertialab_core PUBLIC cxx_std_20)
-target_link_libraries(inertialab_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(inertialab_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+                                             Threads::Threads)
 # BROAD trials are HDF5; Debian's serial flavour (not the MPI one VTK pulls in).
 target_link_libraries(inertialab_core PRIVATE PkgConfig::HDF5)
 set_target_properties(inertialab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

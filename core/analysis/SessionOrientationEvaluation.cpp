@@ -3,10 +3,8 @@
 #include "core/Error.h"
 #include "core/analysis/OrientationError.h"
 #include "core/io/GroundTruth.h"
-#include "core/orientation/EstimatorRegistry.h"
-#include "core/orientation/InitialAttitude.h"
+#include "core/orientation/SessionOrientation.h"
 #include "core/session/Session.h"
-#include "core/sync/MotionOnsetDetector.h"
 #include "core/sync/SessionSynchronizer.h"
 
 #include <algorithm>
@@ -43,6 +41,12 @@ SessionOrientationEvaluation::prepare(const std::filesystem::path& sessionFolder
         // own sample k was taken at start_time_s + k / rate, which is a truth frame.
         const std::int64_t first = std::llround(t->startTimeS * truth.rateHz()) +
                                    synced.report.commonBeginSample - r.delaySamples;
+        if (first < 0) {
+            throw FormatError("node " + std::to_string(s.id) +
+                                  " starts before the ground truth's first frame; the truth "
+                                  "does not belong to these recordings.",
+                              session.folder() / "ground_truth" / "truth.json");
+        }
         const std::size_t count = std::min<std::size_t>(
             s.stream.size(), static_cast<std::size_t>(std::max<std::int64_t>(
                                  0, static_cast<std::int64_t>(truth.frames()) - first)));
@@ -51,14 +55,6 @@ SessionOrientationEvaluation::prepare(const std::filesystem::path& sessionFolder
             n.acc.push_back(s.stream.acc[j]);
             n.truth.push_back(truth.nodeOrientation(*t, static_cast<std::size_t>(first) + j));
         }
-        // The still lead-in: gravity over the rest before the first motion.
-        CalibratedStream head;
-        head.gyr = n.gyr;
-        head.acc = n.acc;
-        head.time.assign(n.gyr.size(), 0);
-        const auto onset = MotionOnsetDetector().find(head);
-        n.initial =
-            InitialAttitude::fromStillWindow(n.acc, 0, onset ? onset->sample : n.acc.size());
         p.nodes.push_back(std::move(n));
     }
     return p;
@@ -67,10 +63,15 @@ SessionOrientationEvaluation::prepare(const std::filesystem::path& sessionFolder
 std::vector<NodeOrientationScore>
 SessionOrientationEvaluation::score(const Prepared& data, const std::string& estimatorId)
 {
-    std::vector<NodeOrientationScore> out;
+    std::vector<NodeSignals> signals;
     for (const Node& n : data.nodes) {
-        const auto estimator = EstimatorRegistry::create(estimatorId, 1.0 / data.rateHz);
-        const std::vector<Eigen::Quaterniond> q = estimator->track(n.gyr, n.acc, n.initial);
+        signals.push_back({n.id, &n.gyr, &n.acc});
+    }
+    const auto tracks = SessionOrientation::run(signals, estimatorId, data.rateHz);
+    std::vector<NodeOrientationScore> out;
+    for (std::size_t k = 0; k < data.nodes.size(); ++k) {
+        const Node& n = data.nodes[k];
+        const std::vector<Eigen::Quaterniond>& q = tracks[k];
         NodeOrientationScore s;
         s.id = n.id;
         s.location = n.location;

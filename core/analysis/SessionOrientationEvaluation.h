@@ -20,8 +20,8 @@ struct NodeOrientationScore {
 };
 
 /// Runs estimators on a simulated session the way the workbench does (calibration files,
-/// synchronization with zero-error compensation, initial orientation from the rest before the
-/// first motion) and scores each node against the simulator's truth (docs/algorithms.md).
+/// synchronization with zero-error compensation, SessionOrientation) and scores each node
+/// against the simulator's truth (docs/algorithms.md).
 class SessionOrientationEvaluation {
 public:
     struct Node {
@@ -30,7 +30,6 @@ public:
         std::vector<Eigen::Vector3d> gyr;      ///< rad/s, synchronized, zero error removed
         std::vector<Eigen::Vector3d> acc;      ///< m/s^2
         std::vector<Eigen::Quaterniond> truth; ///< node to earth, per sample
-        Eigen::Quaterniond initial = Eigen::Quaterniond::Identity();
     };
     struct Prepared {
         double rateHz = 50.0;

@@ -32,7 +32,7 @@ public:
 
     Value filter(const Value& x)
     {
-        const Value y = b0_ * x + z1_;
+        Value y = b0_ * x + z1_;
         z1_ = b1_ * x - a1_ * y + z2_;
         z2_ = b2_ * x - a2_ * y;
         return y;

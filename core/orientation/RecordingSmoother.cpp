@@ -74,7 +74,7 @@ std::vector<Eigen::Vector3d> RecordingSmoother::restBias(const std::vector<Eigen
         for (; i < n && rest[i] != 0; ++i) {
             sum += gyr[i];
         }
-        const double count = static_cast<double>(i - begin);
+        const auto count = static_cast<double>(i - begin);
         knots.push_back({0.5 * static_cast<double>(begin + i - 1), sum / count});
     }
     std::vector<Eigen::Vector3d> bias(n, Eigen::Vector3d::Zero());

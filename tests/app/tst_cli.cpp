@@ -2,6 +2,7 @@
 #include "tests/support/SyntheticRecording.h"
 #include "tests/support/TestSessionWriter.h"
 
+#include <QDir>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -254,6 +255,30 @@ private slots:
             {"benchmark", "broad", data + "24_disturbed_tapping_A.hdf5", "--algorithms", "magic"});
         QCOMPARE(unknown.exitCode, 1);
         QVERIFY(unknown.err.contains("unknown orientation estimator"));
+    }
+
+    void benchmarkSessionsScoresEveryNodeAgainstTheTruth()
+    {
+        QTemporaryDir dir;
+        const QString session = dir.filePath("adl6");
+        QCOMPARE(cli({"simulate", "--adl", "6", "--seed", "3", "-o", session}).exitCode, 0);
+        const Run r =
+            cli({"benchmark", "sessions", session, "--algorithms", "filter,smoother", "--json"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject root = QJsonDocument::fromJson(r.out).object();
+        const QJsonObject results = root["sessions"].toArray()[0].toObject()["results"].toObject();
+        QCOMPARE(results["smoother"].toObject()["nodes"].toArray().size(), 10);
+        const double filter =
+            root["mean"].toObject()["filter"].toObject()["inclination_rmse_deg"].toDouble();
+        const double smoother =
+            root["mean"].toObject()["smoother"].toObject()["inclination_rmse_deg"].toDouble();
+        QVERIFY2(smoother > 0.1 && smoother < filter && filter < 1.5,
+                 qPrintable(QString("%1 %2").arg(filter).arg(smoother)));
+        // A session without ground truth: one sentence, exit 1.
+        QDir(session + "/ground_truth").removeRecursively();
+        const Run bad = cli({"benchmark", "sessions", session});
+        QCOMPARE(bad.exitCode, 1);
+        QVERIFY2(bad.err.contains("no ground_truth/truth.json"), bad.err.constData());
     }
 
     void badCellIsReportedWithLine()

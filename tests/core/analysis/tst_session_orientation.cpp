@@ -134,7 +134,7 @@ private slots:
             QVERIFY(n->mountRotation.isApprox(p.mount.rotation, 1e-9) ||
                     n->mountRotation.coeffs().isApprox(-p.mount.rotation.coeffs(), 1e-9));
         }
-        QVERIFY(truth.frames() > 50 * 20);
+        QVERIFY(truth.frames() > std::size_t{1000});
         QVERIFY(std::abs(truth.segment(Segment::Pelvis, 0).norm() - 1.0) < 1e-12);
         QVERIFY(truth.node(99) == nullptr);
     }

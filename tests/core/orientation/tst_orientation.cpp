@@ -112,15 +112,15 @@ struct SyntheticRecording {
             const double f = static_cast<double>(k) / n;
             const Eigen::Vector3d noiseW(unit(rng), unit(rng), unit(rng));
             const Eigen::Vector3d noiseA(unit(rng), unit(rng), unit(rng));
-            gyr.push_back(meanRate(at, t, kDt) + (1 - f) * b0 + f * b1 + 0.1 * kDeg * noiseW);
+            gyr.emplace_back(meanRate(at, t, kDt) + (1 - f) * b0 + f * b1 + 0.1 * kDeg * noiseW);
             // Linear acceleration: 2 m/s^2 horizontal bursts, 1.5 s every 7 s, in motion only.
             const double tm = t + kDt / 2;
             const bool burst = tm > 12 && tm < 88 && std::fmod(tm, 7.0) < 1.5;
             const Eigen::Vector3d linear =
                 burst ? Eigen::Vector3d(2.0 * std::sin(4 * tm), 2.0 * std::cos(3 * tm), 0.5)
                       : Eigen::Vector3d::Zero();
-            acc.push_back(at(tm).conjugate() * (Eigen::Vector3d(0, 0, 9.81) + linear) +
-                          0.02 * noiseA);
+            acc.emplace_back(at(tm).conjugate() * (Eigen::Vector3d(0, 0, 9.81) + linear) +
+                             0.02 * noiseA);
             truth.push_back(at(t + kDt));
         }
     }

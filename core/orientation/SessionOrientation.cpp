@@ -1,0 +1,107 @@
+#include "core/orientation/SessionOrientation.h"
+
+#include "core/Error.h"
+#include "core/orientation/EstimatorRegistry.h"
+#include "core/orientation/InitialAttitude.h"
+#include "core/sync/MotionOnsetDetector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+namespace inertialab {
+
+Eigen::Quaterniond SessionOrientation::initialOf(const std::vector<Eigen::Vector3d>& gyr,
+                                                 const std::vector<Eigen::Vector3d>& acc,
+                                                 double rateHz)
+{
+    // The first motion start lies within the lead-in; two minutes are enough to find it
+    // without copying a whole day.
+    const std::size_t head =
+        std::min(gyr.size(), static_cast<std::size_t>(std::lround(120.0 * rateHz)));
+    CalibratedStream s;
+    s.gyr.assign(gyr.begin(), gyr.begin() + static_cast<std::ptrdiff_t>(head));
+    s.acc.assign(acc.begin(), acc.begin() + static_cast<std::ptrdiff_t>(head));
+    s.time.assign(head, 0);
+    const auto onset = MotionOnsetDetector().find(s);
+    const auto minimum = static_cast<std::size_t>(std::lround(0.5 * rateHz));
+    const std::size_t end = onset ? std::max(onset->sample, minimum) : acc.size();
+    return InitialAttitude::fromStillWindow(acc, 0, end);
+}
+
+std::vector<std::vector<Eigen::Quaterniond>>
+SessionOrientation::run(const std::vector<NodeSignals>& nodes, const std::string& estimatorId,
+                        double rateHz, const Options& options)
+{
+    EstimatorRegistry::create(estimatorId, 1.0 / rateHz); // an unknown id fails here, at once
+    std::vector<std::vector<Eigen::Quaterniond>> out(nodes.size());
+    std::atomic<std::size_t> next{0};
+    std::size_t done = 0;
+    std::mutex mutex;
+    std::exception_ptr failure;
+    bool cancelled = false;
+    auto work = [&] {
+        for (;;) {
+            const std::size_t i = next++;
+            if (i >= nodes.size()) {
+                return;
+            }
+            {
+                const std::lock_guard lock(mutex);
+                if (failure || cancelled) {
+                    return;
+                }
+                if (options.cancel != nullptr && options.cancel->load()) {
+                    cancelled = true;
+                    return;
+                }
+            }
+            try {
+                const NodeSignals& n = nodes[i];
+                const auto estimator = EstimatorRegistry::create(estimatorId, 1.0 / rateHz);
+                out[i] = estimator->track(*n.gyr, *n.acc, initialOf(*n.gyr, *n.acc, rateHz));
+            } catch (const Error& e) {
+                const std::lock_guard lock(mutex);
+                if (!failure) {
+                    failure = std::make_exception_ptr(
+                        FormatError("node " + std::to_string(nodes[i].id) + ", " + e.sentence(),
+                                    e.file(), e.position(), e.where()));
+                }
+                return;
+            } catch (...) {
+                const std::lock_guard lock(mutex);
+                if (!failure) {
+                    failure = std::current_exception();
+                }
+                return;
+            }
+            const std::lock_guard lock(mutex);
+            ++done;
+            if (options.progress) {
+                options.progress(done, nodes.size());
+            }
+        }
+    };
+    const unsigned hardware = std::max(1U, std::thread::hardware_concurrency());
+    const auto threads = static_cast<std::size_t>(
+        std::min<std::size_t>(options.threads == 0 ? hardware : options.threads, nodes.size()));
+    std::vector<std::thread> workers;
+    for (std::size_t t = 1; t < threads; ++t) {
+        workers.emplace_back(work);
+    }
+    work();
+    for (std::thread& w : workers) {
+        w.join();
+    }
+    if (failure) {
+        std::rethrow_exception(failure);
+    }
+    if (cancelled) {
+        throw Cancelled{};
+    }
+    return out;
+}
+
+} // namespace inertialab
