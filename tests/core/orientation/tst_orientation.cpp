@@ -9,12 +9,14 @@
 #include "core/orientation/InitialAttitude.h"
 #include "core/orientation/OptimalOrderEstimator.h"
 #include "core/orientation/RecordingSmoother.h"
+#include "core/orientation/SessionOrientation.h"
 #include "core/orientation/SingleOrderEstimator.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -339,6 +341,66 @@ private slots:
             s.update(r.gyr[i], r.acc[i]);
         }
         QVERIFY(f.orientation().isApprox(s.orientation(), 1e-12));
+    }
+
+    void sessionOrientationRunsNodesInParallelAsAlone()
+    {
+        // Three nodes on two threads give what each node gives on its own; progress counts
+        // them; a NaN names its node and sample; a cancel stops the run.
+        const SyntheticRecording r;
+        std::vector<Eigen::Vector3d> turned = r.gyr;
+        for (Eigen::Vector3d& w : turned) {
+            w = Eigen::Vector3d(w.y(), -w.x(), w.z());
+        }
+        const std::vector<NodeSignals> nodes = {
+            {1, &r.gyr, &r.acc}, {2, &turned, &r.acc}, {3, &r.gyr, &r.acc}};
+        SessionOrientation::Options options;
+        options.threads = 2;
+        std::vector<std::size_t> progress;
+        options.progress = [&](std::size_t done, std::size_t all) {
+            QCOMPARE(all, std::size_t(3));
+            progress.push_back(done);
+        };
+        const auto tracks = SessionOrientation::run(nodes, "smoother", 50.0, options);
+        QCOMPARE(progress, (std::vector<std::size_t>{1, 2, 3}));
+        QCOMPARE(tracks.size(), std::size_t(3));
+        const Eigen::Quaterniond initial = SessionOrientation::initialOf(r.gyr, r.acc, 50.0);
+        const auto alone = RecordingSmoother(SyntheticRecording::kDt).track(turned, r.acc, initial);
+        QCOMPARE(tracks[1].size(), alone.size());
+        for (std::size_t i = 0; i < alone.size(); i += 97) {
+            QVERIFY(tracks[1][i].isApprox(alone[i], 1e-15));
+        }
+        QVERIFY(tracks[0].back().isApprox(tracks[2].back(), 1e-15));
+
+        std::vector<Eigen::Vector3d> broken = r.gyr;
+        broken[321].z() = std::numeric_limits<double>::quiet_NaN();
+        const std::vector<NodeSignals> withNan = {{1, &r.gyr, &r.acc}, {7, &broken, &r.acc}};
+        try {
+            SessionOrientation::run(withNan, "filter", 50.0);
+            QFAIL("NaN accepted");
+        } catch (const FormatError& e) {
+            QVERIFY2(e.sentence().starts_with("node 7, sample 321"), e.what());
+            QCOMPARE(e.position(), std::int64_t(321));
+        }
+        std::atomic<bool> cancel{true};
+        options.cancel = &cancel;
+        QVERIFY_THROWS_EXCEPTION(SessionOrientation::Cancelled,
+                                 SessionOrientation::run(nodes, "filter", 50.0, options));
+        QVERIFY_THROWS_EXCEPTION(Error, SessionOrientation::run(nodes, "nonsense", 50.0));
+    }
+
+    void initialAttitudeComesFromTheRestBeforeTheFirstMotion()
+    {
+        // Level for 10 s, then the synthetic motion: the initial orientation is level (the
+        // truth at the start), whatever the accelerometer reads later.
+        const SyntheticRecording r;
+        const Eigen::Quaterniond q = SessionOrientation::initialOf(r.gyr, r.acc, 50.0);
+        QVERIFY(OrientationError::between(q, r.truth.front()).inclinationDeg < 0.05);
+        // A node that never moves: gravity over the whole recording.
+        const std::vector<Eigen::Vector3d> still(100, Eigen::Vector3d::Zero());
+        const std::vector<Eigen::Vector3d> tilted(100, Eigen::Vector3d(0, 9.81, 0));
+        const Eigen::Quaterniond side = SessionOrientation::initialOf(still, tilted, 50.0);
+        QVERIFY(((side * Eigen::Vector3d::UnitY()) - Eigen::Vector3d::UnitZ()).norm() < 1e-12);
     }
 
     void registryKnowsTheEstimatorsAndOrders()
