@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace inertialab {
 
@@ -24,6 +25,12 @@ SessionOrientationEvaluation::prepare(const std::filesystem::path& sessionFolder
     const GroundTruth truth = GroundTruth::load(session.folder());
     Prepared p;
     p.rateHz = session.manifest().samplingRateHz;
+    if (std::abs(truth.rateHz() - p.rateHz) > 1e-9) {
+        throw FormatError("the truth has " + std::to_string(truth.rateHz()) +
+                              " frames per second but the session samples at " +
+                              std::to_string(p.rateHz) + " Hz.",
+                          session.folder() / "ground_truth" / "truth.json");
+    }
     const SynchronizedSession synced =
         SessionSynchronizer({}, p.rateHz).run(SessionSynchronizer::inputsOf(session));
     for (std::size_t i = 0; i < synced.nodes.size(); ++i) {
@@ -34,26 +41,40 @@ SessionOrientationEvaluation::prepare(const std::filesystem::path& sessionFolder
             throw FormatError("node " + std::to_string(s.id) + " is not in the ground truth.",
                               session.folder() / "ground_truth" / "truth.json");
         }
+        const std::filesystem::path truthFile = session.folder() / "ground_truth" / "truth.json";
+        if (t->clockPpm != 0.0 || r.resampled) {
+            throw FormatError("node " + std::to_string(s.id) + "'s clock runs off (" +
+                                  std::to_string(t->clockPpm) +
+                                  " ppm); scoring against the truth needs exact clocks "
+                                  "(simulate without --clock-ppm).",
+                              truthFile);
+        }
         Node n;
         n.id = s.id;
         n.location = r.location;
-        // Synchronized sample j is the node's own sample j + (common begin - its delay); its
-        // own sample k was taken at start_time_s + k / rate, which is a truth frame.
-        const std::int64_t first = std::llround(t->startTimeS * truth.rateHz()) +
-                                   synced.report.commonBeginSample - r.delaySamples;
-        if (first < 0) {
-            throw FormatError("node " + std::to_string(s.id) +
-                                  " starts before the ground truth's first frame; the truth "
-                                  "does not belong to these recordings.",
-                              session.folder() / "ground_truth" / "truth.json");
+        // Synchronized sample j is the node's own sample k = j + (common begin - its delay),
+        // taken at start_time_s + k / rate of session time, between two truth frames.
+        const std::int64_t firstOwn = synced.report.commonBeginSample - r.delaySamples;
+        const double lastS =
+            t->startTimeS +
+            static_cast<double>(firstOwn + static_cast<std::int64_t>(s.stream.size()) - 1) /
+                p.rateHz;
+        const double truthEndS = static_cast<double>(truth.frames() - 1) / truth.rateHz();
+        if (firstOwn < 0 || lastS > truthEndS + 1.0 / truth.rateHz()) {
+            throw FormatError("node " + std::to_string(s.id) + "'s samples run to " +
+                                  std::to_string(lastS) + " s but the truth ends at " +
+                                  std::to_string(truthEndS) +
+                                  " s; the truth does not belong to these recordings.",
+                              session.folder() / "ground_truth" / "segments.csv");
         }
-        const std::size_t count = std::min<std::size_t>(
-            s.stream.size(), static_cast<std::size_t>(std::max<std::int64_t>(
-                                 0, static_cast<std::int64_t>(truth.frames()) - first)));
-        for (std::size_t j = 0; j < count; ++j) {
-            n.gyr.push_back(s.stream.gyr[j]);
-            n.acc.push_back(s.stream.acc[j]);
-            n.truth.push_back(truth.nodeOrientation(*t, static_cast<std::size_t>(first) + j));
+        n.gyr = s.stream.gyr;
+        n.acc = s.stream.acc;
+        n.truth.reserve(n.gyr.size());
+        for (std::size_t j = 0; j < n.gyr.size(); ++j) {
+            const double timeS =
+                t->startTimeS +
+                static_cast<double>(firstOwn + static_cast<std::int64_t>(j)) / p.rateHz;
+            n.truth.push_back(truth.nodeOrientationAt(*t, timeS));
         }
         p.nodes.push_back(std::move(n));
     }
@@ -82,7 +103,8 @@ SessionOrientationEvaluation::score(const Prepared& data, const std::string& est
             s.inclinationMaxDeg = std::max(s.inclinationMaxDeg, e);
         }
         s.samples = q.size();
-        s.inclinationRmseDeg = q.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(q.size()));
+        s.inclinationRmseDeg = q.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                         : std::sqrt(sum / static_cast<double>(q.size()));
         out.push_back(s);
     }
     return out;

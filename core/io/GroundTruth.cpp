@@ -4,7 +4,9 @@
 #include "core/io/JsonText.h"
 #include "core/io/TextFile.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -32,6 +34,16 @@ Eigen::Quaterniond quaternionFrom(const nlohmann::json& wxyz, const std::filesys
 
 } // namespace
 
+Eigen::Quaterniond GroundTruth::nodeOrientationAt(const GroundTruthNode& n, double timeS) const
+{
+    const double x = std::clamp(timeS * rateHz_, 0.0, static_cast<double>(frames() - 1));
+    const auto f = static_cast<std::size_t>(x);
+    if (f + 1 >= frames()) {
+        return nodeOrientation(n, frames() - 1);
+    }
+    return nodeOrientation(n, f).slerp(x - static_cast<double>(f), nodeOrientation(n, f + 1));
+}
+
 bool GroundTruth::existsIn(const std::filesystem::path& sessionFolder)
 {
     return std::filesystem::is_regular_file(truthFolder(sessionFolder) / "truth.json");
@@ -52,8 +64,14 @@ GroundTruth GroundTruth::load(const std::filesystem::path& sessionFolder)
     GroundTruth truth;
     const std::filesystem::path jsonFile = truthFolder(sessionFolder) / "truth.json";
     const nlohmann::json j = JsonText::load(jsonFile);
+    std::size_t expectedFrames = 0;
     try {
+        expectedFrames = j.at("frames").get<std::size_t>();
         truth.rateHz_ = j.at("rate_hz").get<double>();
+        if (!(truth.rateHz_ > 0.0) || !std::isfinite(truth.rateHz_)) {
+            throw FormatError("rate_hz should be a positive number of frames per second.",
+                              jsonFile);
+        }
         for (const nlohmann::json& n : j.at("nodes")) {
             GroundTruthNode node;
             node.id = n.at("id").get<int>();
@@ -67,6 +85,7 @@ GroundTruth GroundTruth::load(const std::filesystem::path& sessionFolder)
             node.location = *location;
             node.segment = *segment;
             node.startTimeS = n.at("start_time_s").get<double>();
+            node.clockPpm = n.value("clock_ppm", 0.0);
             node.mountRotation = quaternionFrom(n.at("mount_rotation_wxyz"), jsonFile, node.id);
             truth.nodes_.push_back(node);
         }
@@ -119,15 +138,33 @@ GroundTruth GroundTruth::load(const std::filesystem::path& sessionFolder)
             throw FormatError("expected " + std::to_string(kColumns) + " values.", csvFile,
                               lines.lineNumber(), Error::Where::Line);
         }
-        if (static_cast<std::size_t>(values[0]) != truth.frames()) {
+        for (const double v : values) {
+            if (!std::isfinite(v)) {
+                throw FormatError("every value should be a finite number.", csvFile,
+                                  lines.lineNumber(), Error::Where::Line);
+            }
+        }
+        if (values[0] != static_cast<double>(truth.frames())) {
             throw FormatError("frames should count up from 0 without gaps; expected frame " +
                                   std::to_string(truth.frames()) + ".",
                               csvFile, lines.lineNumber(), Error::Where::Line);
         }
         for (std::size_t s = 0; s < kSegmentCount; ++s) {
             const double* q = values + 2 + 4 * s;
-            truth.segments_.emplace_back(Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized());
+            const Eigen::Quaterniond quat(q[0], q[1], q[2], q[3]);
+            if (std::abs(quat.norm() - 1.0) > 1e-3) {
+                throw FormatError(std::string(toKey(kAllSegments[s])) +
+                                      " is not a unit quaternion (w, x, y, z).",
+                                  csvFile, lines.lineNumber(), Error::Where::Line);
+            }
+            truth.segments_.push_back(quat.normalized());
         }
+    }
+    if (truth.frames() != expectedFrames) {
+        throw FormatError("the file has " + std::to_string(truth.frames()) +
+                              " frames but truth.json says " + std::to_string(expectedFrames) +
+                              "; it was cut short or does not belong to this session.",
+                          csvFile);
     }
     return truth;
 }

@@ -15,6 +15,7 @@ struct GroundTruthNode {
     BodyLocation location = BodyLocation::Waist;
     Segment segment = Segment::Pelvis;
     double startTimeS = 0.0; ///< session time of its first sample
+    double clockPpm = 0.0;   ///< its crystal's error (0: exact)
     Eigen::Quaterniond mountRotation = Eigen::Quaterniond::Identity(); ///< node to segment
 };
 
@@ -43,6 +44,8 @@ public:
     {
         return segment(n.segment, frame) * n.mountRotation;
     }
+    /// The same at a session time between frames (s, within the frames), by slerp.
+    Eigen::Quaterniond nodeOrientationAt(const GroundTruthNode& n, double timeS) const;
 
 private:
     double rateHz_ = 50.0;

@@ -35,6 +35,8 @@ public:
     Eigen::Quaterniond orientation() const override { return correction_ * strapdown_; }
     Eigen::Vector3d biasRadS() const { return bias_; }
     bool atRest() const { return restS_ >= params_.restMinS; }
+    /// How long the node has been still so far, s (a multiple of the period).
+    double stillS() const { return restS_; }
 
 private:
     GravityFilterParams params_;

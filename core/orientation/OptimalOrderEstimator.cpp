@@ -45,6 +45,7 @@ OptimalOrderEstimator::track(const std::vector<Eigen::Vector3d>& gyr,
                              const std::vector<Eigen::Vector3d>& acc,
                              const Eigen::Quaterniond& initial)
 {
+    requireSameLength(gyr, acc);
     orders_.clear();
     orders_.reserve(gyr.size()); // no allocation inside the loop
     std::vector<Eigen::Quaterniond> out(gyr.size());

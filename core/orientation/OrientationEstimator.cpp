@@ -8,6 +8,7 @@ std::vector<Eigen::Quaterniond> OrientationEstimator::track(const std::vector<Ei
                                                             const std::vector<Eigen::Vector3d>& acc,
                                                             const Eigen::Quaterniond& initial)
 {
+    requireSameLength(gyr, acc);
     std::vector<Eigen::Quaterniond> out(gyr.size());
     reset(initial);
     for (std::size_t i = 0; i < gyr.size(); ++i) {
@@ -16,6 +17,16 @@ std::vector<Eigen::Quaterniond> OrientationEstimator::track(const std::vector<Ei
         out[i] = orientation();
     }
     return out;
+}
+
+void OrientationEstimator::requireSameLength(const std::vector<Eigen::Vector3d>& gyr,
+                                             const std::vector<Eigen::Vector3d>& acc)
+{
+    if (gyr.size() != acc.size()) {
+        throw Error("the gyroscope has " + std::to_string(gyr.size()) +
+                    " samples but the accelerometer " + std::to_string(acc.size()) +
+                    "; an orientation needs both at every sample.");
+    }
 }
 
 void OrientationEstimator::requireFinite(const Eigen::Vector3d& gyr, const Eigen::Vector3d& acc,

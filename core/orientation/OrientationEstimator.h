@@ -30,6 +30,9 @@ public:
                                                   const Eigen::Quaterniond& initial);
 
 protected:
+    /// Throws Error when the two differ in length.
+    static void requireSameLength(const std::vector<Eigen::Vector3d>& gyr,
+                                  const std::vector<Eigen::Vector3d>& acc);
     /// Throws FormatError naming the sample when either value is NaN or Inf.
     static void requireFinite(const Eigen::Vector3d& gyr, const Eigen::Vector3d& acc,
                               std::size_t sample);

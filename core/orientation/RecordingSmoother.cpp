@@ -19,6 +19,7 @@ std::vector<Eigen::Quaterniond> RecordingSmoother::track(const std::vector<Eigen
                                                          const std::vector<Eigen::Vector3d>& acc,
                                                          const Eigen::Quaterniond& initial)
 {
+    requireSameLength(gyr, acc);
     for (std::size_t i = 0; i < gyr.size(); ++i) {
         requireFinite(gyr[i], acc[i], i);
     }
@@ -36,27 +37,37 @@ std::vector<char> RecordingSmoother::findRests(const std::vector<Eigen::Vector3d
     const std::size_t n = gyr.size();
     std::vector<char> rest(n, 0);
     forward_.reset(initial);
+    // The detector says "rest" once the body has been still for restMinS: the samples of that
+    // still run before it were at rest too. Its low-passed gyro lags by restFilterTauS, so it
+    // lets go of a rest that long after the motion began: those samples are dropped.
+    const auto trim = static_cast<std::size_t>(std::lround(params_.restEndTrimS / periodS_));
+    bool wasAtRest = false;
+    std::size_t runBegin = 0;
+    auto closeRun = [&](std::size_t end) {
+        const std::size_t last = end > runBegin + trim ? end - trim : runBegin;
+        std::fill(rest.begin() + static_cast<std::ptrdiff_t>(runBegin),
+                  rest.begin() + static_cast<std::ptrdiff_t>(last), 1);
+    };
     for (std::size_t i = 0; i < n; ++i) {
         forward_.update(gyr[i], acc[i]);
-        rest[i] = forward_.atRest() ? 1 : 0;
-    }
-    // The detector says "rest" once the body has been still for restMinS; those samples were
-    // still too.
-    const auto delay = static_cast<std::size_t>(std::lround(params_.forward.restMinS / periodS_));
-    std::size_t remaining = 0;
-    for (std::size_t i = n; i-- > 0;) {
-        if (rest[i] != 0) {
-            remaining = delay;
-        } else if (remaining > 0) {
-            rest[i] = 1;
-            --remaining;
+        const bool atRest = forward_.atRest();
+        if (atRest && !wasAtRest) {
+            const auto still = static_cast<std::size_t>(std::lround(forward_.stillS() / periodS_));
+            runBegin = i + 1 >= still ? i + 1 - still : 0;
+        } else if (!atRest && wasAtRest) {
+            closeRun(i);
         }
+        wasAtRest = atRest;
     }
+    if (wasAtRest) {
+        closeRun(n + trim); // a rest that lasts to the end is not cut short
+    }
+    forwardBias_ = forward_.biasRadS();
     return rest;
 }
 
 std::vector<Eigen::Vector3d> RecordingSmoother::restBias(const std::vector<Eigen::Vector3d>& gyr,
-                                                         const std::vector<char>& rest)
+                                                         const std::vector<char>& rest) const
 {
     struct Knot {
         double sample;
@@ -79,7 +90,9 @@ std::vector<Eigen::Vector3d> RecordingSmoother::restBias(const std::vector<Eigen
     }
     std::vector<Eigen::Vector3d> bias(n, Eigen::Vector3d::Zero());
     if (knots.empty()) {
-        return bias; // zero-error compensation has removed what is known
+        // No rest at all: what the forward filter learnt in motion is all there is.
+        bias.assign(n, forwardBias_);
+        return bias;
     }
     std::size_t k = 0;
     for (std::size_t i = 0; i < n; ++i) {

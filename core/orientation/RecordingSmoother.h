@@ -8,6 +8,7 @@ namespace inertialab {
 /// Parameters of the `smoother` estimator (docs/algorithms.md). Times in seconds.
 struct RecordingSmootherParams {
     GravityFilterParams forward; ///< the causal pass that finds the rests
+    double restEndTrimS = 0.5;   ///< dropped from the end of each rest (the detector's lag)
     double tauAccS = 4.0; ///< zero-phase (forwards and backwards) Butterworth low-pass of the
                           ///< inertial-frame accelerometer
     bool coningCorrection = true; ///< add the two-sample coning term to each increment
@@ -33,13 +34,15 @@ public:
                                           const Eigen::Quaterniond& initial) override;
 
 private:
-    /// 1 where the forward filter saw rest, widened back over the rest detector's delay.
+    /// 1 where the forward filter saw rest, widened back over the rest detector's delay and
+    /// trimmed at the end by restEndTrimS.
     std::vector<char> findRests(const std::vector<Eigen::Vector3d>& gyr,
                                 const std::vector<Eigen::Vector3d>& acc,
                                 const Eigen::Quaterniond& initial);
     /// The mean gyroscope reading of every rest, linearly interpolated between their centres.
-    static std::vector<Eigen::Vector3d> restBias(const std::vector<Eigen::Vector3d>& gyr,
-                                                 const std::vector<char>& rest);
+    /// Without any rest, the forward filter's final bias throughout.
+    std::vector<Eigen::Vector3d> restBias(const std::vector<Eigen::Vector3d>& gyr,
+                                          const std::vector<char>& rest) const;
     /// Strapdown with the bias removed, then every sample's inclination corrected towards the
     /// zero-phase low-passed inertial-frame accelerometer. Writes into q.
     void integrateAndCorrect(const std::vector<Eigen::Vector3d>& gyr,
@@ -51,6 +54,7 @@ private:
     RecordingSmootherParams params_;
     double periodS_;
     GravityFilter forward_;
+    Eigen::Vector3d forwardBias_ = Eigen::Vector3d::Zero(); ///< at the end of findRests()
 };
 
 } // namespace inertialab

@@ -27,7 +27,8 @@ Eigen::Quaterniond SessionOrientation::initialOf(const std::vector<Eigen::Vector
     s.time.assign(head, 0);
     const auto onset = MotionOnsetDetector().find(s);
     const auto minimum = static_cast<std::size_t>(std::lround(0.5 * rateHz));
-    const std::size_t end = onset ? std::max(onset->sample, minimum) : acc.size();
+    // No motion start within the head: the head was still.
+    const std::size_t end = onset ? std::max(onset->sample, minimum) : head;
     return InitialAttitude::fromStillWindow(acc, 0, end);
 }
 
@@ -36,6 +37,13 @@ SessionOrientation::run(const std::vector<NodeSignals>& nodes, const std::string
                         double rateHz, const Options& options)
 {
     EstimatorRegistry::create(estimatorId, 1.0 / rateHz); // an unknown id fails here, at once
+    for (const NodeSignals& n : nodes) {
+        if (n.gyr == nullptr || n.acc == nullptr || n.gyr->size() != n.acc->size()) {
+            throw Error("node " + std::to_string(n.id) +
+                        " has no signals or a different number of gyroscope and accelerometer "
+                        "samples.");
+        }
+    }
     std::vector<std::vector<Eigen::Quaterniond>> out(nodes.size());
     std::atomic<std::size_t> next{0};
     std::size_t done = 0;
@@ -62,7 +70,13 @@ SessionOrientation::run(const std::vector<NodeSignals>& nodes, const std::string
                 const NodeSignals& n = nodes[i];
                 const auto estimator = EstimatorRegistry::create(estimatorId, 1.0 / rateHz);
                 out[i] = estimator->track(*n.gyr, *n.acc, initialOf(*n.gyr, *n.acc, rateHz));
-            } catch (const Error& e) {
+                const std::lock_guard lock(mutex);
+                ++done;
+                if (options.progress) {
+                    options.progress(done, nodes.size());
+                }
+            } catch (const FormatError& e) {
+                // Say which node: the estimator only knows the sample.
                 const std::lock_guard lock(mutex);
                 if (!failure) {
                     failure = std::make_exception_ptr(
@@ -77,29 +91,25 @@ SessionOrientation::run(const std::vector<NodeSignals>& nodes, const std::string
                 }
                 return;
             }
-            const std::lock_guard lock(mutex);
-            ++done;
-            if (options.progress) {
-                options.progress(done, nodes.size());
-            }
         }
     };
     const unsigned hardware = std::max(1U, std::thread::hardware_concurrency());
     const auto threads = static_cast<std::size_t>(
         std::min<std::size_t>(options.threads == 0 ? hardware : options.threads, nodes.size()));
-    std::vector<std::thread> workers;
-    for (std::size_t t = 1; t < threads; ++t) {
-        workers.emplace_back(work);
-    }
-    work();
-    for (std::thread& w : workers) {
-        w.join();
+    {
+        // jthreads join when this scope ends, also when starting one of them throws.
+        std::vector<std::jthread> workers;
+        workers.reserve(threads);
+        for (std::size_t t = 1; t < threads; ++t) {
+            workers.emplace_back(work);
+        }
+        work();
     }
     if (failure) {
         std::rethrow_exception(failure);
     }
     if (cancelled) {
-        throw Cancelled{};
+        throw Cancelled();
     }
     return out;
 }

@@ -114,6 +114,41 @@ private slots:
         QVERIFY(smoother < filter);
     }
 
+    void perfectNodesLeaveOnlyTheEstimatorsError()
+    {
+        // Noiseless nodes (no noise, bias or misalignment; only the ADC's rounding): gyro-only
+        // integration then follows the truth closely, which also checks that every sample is
+        // compared with the truth at its own time (half a sample off would be a degree).
+        QTemporaryDir dir;
+        SimulationOptions o;
+        o.adl = 4;
+        o.seed = 5;
+        o.noiseless = true;
+        SessionSimulator(o).write(path(dir));
+        const auto data = SessionOrientationEvaluation::prepare(path(dir));
+        const auto exact = SessionOrientationEvaluation::score(data, "exact");
+        qInfo("noiseless walking, exact: %.3f deg mean, %.3f worst node", meanOf(exact),
+              worstOf(exact));
+        QVERIFY(meanOf(exact) < 0.25); // 0.14 measured
+        QVERIFY(worstOf(exact) < 0.35);
+    }
+
+    void clocksThatRunOffAreRefused()
+    {
+        // Scoring maps samples to truth frames by time; with a crystal error it would drift.
+        QTemporaryDir dir;
+        SimulationOptions o;
+        o.adl = 2;
+        o.clockPpmSigma = 500.0;
+        SessionSimulator(o).write(path(dir));
+        try {
+            SessionOrientationEvaluation::prepare(path(dir));
+            QFAIL("a session with drifting clocks was scored");
+        } catch (const FormatError& e) {
+            QVERIFY2(e.sentence().find("exact clocks") != std::string::npos, e.what());
+        }
+    }
+
     void truthIsTheSimulatorsOwn()
     {
         // The reader gives back what the simulator planned: mounts and the segment a node is on.
@@ -162,6 +197,21 @@ private slots:
             QCOMPARE(e.file(), csv);
             QCOMPARE(e.position(), std::int64_t(3));
             QVERIFY(e.where() == Error::Where::Line);
+        }
+        // A truth cut short: the frame count disagrees with truth.json.
+        {
+            std::ifstream in(csv);
+            std::string header;
+            std::string first;
+            std::getline(in, header);
+            std::getline(in, first);
+            std::ofstream(csv) << header << '\n' << first << '\n';
+        }
+        try {
+            GroundTruth::load(path(dir));
+            QFAIL("a truncated segments.csv was read");
+        } catch (const FormatError& e) {
+            QVERIFY2(e.sentence().find("cut short") != std::string::npos, e.what());
         }
         // No ground truth at all: a sentence saying so, naming the session.
         std::filesystem::remove_all(path(dir, "ground_truth"));

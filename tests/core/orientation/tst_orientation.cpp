@@ -304,7 +304,8 @@ private slots:
         const double without = run(false);
         qInfo("coning, worst total error: %.3f deg with the coning term, %.3f without", with,
               without);
-        QVERIFY(with < 0.5 * without);
+        QVERIFY(with < 0.2);    // 0.092 measured
+        QVERIFY(without > 5.0); // 9.0
     }
 
     void smootherBeatsTheFilterWithAWanderingBias()
@@ -382,11 +383,32 @@ private slots:
             QVERIFY2(e.sentence().starts_with("node 7, sample 321"), e.what());
             QCOMPARE(e.position(), std::int64_t(321));
         }
-        std::atomic<bool> cancel{true};
-        options.cancel = &cancel;
+        // Cancel while the first node is being finished: no further node starts.
+        std::atomic<bool> cancel{false};
+        SessionOrientation::Options one;
+        one.threads = 1;
+        one.cancel = &cancel;
+        std::size_t calls = 0;
+        one.progress = [&](std::size_t, std::size_t) {
+            ++calls;
+            cancel = true;
+        };
         QVERIFY_THROWS_EXCEPTION(SessionOrientation::Cancelled,
-                                 SessionOrientation::run(nodes, "filter", 50.0, options));
+                                 SessionOrientation::run(nodes, "filter", 50.0, one));
+        QCOMPARE(calls, std::size_t(1));
+        // What the progress callback throws ends the run and comes back to the caller.
+        SessionOrientation::Options throwing;
+        throwing.progress = [](std::size_t, std::size_t) { throw Error("stop here."); };
+        try {
+            SessionOrientation::run(nodes, "exact", 50.0, throwing);
+            QFAIL("the callback's error was lost");
+        } catch (const Error& e) {
+            QCOMPARE(e.sentence(), std::string("stop here."));
+        }
         QVERIFY_THROWS_EXCEPTION(Error, SessionOrientation::run(nodes, "nonsense", 50.0));
+        const std::vector<Eigen::Vector3d> shorter(r.acc.begin(), r.acc.end() - 1);
+        QVERIFY_THROWS_EXCEPTION(
+            Error, SessionOrientation::run({{4, &r.gyr, &shorter}}, "smoother", 50.0));
     }
 
     void initialAttitudeComesFromTheRestBeforeTheFirstMotion()
@@ -461,7 +483,6 @@ private slots:
             std::vector<Eigen::Vector3d> gyr(10, Eigen::Vector3d::Zero());
             std::vector<Eigen::Vector3d> acc(10, Eigen::Vector3d(0, 0, 9.81));
             gyr[7].y() = std::numeric_limits<double>::quiet_NaN();
-            acc[8].x() = std::numeric_limits<double>::infinity();
             try {
                 e->track(gyr, acc, Eigen::Quaterniond::Identity());
                 QFAIL(qPrintable(QString::fromStdString(id) + " accepted NaN"));
@@ -469,6 +490,16 @@ private slots:
                 QCOMPARE(err.position(), std::int64_t(7));
                 QVERIFY(err.where() == Error::Where::Sample);
             }
+            gyr[7].y() = 0.0;
+            acc[8].x() = std::numeric_limits<double>::infinity();
+            try {
+                e->track(gyr, acc, Eigen::Quaterniond::Identity());
+                QFAIL(qPrintable(QString::fromStdString(id) + " accepted Inf"));
+            } catch (const FormatError& err) {
+                QCOMPARE(err.position(), std::int64_t(8));
+            }
+            acc.pop_back();
+            QVERIFY_THROWS_EXCEPTION(Error, e->track(gyr, acc, Eigen::Quaterniond::Identity()));
         }
         QVERIFY_THROWS_EXCEPTION(Error, EstimatorRegistry::create("nonsense", 0.02));
     }
