@@ -4,6 +4,7 @@ add_executable(inertialab-cli
   cli/BenchmarkCommand.cpp
   cli/CalibrateCommand.cpp
   cli/DriftCommand.cpp
+  cli/EvaluateCommand.cpp
   cli/InspectCommand.cpp
   cli/SimulateCommand.cpp
   cli/SyncCommand.cpp

@@ -5,6 +5,13 @@ add_library(inertialab_core STATIC
   Time.cpp
   body/BodyModel.cpp
   body/Segment.cpp
+  body/BodyTracker.cpp
+  body/JointAngles.cpp
+  body/MountingCalibration.cpp
+  body/MountingCorrection.cpp
+  body/NodePlacement.cpp
+  body/RootPlacement.cpp
+  body/SessionPose.cpp
   io/AtomicFile.cpp
   io/BroadTrial.cpp
   io/GroundTruth.cpp
@@ -25,6 +32,8 @@ add_library(inertialab_core STATIC
   calibration/StreamCalibrator.cpp
   analysis/BroadEvaluation.cpp
   analysis/SessionOrientationEvaluation.cpp
+  analysis/PoseEvaluation.cpp
+  analysis/TruthAlignedSession.cpp
   analysis/DriftAnalysis.cpp
   analysis/OrientationError.cpp
   analysis/RecordingInspection.cpp

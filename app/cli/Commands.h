@@ -49,6 +49,14 @@ struct BenchmarkSessionsOptions {
     bool json = false;
 };
 
+struct EvaluateOptions {
+    std::filesystem::path session;
+    std::string algorithm = "smoother";
+    std::string root = "fixed";  ///< "fixed" (the thesis's fixed hip) or "feet" (foot contact)
+    bool thesisMounting = false; ///< nominal straps, no standing calibration (thesis 6.3.2)
+    bool json = false;
+};
+
 struct SimulateOptions {
     std::string adl = "10"; ///< 1..10 or "all"
     std::uint64_t seed = 1;
@@ -76,6 +84,7 @@ int runSimulate(const SimulateOptions& options);
 int runSync(const SyncOptions& options);
 int runBenchmarkBroad(const BenchmarkBroadOptions& options);
 int runBenchmarkSessions(const BenchmarkSessionsOptions& options);
+int runEvaluate(const EvaluateOptions& options);
 int runSimulateDrift(const SimulateDriftOptions& options);
 
 } // namespace inertialab::cli

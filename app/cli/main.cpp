@@ -116,6 +116,20 @@ int run(int argc, char** argv)
         ->delimiter(',');
     sessionsCmd->add_flag("--json", sessions.json, "Print a JSON object (docs/cli.md)");
 
+    EvaluateOptions evaluate;
+    auto* evaluateCmd = app.add_subcommand(
+        "evaluate", "Segment orientation and joint-angle RMSE of a simulated session's pose");
+    evaluateCmd->add_option("SESSION", evaluate.session, "Session folder with ground_truth/")
+        ->required();
+    evaluateCmd->add_option("--algorithm", evaluate.algorithm, "Estimator id")
+        ->capture_default_str();
+    evaluateCmd->add_option("--root", evaluate.root, "Root motion: fixed or feet")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"fixed", "feet"}));
+    evaluateCmd->add_flag("--thesis-mounting", evaluate.thesisMounting,
+                          "Nominal straps, no calibration from standing (thesis 6.3.2)");
+    evaluateCmd->add_flag("--json", evaluate.json, "Print a JSON object (docs/cli.md)");
+
     CLI11_PARSE(app, argc, argv);
     try {
         if (*inspectCmd) {
@@ -135,6 +149,9 @@ int run(int argc, char** argv)
         }
         if (*sessionsCmd) {
             return runBenchmarkSessions(sessions);
+        }
+        if (*evaluateCmd) {
+            return runEvaluate(evaluate);
         }
         if (*simulateCmd) {
             return runSimulate(simulate);

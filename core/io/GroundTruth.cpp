@@ -34,14 +34,14 @@ Eigen::Quaterniond quaternionFrom(const nlohmann::json& wxyz, const std::filesys
 
 } // namespace
 
-Eigen::Quaterniond GroundTruth::nodeOrientationAt(const GroundTruthNode& n, double timeS) const
+Eigen::Quaterniond GroundTruth::segmentAt(Segment s, double timeS) const
 {
     const double x = std::clamp(timeS * rateHz_, 0.0, static_cast<double>(frames() - 1));
     const auto f = static_cast<std::size_t>(x);
     if (f + 1 >= frames()) {
-        return nodeOrientation(n, frames() - 1);
+        return segment(s, frames() - 1);
     }
-    return nodeOrientation(n, f).slerp(x - static_cast<double>(f), nodeOrientation(n, f + 1));
+    return segment(s, f).slerp(x - static_cast<double>(f), segment(s, f + 1));
 }
 
 bool GroundTruth::existsIn(const std::filesystem::path& sessionFolder)

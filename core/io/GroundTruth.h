@@ -44,8 +44,13 @@ public:
     {
         return segment(n.segment, frame) * n.mountRotation;
     }
-    /// The same at a session time between frames (s, within the frames), by slerp.
-    Eigen::Quaterniond nodeOrientationAt(const GroundTruthNode& n, double timeS) const;
+    /// The same at a session time between frames (s, held at the ends), by slerp.
+    Eigen::Quaterniond nodeOrientationAt(const GroundTruthNode& n, double timeS) const
+    {
+        return segmentAt(n.segment, timeS) * n.mountRotation;
+    }
+    /// Segment to earth at a session time between frames (s, held at the ends), by slerp.
+    Eigen::Quaterniond segmentAt(Segment s, double timeS) const;
 
 private:
     double rateHz_ = 50.0;

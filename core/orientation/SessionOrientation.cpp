@@ -13,9 +13,7 @@
 
 namespace inertialab {
 
-Eigen::Quaterniond SessionOrientation::initialOf(const std::vector<Eigen::Vector3d>& gyr,
-                                                 const std::vector<Eigen::Vector3d>& acc,
-                                                 double rateHz)
+std::size_t SessionOrientation::stillSamples(const std::vector<Eigen::Vector3d>& gyr, double rateHz)
 {
     // The first motion start lies within the lead-in; two minutes are enough to find it
     // without copying a whole day.
@@ -23,13 +21,19 @@ Eigen::Quaterniond SessionOrientation::initialOf(const std::vector<Eigen::Vector
         std::min(gyr.size(), static_cast<std::size_t>(std::lround(120.0 * rateHz)));
     CalibratedStream s;
     s.gyr.assign(gyr.begin(), gyr.begin() + static_cast<std::ptrdiff_t>(head));
-    s.acc.assign(acc.begin(), acc.begin() + static_cast<std::ptrdiff_t>(head));
+    s.acc.assign(head, Eigen::Vector3d::Zero());
     s.time.assign(head, 0);
     const auto onset = MotionOnsetDetector().find(s);
     const auto minimum = static_cast<std::size_t>(std::lround(0.5 * rateHz));
     // No motion start within the head: the head was still.
-    const std::size_t end = onset ? std::max(onset->sample, minimum) : head;
-    return InitialAttitude::fromStillWindow(acc, 0, end);
+    return std::min(gyr.size(), onset ? std::max(onset->sample, minimum) : head);
+}
+
+Eigen::Quaterniond SessionOrientation::initialOf(const std::vector<Eigen::Vector3d>& gyr,
+                                                 const std::vector<Eigen::Vector3d>& acc,
+                                                 double rateHz)
+{
+    return InitialAttitude::fromStillWindow(acc, 0, stillSamples(gyr, rateHz));
 }
 
 std::vector<std::vector<Eigen::Quaterniond>>
@@ -43,6 +47,10 @@ SessionOrientation::run(const std::vector<NodeSignals>& nodes, const std::string
                         " has no signals or a different number of gyroscope and accelerometer "
                         "samples.");
         }
+    }
+    if (!options.initial.empty() && options.initial.size() != nodes.size()) {
+        throw Error("one initial orientation per node is needed (" + std::to_string(nodes.size()) +
+                    "), not " + std::to_string(options.initial.size()) + ".");
     }
     std::vector<std::vector<Eigen::Quaterniond>> out(nodes.size());
     std::atomic<std::size_t> next{0};
@@ -69,7 +77,10 @@ SessionOrientation::run(const std::vector<NodeSignals>& nodes, const std::string
             try {
                 const NodeSignals& n = nodes[i];
                 const auto estimator = EstimatorRegistry::create(estimatorId, 1.0 / rateHz);
-                out[i] = estimator->track(*n.gyr, *n.acc, initialOf(*n.gyr, *n.acc, rateHz));
+                out[i] =
+                    estimator->track(*n.gyr, *n.acc,
+                                     options.initial.empty() ? initialOf(*n.gyr, *n.acc, rateHz)
+                                                             : options.initial[i]);
                 const std::lock_guard lock(mutex);
                 ++done;
                 if (options.progress) {

@@ -29,6 +29,9 @@ public:
         std::function<void(std::size_t done, std::size_t all)> progress;
         /// Checked before each node; when set, run() stops early and throws Cancelled.
         const std::atomic<bool>* cancel = nullptr;
+        /// Where each node's track starts (node to earth), in the nodes' order; empty: from
+        /// initialOf() its signals.
+        std::vector<Eigen::Quaterniond> initial;
     };
 
     /// Thrown when Options::cancel was set.
@@ -45,6 +48,8 @@ public:
     /// once), heading 0.
     static Eigen::Quaterniond initialOf(const std::vector<Eigen::Vector3d>& gyr,
                                         const std::vector<Eigen::Vector3d>& acc, double rateHz);
+    /// The samples initialOf() averages: [0, this).
+    static std::size_t stillSamples(const std::vector<Eigen::Vector3d>& gyr, double rateHz);
 
     /// Node to earth per sample, per node in the input order. Rethrows the first estimator
     /// error (FormatError naming the sample for NaN input, with the node's id in the sentence)

@@ -16,8 +16,6 @@ struct NodeMount {
     Eigen::Vector3d point = Eigen::Vector3d::Zero();
     Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity(); ///< node -> segment
 
-    /// The segment a Table 5.2 location is strapped to.
-    static Segment segmentOf(BodyLocation location);
     /// A plausible strap: the node's z axis out of the skin, its x axis along the segment
     /// (towards the proximal joint), perturbed by up to +-12 degrees about the skin normal and
     /// +-5 degrees in tilt; the back node is pitched `backPitchDeg` against the spine (thesis

@@ -1,0 +1,63 @@
+#include "app/cli/Commands.h"
+#include "app/cli/TextTable.h"
+#include "core/analysis/PoseEvaluation.h"
+#include "core/orientation/EstimatorRegistry.h"
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+namespace inertialab::cli {
+
+int runEvaluate(const EvaluateOptions& options)
+{
+    EstimatorRegistry::create(options.algorithm, 0.02); // an unknown id fails before any work
+    SessionPoseOptions pose;
+    pose.estimator = options.algorithm;
+    pose.root = options.root == "feet" ? RootMotion::FootContact : RootMotion::FixedHip;
+    pose.estimateMounting = !options.thesisMounting;
+    const PoseScores scores = PoseEvaluation::evaluate(options.session, pose);
+
+    if (options.json) {
+        nlohmann::json segments = nlohmann::json::array();
+        for (const SegmentPoseScore& s : scores.segments) {
+            segments.push_back({{"segment", std::string(toKey(s.segment))},
+                                {"tracked", s.tracked},
+                                {"orientation_rmse_deg", s.orientationRmseDeg},
+                                {"inclination_rmse_deg", s.inclinationRmseDeg}});
+        }
+        nlohmann::json joints = nlohmann::json::object();
+        for (const JointAngleScore& j : scores.joints) {
+            joints[std::string(toKey(j.angle))] = j.rmseDeg;
+        }
+        std::cout << nlohmann::json{{"session", options.session.generic_string()},
+                                    {"algorithm", options.algorithm},
+                                    {"root", options.root},
+                                    {"thesis_mounting", options.thesisMounting},
+                                    {"frames", scores.frames},
+                                    {"segments", segments},
+                                    {"joint_angle_rmse_deg", joints},
+                                    {"mean_joint_angle_rmse_deg", scores.meanJointAngleRmseDeg}}
+                         .dump(2)
+                  << '\n';
+        return 0;
+    }
+    TextTable segments({"segment", "tracked", "orientation RMSE deg", "inclination RMSE deg"});
+    for (const SegmentPoseScore& s : scores.segments) {
+        segments.addRow({std::string(toKey(s.segment)), s.tracked ? "yes" : "follows parent",
+                         TextTable::number(s.orientationRmseDeg, 2),
+                         TextTable::number(s.inclinationRmseDeg, 2)});
+    }
+    segments.print(std::cout);
+    std::cout << '\n';
+    TextTable joints({"joint angle", "RMSE deg"});
+    for (const JointAngleScore& j : scores.joints) {
+        joints.addRow({std::string(toKey(j.angle)), TextTable::number(j.rmseDeg, 2)});
+    }
+    joints.print(std::cout);
+    std::cout << "\nMean joint-angle RMSE over " << scores.frames << " frames ("
+              << options.algorithm << "): " << TextTable::number(scores.meanJointAngleRmseDeg, 2)
+              << " deg\n";
+    return 0;
+}
+
+} // namespace inertialab::cli

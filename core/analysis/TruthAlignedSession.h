@@ -1,0 +1,37 @@
+#pragma once
+
+#include "core/io/GroundTruth.h"
+#include "core/session/SessionManifest.h"
+#include "core/sync/SessionSynchronizer.h"
+
+#include <filesystem>
+#include <vector>
+
+namespace inertialab {
+
+/// A simulated session synchronized the way the workbench does it, beside its ground truth,
+/// with the session time of every synchronized sample (docs/algorithms.md, "Scoring on
+/// simulated sessions").
+struct TruthAlignedSession {
+    std::filesystem::path folder;
+    SessionManifest manifest;
+    GroundTruth truth;
+    SynchronizedSession synced;
+    /// Per node (synced order): session time of its synchronized sample 0, s. Sample j is
+    /// j / rate later.
+    std::vector<double> firstSampleS;
+    std::vector<const GroundTruthNode*> truthNodes; ///< into `truth`, per node
+
+    /// Throws the loaders' errors, SyncError, or FormatError (naming the file) for a session
+    /// without ground truth, truth at another rate, clocks that run off, a node missing from
+    /// the truth, or truth that does not cover the samples.
+    static TruthAlignedSession open(const std::filesystem::path& sessionFolder);
+
+    double rateHz() const { return synced.report.rateHz; }
+    double timeOf(std::size_t node, std::size_t sample) const
+    {
+        return firstSampleS[node] + static_cast<double>(sample) / rateHz();
+    }
+};
+
+} // namespace inertialab

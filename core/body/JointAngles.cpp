@@ -1,0 +1,89 @@
+#include "core/body/JointAngles.h"
+
+#include "core/body/MountingCalibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace inertialab {
+
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+const Eigen::Vector3d kDown(0.0, 0.0, -1.0);
+
+/// The angle between two unit vectors, degrees.
+double between(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+    return std::atan2(a.cross(b).norm(), a.dot(b)) * kDeg;
+}
+
+/// Hip flexion (thigh forward of the pelvis's frontal plane, +) and abduction (thigh away from
+/// the midline, +) from the thigh's distal direction in the pelvis frame. `lateral` is the
+/// pelvis's y direction that points away from the midline on this side (-1 right, +1 left).
+void hip(const BodyPose& pose, Segment thigh, double lateral, double& flexion, double& abduction)
+{
+    const Eigen::Vector3d d = pose[Segment::Pelvis].conjugate() * (pose[thigh] * kDown);
+    flexion = std::atan2(d.x(), -d.z()) * kDeg;
+    abduction = std::atan2(lateral * d.y(), std::hypot(d.x(), d.z())) * kDeg;
+}
+
+} // namespace
+
+std::string_view toKey(JointAngle angle)
+{
+    switch (angle) {
+    case JointAngle::RightHipFlexion: return "right_hip_flexion";
+    case JointAngle::RightHipAbduction: return "right_hip_abduction";
+    case JointAngle::LeftHipFlexion: return "left_hip_flexion";
+    case JointAngle::LeftHipAbduction: return "left_hip_abduction";
+    case JointAngle::RightKneeFlexion: return "right_knee_flexion";
+    case JointAngle::LeftKneeFlexion: return "left_knee_flexion";
+    case JointAngle::RightElbowFlexion: return "right_elbow_flexion";
+    case JointAngle::LeftElbowFlexion: return "left_elbow_flexion";
+    case JointAngle::RightShoulderElevation: return "right_shoulder_elevation";
+    case JointAngle::LeftShoulderElevation: return "left_shoulder_elevation";
+    case JointAngle::TrunkInclination: return "trunk_inclination";
+    case JointAngle::TrunkLateralBend: return "trunk_lateral_bend";
+    }
+    return "unknown";
+}
+
+JointAngles JointAngles::of(const BodyPose& pose)
+{
+    JointAngles a;
+    auto set = [&a](JointAngle j, double v) { a.deg[static_cast<std::size_t>(j)] = v; };
+    auto distal = [&pose](Segment s) -> Eigen::Vector3d { return pose[s] * kDown; };
+    double flexion = 0;
+    double abduction = 0;
+    hip(pose, Segment::RightThigh, -1.0, flexion, abduction);
+    set(JointAngle::RightHipFlexion, flexion);
+    set(JointAngle::RightHipAbduction, abduction);
+    hip(pose, Segment::LeftThigh, 1.0, flexion, abduction);
+    set(JointAngle::LeftHipFlexion, flexion);
+    set(JointAngle::LeftHipAbduction, abduction);
+    // Hinges: the angle between the long axes, 0 straight.
+    set(JointAngle::RightKneeFlexion,
+        between(distal(Segment::RightThigh), distal(Segment::RightCalf)));
+    set(JointAngle::LeftKneeFlexion,
+        between(distal(Segment::LeftThigh), distal(Segment::LeftCalf)));
+    set(JointAngle::RightElbowFlexion,
+        between(distal(Segment::RightUpperArm), distal(Segment::RightLowerArm)));
+    set(JointAngle::LeftElbowFlexion,
+        between(distal(Segment::LeftUpperArm), distal(Segment::LeftLowerArm)));
+    // Elevation in any plane: the upper arm against the trunk's downward axis.
+    set(JointAngle::RightShoulderElevation,
+        between(distal(Segment::RightUpperArm), distal(Segment::Trunk)));
+    set(JointAngle::LeftShoulderElevation,
+        between(distal(Segment::LeftUpperArm), distal(Segment::Trunk)));
+    // The trunk's long axis against the vertical, seen in the pelvis's heading frame: forward
+    // (+) and to the right (+).
+    const Eigen::Vector3d up = MountingCalibration::headingOf(pose[Segment::Pelvis]).conjugate() *
+                               (pose[Segment::Trunk] * -kDown);
+    set(JointAngle::TrunkInclination, std::atan2(up.x(), up.z()) * kDeg);
+    set(JointAngle::TrunkLateralBend, std::atan2(-up.y(), std::hypot(up.x(), up.z())) * kDeg);
+    return a;
+}
+
+} // namespace inertialab

@@ -1,0 +1,48 @@
+#pragma once
+
+#include "core/body/BodyPose.h"
+
+#include <array>
+#include <cstddef>
+#include <string_view>
+
+namespace inertialab {
+
+/// The clinical joint angles InertiaLab reports (docs/body.md gives each convention).
+enum class JointAngle : std::size_t {
+    RightHipFlexion,
+    RightHipAbduction,
+    LeftHipFlexion,
+    LeftHipAbduction,
+    RightKneeFlexion,
+    LeftKneeFlexion,
+    RightElbowFlexion,
+    LeftElbowFlexion,
+    RightShoulderElevation,
+    LeftShoulderElevation,
+    TrunkInclination,
+    TrunkLateralBend,
+};
+constexpr std::size_t kJointAngleCount = 12;
+
+constexpr std::array<JointAngle, kJointAngleCount> kAllJointAngles = {
+    JointAngle::RightHipFlexion,        JointAngle::RightHipAbduction,
+    JointAngle::LeftHipFlexion,         JointAngle::LeftHipAbduction,
+    JointAngle::RightKneeFlexion,       JointAngle::LeftKneeFlexion,
+    JointAngle::RightElbowFlexion,      JointAngle::LeftElbowFlexion,
+    JointAngle::RightShoulderElevation, JointAngle::LeftShoulderElevation,
+    JointAngle::TrunkInclination,       JointAngle::TrunkLateralBend};
+
+/// File and JSON spelling, e.g. "right_knee_flexion".
+std::string_view toKey(JointAngle angle);
+
+/// Every joint angle of one pose, degrees.
+struct JointAngles {
+    std::array<double, kJointAngleCount> deg{};
+
+    double operator[](JointAngle a) const { return deg[static_cast<std::size_t>(a)]; }
+    /// From the segment orientations alone (positions do not matter).
+    static JointAngles of(const BodyPose& pose);
+};
+
+} // namespace inertialab

@@ -1,0 +1,34 @@
+#pragma once
+
+#include "core/body/BodyPose.h"
+#include "core/body/JointAngles.h"
+
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <vector>
+
+namespace inertialab {
+
+/// How the hip centre moves (docs/body.md).
+enum class RootMotion {
+    FixedHip,    ///< the thesis: the hip centre stays where it stood
+    FootContact, ///< the lower foot stays planted, so walking moves forward and stairs go up
+};
+
+/// The moving body, one frame per synchronized sample: what the avatar, the plots and the
+/// exports read. About 850 bytes per frame (10 minutes at 50 Hz: 26 MB).
+struct PoseTrack {
+    double rateHz = 50.0;
+    std::vector<BodyPose> poses; ///< segment orientations and the hip centre, earth frame
+    std::vector<std::array<Eigen::Vector3d, kSegmentCount>> joints; ///< proximal joints, m
+    std::vector<JointAngles> angles;
+    /// The node id driving each segment; empty for a segment that follows its parent (head
+    /// and feet always, any other segment whose node the session lacks).
+    std::array<std::optional<int>, kSegmentCount> driver{};
+
+    std::size_t size() const { return poses.size(); }
+    bool tracked(Segment s) const { return driver[index(s)].has_value(); }
+};
+
+} // namespace inertialab

@@ -1,0 +1,297 @@
+// The body step against known truth: placements, mounting from standing, joint angles and the
+// tracker on constructed poses.
+#include "core/Error.h"
+#include "core/analysis/OrientationError.h"
+#include "core/body/BodyTracker.h"
+#include "core/body/JointAngles.h"
+#include "core/body/MountingCalibration.h"
+#include "core/body/NodePlacement.h"
+#include "core/body/RootPlacement.h"
+#include "core/simulate/NodeMount.h"
+
+#include <QtTest>
+
+#include <numbers>
+#include <random>
+
+using namespace inertialab;
+
+namespace {
+
+constexpr double kRad = std::numbers::pi / 180.0;
+
+Eigen::Quaterniond about(const Eigen::Vector3d& axis, double deg)
+{
+    return Eigen::Quaterniond(Eigen::AngleAxisd(deg * kRad, axis.normalized()));
+}
+
+} // namespace
+
+class TstBody : public QObject {
+    Q_OBJECT
+private slots:
+    void nominalMountFollowsTable52()
+    {
+        // x along the segment towards the proximal joint, z out of the skin.
+        const BodyModel model;
+        const Eigen::Quaterniond thigh =
+            NodePlacement::nominalMount(BodyLocation::RightThigh, model);
+        QVERIFY((thigh * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitZ()).norm() < 1e-12);
+        QVERIFY((thigh * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitX()).norm() < 1e-12);
+        const Eigen::Quaterniond back = NodePlacement::nominalMount(BodyLocation::Back, model);
+        QVERIFY((back * Eigen::Vector3d::UnitX() + model.axis(Segment::Trunk).normalized()).norm() <
+                1e-12);
+        QVERIFY((back * Eigen::Vector3d::UnitZ() + Eigen::Vector3d::UnitX()).norm() < 1e-12);
+        QVERIFY(NodePlacement::segmentOf(BodyLocation::Waist) == Segment::Pelvis);
+        QVERIFY(NodePlacement::segmentOf(BodyLocation::LeftCalf) == Segment::LeftCalf);
+    }
+
+    void standingRecoversTheTiltOfEveryStrap()
+    {
+        // 200 random straps (the simulator's: +-12 deg about the skin normal, +-5 deg tilts,
+        // the back node pitched 15 deg more): gravity fixes all but the turn about the
+        // vertical, the one thing standing cannot show. What is left is that turn, within the
+        // strap's +-5 deg roll about the segment axis.
+        const BodyModel model;
+        std::mt19937_64 rng(3);
+        double worstTilt = 0;
+        double worstTurn = 0;
+        for (int k = 0; k < 200; ++k) {
+            const BodyLocation location = kAllBodyLocations[k % 10];
+            const NodeMount truth = NodeMount::strap(location, model, rng);
+            const Eigen::Vector3d gravity =
+                truth.rotation.conjugate() * Eigen::Vector3d(0, 0, 9.81);
+            const Eigen::Quaterniond estimate =
+                MountingCalibration::fromStanding(location, gravity, model);
+            // Both put the segment's z where the node saw gravity ...
+            worstTilt = std::max(
+                worstTilt,
+                ((estimate.conjugate() * Eigen::Vector3d::UnitZ()) - gravity.normalized()).norm());
+            // ... and differ by a turn about the segment's vertical only.
+            const Eigen::Quaterniond diff = estimate * truth.rotation.conjugate();
+            QVERIFY((diff * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm() < 1e-9);
+            worstTurn =
+                std::max(worstTurn, 2 * std::acos(std::min(1.0, std::abs(diff.w()))) / kRad);
+        }
+        qInfo("standing: worst tilt residual %.2e, worst turn about the vertical %.2f deg",
+              worstTilt, worstTurn);
+        QVERIFY(worstTilt < 1e-9);
+        QVERIFY(worstTurn < 5.5);
+    }
+
+    void headingAlignmentFacesForward()
+    {
+        const Eigen::Quaterniond mount = about({0.3, 1, 0.2}, 40);
+        const Eigen::Quaterniond segment = about({0, 0, 1}, 70); // faces 70 deg to the left
+        const Eigen::Quaterniond node = segment * mount;
+        const Eigen::Quaterniond a = MountingCalibration::headingAlignment(node, mount);
+        QVERIFY(
+            (a * node * mount.conjugate()).isApprox(Eigen::Quaterniond::Identity(), 1e-12) ||
+            (a * node * mount.conjugate()).coeffs().isApprox(-Eigen::Vector4d(0, 0, 0, 1), 1e-12));
+    }
+
+    void jointAnglesFollowTheirConventions()
+    {
+        BodyPose p;
+        auto angle = [&](JointAngle j) { return JointAngles::of(p)[j]; };
+        for (JointAngle j : kAllJointAngles) {
+            QVERIFY2(std::abs(angle(j)) < 1e-9, toKey(j).data()); // standing: all zero
+        }
+        // Sitting: thighs forward 90 deg (a turn about -y lifts -z to +x), calves down again.
+        p[Segment::RightThigh] = about({0, -1, 0}, 90);
+        p[Segment::RightCalf] = Eigen::Quaterniond::Identity();
+        QVERIFY(std::abs(angle(JointAngle::RightHipFlexion) - 90) < 1e-9);
+        QVERIFY(std::abs(angle(JointAngle::RightKneeFlexion) - 90) < 1e-9);
+        QVERIFY(std::abs(angle(JointAngle::RightHipAbduction)) < 1e-9);
+        // Left leg out to the side by 20 deg (about +x moves -z towards +y): abduction +20.
+        p[Segment::LeftThigh] = about({1, 0, 0}, 20);
+        p[Segment::LeftCalf] = about({1, 0, 0}, 20);
+        QVERIFY(std::abs(angle(JointAngle::LeftHipAbduction) - 20) < 1e-9);
+        QVERIFY(std::abs(angle(JointAngle::LeftKneeFlexion)) < 1e-9);
+        // The right leg out to its side (-y): also positive.
+        p[Segment::RightThigh] = about({1, 0, 0}, -15);
+        QVERIFY(std::abs(angle(JointAngle::RightHipAbduction) - 15) < 1e-9);
+        // Right arm raised sideways to horizontal, forearm bent 60 deg.
+        p[Segment::RightUpperArm] = about({1, 0, 0}, -90);
+        p[Segment::RightLowerArm] = about({1, 0, 0}, -90) * about({0, -1, 0}, 60);
+        QVERIFY(std::abs(angle(JointAngle::RightShoulderElevation) - 90) < 1e-9);
+        QVERIFY(std::abs(angle(JointAngle::RightElbowFlexion) - 60) < 1e-9);
+        // Trunk forward 30 deg and 10 deg to the right, with the pelvis turned 90 deg: the
+        // angles are the trunk's own, in the pelvis's heading.
+        const Eigen::Quaterniond turn = about({0, 0, 1}, 90);
+        p[Segment::Pelvis] = turn;
+        p[Segment::Trunk] = turn * about({0, 1, 0}, 30) * about({1, 0, 0}, 10);
+        QVERIFY(std::abs(angle(JointAngle::TrunkInclination) - 30) < 1e-9);
+        QVERIFY(std::abs(angle(JointAngle::TrunkLateralBend) - 10) < 1e-9);
+        // Hip angles are relative to the pelvis: turning the whole body changes nothing.
+        BodyPose turned;
+        for (Segment s : kAllSegments) {
+            turned[s] = turn * p[s];
+        }
+        for (JointAngle j : {JointAngle::LeftHipAbduction, JointAngle::RightElbowFlexion,
+                             JointAngle::RightShoulderElevation}) {
+            QVERIFY(std::abs(JointAngles::of(turned)[j] - angle(j)) < 1e-9);
+        }
+    }
+
+    void trackerRebuildsTheBodyFromItsNodes()
+    {
+        // Node tracks made from a known motion and known straps, each in its own earth frame
+        // (a random heading, as an estimator starting at heading 0 would have): the tracker
+        // recovers every segment, and a missing node's segment follows its parent.
+        const BodyModel model;
+        std::mt19937_64 rng(8);
+        std::uniform_real_distribution<double> headingDeg(-180, 180);
+        std::vector<NodeMount> straps;
+        std::vector<Eigen::Quaterniond> headings;
+        for (BodyLocation l : kAllBodyLocations) {
+            NodeMount m = NodeMount::strap(l, model, rng);
+            // Standing cannot see a turn about the segment's long axis; keep the strap free of
+            // one here so that the comparison is exact.
+            m.rotation = MountingCalibration::fromStanding(
+                l, m.rotation.conjugate() * Eigen::Vector3d::UnitZ(), model);
+            straps.push_back(m);
+            headings.push_back(about({0, 0, 1}, headingDeg(rng)));
+        }
+        auto poseAt = [](std::size_t i) {
+            BodyPose p;
+            const double t = static_cast<double>(i) * 0.02;
+            p[Segment::RightThigh] = about({0, -1, 0}, 60 * std::sin(t));
+            p[Segment::RightCalf] = p[Segment::RightThigh] * about({0, 1, 0}, 40 * std::sin(t));
+            p[Segment::Trunk] = about({0, 1, 0}, 20 * std::sin(0.5 * t));
+            p[Segment::LeftUpperArm] = about({1, 0, 0}, 50 * std::sin(t));
+            return p;
+        };
+        const std::size_t n = 500;
+        std::vector<std::vector<Eigen::Quaterniond>> tracks(10);
+        std::vector<BodyTrackerNode> nodes;
+        for (std::size_t k = 0; k < 10; ++k) {
+            for (std::size_t i = 0; i < n; ++i) {
+                tracks[k].push_back(headings[k] * poseAt(i)[straps[k].segment] *
+                                    straps[k].rotation);
+            }
+        }
+        for (std::size_t k = 0; k < 10; ++k) {
+            if (straps[k].location == BodyLocation::LeftUpperArm) {
+                continue; // the session lacks it
+            }
+            BodyTrackerNode b;
+            b.id = static_cast<int>(k) + 1;
+            b.location = straps[k].location;
+            b.orientation = &tracks[k];
+            b.gravityAtStanding = straps[k].rotation.conjugate() * Eigen::Vector3d(0, 0, 9.81);
+            nodes.push_back(b);
+        }
+        const PoseTrack t = BodyTracker::track(model, nodes, 50.0);
+        QCOMPARE(t.size(), n);
+        QVERIFY(!t.tracked(Segment::LeftUpperArm));
+        QVERIFY(!t.tracked(Segment::Head));
+        QVERIFY(t.tracked(Segment::RightCalf));
+        double worst = 0;
+        for (std::size_t i = 0; i < n; i += 7) {
+            const BodyPose truth = poseAt(i);
+            for (Segment s :
+                 {Segment::RightThigh, Segment::RightCalf, Segment::Trunk, Segment::Pelvis}) {
+                worst =
+                    std::max(worst, OrientationError::between(t.poses[i][s], truth[s]).totalDeg);
+            }
+            // Untracked: the upper arm hangs with the trunk, the lower arm with it.
+            QVERIFY(t.poses[i][Segment::LeftUpperArm].isApprox(t.poses[i][Segment::Trunk], 1e-12));
+            QVERIFY(std::abs(t.angles[i][JointAngle::RightKneeFlexion] -
+                             JointAngles::of(truth)[JointAngle::RightKneeFlexion]) < 1e-6);
+        }
+        QVERIFY2(worst < 1e-6, qPrintable(QString::number(worst)));
+        // Fixed hip: the hip centre stays where it stood.
+        QVERIFY((t.poses.back().root - t.poses.front().root).norm() < 1e-12);
+    }
+
+    void footContactWalksAsFarAsTheSteps()
+    {
+        // A planted gait built by hand: the stance leg (straight) swings over its foot from
+        // +20 to -20 deg while the swing leg, knee bent, passes it; then the legs swap. Each
+        // step carries the hip 2 L sin 20 deg forward, about 0.55 m for these legs (each foot
+        // flat under its ankle). Ten steps: foot contact walks about 5.5 m, the fixed hip
+        // none. (Legs of equal length here: Table 5.3's calves differ by 5 mm, and this gait
+        // puts both feet down at once only for legs of one length.)
+        SegmentLengths lengths;
+        lengths.leftCalf = lengths.rightCalf;
+        const BodyModel model(lengths);
+        const double legDeg = 20.0;
+        std::vector<BodyPose> poses;
+        const int steps = 10;
+        const int perStep = 50;
+        for (int k = 0; k < steps; ++k) {
+            const bool rightStance = k % 2 == 0;
+            for (int i = 0; i < perStep; ++i) {
+                const double f = static_cast<double>(i) / perStep;
+                const double stance = legDeg * (1 - 2 * f); // +20 (ahead) to -20 (behind)
+                const double knee = 40.0 * std::sin(std::numbers::pi * f);
+                BodyPose p;
+                // Forward swing is a turn about -y (it lifts -z towards +x).
+                const Eigen::Quaterniond stanceLeg = about({0, -1, 0}, stance);
+                const Eigen::Quaterniond swingThigh = about({0, -1, 0}, -stance + 0.5 * knee);
+                const Eigen::Quaterniond swingCalf = swingThigh * about({0, 1, 0}, knee);
+                const Segment st = rightStance ? Segment::RightThigh : Segment::LeftThigh;
+                const Segment sc = rightStance ? Segment::RightCalf : Segment::LeftCalf;
+                const Segment wt = rightStance ? Segment::LeftThigh : Segment::RightThigh;
+                const Segment wc = rightStance ? Segment::LeftCalf : Segment::RightCalf;
+                p[st] = stanceLeg;
+                p[sc] = stanceLeg;
+                p[wt] = swingThigh;
+                p[wc] = swingCalf;
+                p[Segment::RightFoot] = p[Segment::RightCalf];
+                p[Segment::LeftFoot] = p[Segment::LeftCalf];
+                poses.push_back(p);
+            }
+        }
+        std::vector<BodyPose> fixed = poses;
+        RootPlacement::apply(model, RootMotion::FootContact, poses);
+        RootPlacement::apply(model, RootMotion::FixedHip, fixed);
+        const double travelled = poses.back().root.x() - poses.front().root.x();
+        const double expected = steps * 2 *
+                                (model.lengths().rightThigh + model.lengths().rightCalf) *
+                                std::sin(legDeg * kRad);
+        qInfo("planted gait, 10 steps: the hip travels %.2f m (legs alone: %.2f m)", travelled,
+              expected);
+        // 5.19 measured: for a frame or two after each touch-down the trailing foot, already
+        // swinging, is still the lower one.
+        QVERIFY(travelled > 0.9 * expected && travelled < 1.02 * expected);
+        QVERIFY(std::abs(poses.back().root.y()) < 0.05);
+        QVERIFY(std::abs(poses.back().root.z() - poses.front().root.z()) < 0.05);
+        QVERIFY((fixed.back().root - fixed.front().root).norm() < 1e-12);
+    }
+
+    void trackerRefusesBadInput()
+    {
+        const BodyModel model;
+        std::vector<Eigen::Quaterniond> a(10, Eigen::Quaterniond::Identity());
+        std::vector<Eigen::Quaterniond> b(9, Eigen::Quaterniond::Identity());
+        BodyTrackerNode x{1, BodyLocation::Waist, &a, {0, 0, 1}, {}};
+        BodyTrackerNode y{2, BodyLocation::Back, &b, {0, 0, 1}, {}};
+        QVERIFY_THROWS_EXCEPTION(Error, BodyTracker::track(model, {x, y}, 50.0));
+        BodyTrackerNode twice{3, BodyLocation::Waist, &a, {0, 0, 1}, {}};
+        QVERIFY_THROWS_EXCEPTION(Error, BodyTracker::track(model, {x, twice}, 50.0));
+    }
+
+    void userCorrectionTurnsTheMount()
+    {
+        // A pitch correction of 10 deg turns the node's mount about the segment's y axis.
+        const BodyModel model;
+        std::vector<Eigen::Quaterniond> track(
+            5, NodePlacement::nominalMount(BodyLocation::Back, model));
+        BodyTrackerNode n{9,
+                          BodyLocation::Back,
+                          &track,
+                          NodePlacement::nominalMount(BodyLocation::Back, model).conjugate() *
+                              Eigen::Vector3d::UnitZ(),
+                          {0.0, 10.0, 0.0}};
+        const auto mounts = BodyTracker::mounts(model, {n}, {});
+        const Eigen::Quaterniond expected =
+            about({0, 1, 0}, 10) * NodePlacement::nominalMount(BodyLocation::Back, model);
+        QVERIFY(mounts[0].isApprox(expected, 1e-12) ||
+                mounts[0].coeffs().isApprox(-expected.coeffs(), 1e-12));
+    }
+};
+
+QTEST_APPLESS_MAIN(TstBody)
+#include "tst_body.moc"
