@@ -9,9 +9,11 @@ add_library(inertialab_core STATIC
   body/JointAngles.cpp
   body/MountingCalibration.cpp
   body/MountingCorrection.cpp
+  body/MountingSettings.cpp
   body/NodePlacement.cpp
   body/RootPlacement.cpp
   body/SessionPose.cpp
+  body/StandingWindowFinder.cpp
   io/AtomicFile.cpp
   io/BroadTrial.cpp
   io/GroundTruth.cpp

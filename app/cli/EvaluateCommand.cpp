@@ -1,6 +1,7 @@
 #include "app/cli/Commands.h"
 #include "app/cli/TextTable.h"
 #include "core/analysis/PoseEvaluation.h"
+#include "core/body/MountingSettings.h"
 #include "core/orientation/EstimatorRegistry.h"
 
 #include <iostream>
@@ -15,6 +16,9 @@ int runEvaluate(const EvaluateOptions& options)
     pose.estimator = options.algorithm;
     pose.root = options.root == "feet" ? RootMotion::FootContact : RootMotion::FixedHip;
     pose.estimateMounting = !options.thesisMounting;
+    // The session's own corrections, as the workbench saved them.
+    pose.corrections =
+        MountingSettings::load(MountingSettings::pathIn(options.session)).corrections;
     const PoseScores scores = PoseEvaluation::evaluate(options.session, pose);
 
     if (options.json) {

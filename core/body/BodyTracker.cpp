@@ -48,7 +48,7 @@ PoseTrack BodyTracker::track(const BodyModel& model, const std::vector<BodyTrack
     std::vector<Eigen::Quaterniond> heading;
     for (std::size_t k = 0; k < nodes.size(); ++k) {
         inverseMount.push_back(mount[k].conjugate());
-        const std::size_t at = std::min(params.standingSample, n == 0 ? 0 : n - 1);
+        const std::size_t at = std::min(params.headingSample, n == 0 ? 0 : n - 1);
         heading.push_back(
             params.estimateMounting && n > 0
                 ? MountingCalibration::headingAlignment((*nodes[k].orientation)[at], mount[k])

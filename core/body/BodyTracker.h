@@ -15,7 +15,7 @@ struct BodyTrackerNode {
     int id = 0;
     BodyLocation location = BodyLocation::Waist;
     const std::vector<Eigen::Quaterniond>* orientation = nullptr; ///< node to earth per sample
-    Eigen::Vector3d gravityAtStanding = Eigen::Vector3d::UnitZ(); ///< node frame, mean |a|
+    Eigen::Vector3d gravityAtStanding = Eigen::Vector3d::UnitZ(); ///< node frame, while standing
     MountingCorrection correction;                                ///< the user's, degrees
 };
 
@@ -26,7 +26,9 @@ struct BodyTrackerParams {
     /// as nominal and the segment as upright when the track starts (the tracks must then
     /// start at the nominal mount, not at gravity: 6.3.2's distortion).
     bool estimateMounting = true;
-    std::size_t standingSample = 0; ///< where the standing orientation is read
+    /// Where every segment is taken to face forward (+x, no turn about its own axis): the
+    /// heading alignment is read there. Any posture will do; the lead-in's is used.
+    std::size_t headingSample = 0;
 };
 
 /// From node orientations to a moving body (ARCHITECTURE.md: BodyModel + mounting corrections

@@ -10,7 +10,7 @@ Eigen::Quaterniond MountingCalibration::fromStanding(BodyLocation location,
                                                      const Eigen::Vector3d& gravityInNode,
                                                      const BodyModel& model)
 {
-    const Eigen::Quaterniond nominal = NodePlacement::nominalMount(location, model);
+    Eigen::Quaterniond nominal = NodePlacement::nominalMount(location, model);
     if (!gravityInNode.allFinite() || gravityInNode.norm() < 1e-9) {
         return nominal;
     }

@@ -1,6 +1,7 @@
 #include "core/body/SessionPose.h"
 
 #include "core/body/NodePlacement.h"
+#include "core/body/StandingWindowFinder.h"
 
 #include <algorithm>
 
@@ -12,12 +13,20 @@ SessionPose SessionPose::run(const SynchronizedSession& session, const SessionMa
     const BodyModel model(manifest.segmentLengths);
     const double rate = session.report.rateHz;
     SessionPose out;
-    // The standing window: every node still, before the first one moves.
-    out.standingSamples = session.nodes.empty() ? 0 : session.nodes.front().stream.size();
+    // The lead-in: every node still, before the first one moves. Whatever the posture, the
+    // subject faces forward there (the earth frame's x), so the headings are aligned in it.
+    std::size_t leadIn = session.nodes.empty() ? 0 : session.nodes.front().stream.size();
     for (const SynchronizedNode& n : session.nodes) {
-        out.standingSamples =
-            std::min(out.standingSamples, SessionOrientation::stillSamples(n.stream.gyr, rate));
+        leadIn = std::min(leadIn, SessionOrientation::stillSamples(n.stream.gyr, rate));
     }
+    // The calibration pose: the first time everyone stands still (the lead-in itself unless the
+    // session starts lying or sitting).
+    std::vector<StandingWindowFinder::Node> finderNodes;
+    for (std::size_t k = 0; k < session.nodes.size(); ++k) {
+        finderNodes.push_back({session.report.nodes[k].location, &session.nodes[k].stream.gyr,
+                               &session.nodes[k].stream.acc});
+    }
+    const auto standing = StandingWindowFinder::find(finderNodes, model, rate);
     std::vector<NodeSignals> signals;
     std::vector<BodyTrackerNode> tracked;
     SessionOrientation::Options orientation = options.orientation;
@@ -34,11 +43,23 @@ SessionPose SessionPose::run(const SynchronizedSession& session, const SessionMa
         BodyTrackerNode b;
         b.id = n.id;
         b.location = location;
-        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-        for (std::size_t i = 0; i < out.standingSamples; ++i) {
-            sum += n.stream.acc[i];
+        if (const auto& w = standing[k]) {
+            Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+            for (std::size_t i = w->begin; i < w->end; ++i) {
+                sum += n.stream.acc[i];
+            }
+            b.gravityAtStanding = sum;
+            out.standing.emplace_back(std::make_pair(w->begin, w->end));
+        } else {
+            b.gravityAtStanding =
+                NodePlacement::nominalMount(location, model).conjugate() * Eigen::Vector3d::UnitZ();
+            out.standing.emplace_back();
+            if (options.estimateMounting) {
+                out.warnings.push_back("node " + std::to_string(n.id) + " (" + toLabel(location) +
+                                       ") is never upright and still, so its mount could not be "
+                                       "calibrated; the nominal strap is used.");
+            }
         }
-        b.gravityAtStanding = sum;
         if (const auto c = options.corrections.find(n.id); c != options.corrections.end()) {
             b.correction = c->second;
         }
@@ -52,7 +73,7 @@ SessionPose SessionPose::run(const SynchronizedSession& session, const SessionMa
     BodyTrackerParams params;
     params.root = options.root;
     params.estimateMounting = options.estimateMounting;
-    params.standingSample = out.standingSamples / 2;
+    params.headingSample = leadIn / 2;
     out.mounts = BodyTracker::mounts(model, tracked, params);
     out.pose = BodyTracker::track(model, tracked, rate, params);
     return out;

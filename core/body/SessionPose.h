@@ -6,7 +6,9 @@
 #include "core/sync/SessionSynchronizer.h"
 
 #include <map>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace inertialab {
@@ -20,14 +22,17 @@ struct SessionPoseOptions {
 };
 
 /// The orientation and body steps for a synchronized session: every node through the chosen
-/// estimator, the standing window (the still lead-in before the first node moves) for the
-/// mounts, then BodyTracker.
+/// estimator, the mounts from the first time the subject stands still (StandingWindowFinder),
+/// the headings aligned in the still lead-in, then BodyTracker.
 struct SessionPose {
     PoseTrack pose;
     std::vector<int> nodeIds;                                  ///< in the session's order
     std::vector<std::vector<Eigen::Quaterniond>> orientations; ///< node to earth, per node
     std::vector<Eigen::Quaterniond> mounts;                    ///< node to segment, per node
-    std::size_t standingSamples = 0;                           ///< the standing window is [0, this)
+    /// Per node, where its mount was calibrated ([begin, end) samples); empty when its segment
+    /// was never upright and still (then its nominal strap is used).
+    std::vector<std::optional<std::pair<std::size_t, std::size_t>>> standing;
+    std::vector<std::string> warnings;
 
     /// Throws what SessionOrientation and BodyTracker throw.
     static SessionPose run(const SynchronizedSession& session, const SessionManifest& manifest,

@@ -281,6 +281,33 @@ private slots:
         QVERIFY2(bad.err.contains("no ground_truth/truth.json"), bad.err.constData());
     }
 
+    void evaluateScoresThePoseAgainstTheTruth()
+    {
+        QTemporaryDir dir;
+        const QString session = dir.filePath("adl2");
+        QCOMPARE(cli({"simulate", "--adl", "2", "--seed", "5", "-o", session}).exitCode, 0);
+        const Run r = cli({"evaluate", session, "--algorithm", "smoother", "--json"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject root = QJsonDocument::fromJson(r.out).object();
+        const double mean = root["mean_joint_angle_rmse_deg"].toDouble();
+        QVERIFY2(mean > 0.05 && mean < 2.5, qPrintable(QString::number(mean)));
+        QCOMPARE(root["joint_angle_rmse_deg"].toObject().size(), 12);
+        QVERIFY(root["joint_angle_rmse_deg"].toObject().contains("right_knee_flexion"));
+        QCOMPARE(root["segments"].toArray().size(), 13);
+        // A user's correction in processing/mounting.json is used: tilting the right thigh's
+        // node by 20 deg makes that hip's flexion worse.
+        QDir().mkpath(session + "/processing");
+        std::ofstream((session + "/processing/mounting.json").toStdString())
+            << R"({"schema_version": 1, "nodes": [{"id": 1, "pitch_deg": 20}]})";
+        const Run tilted = cli({"evaluate", session, "--json"});
+        QCOMPARE(tilted.exitCode, 0);
+        const QJsonObject t = QJsonDocument::fromJson(tilted.out).object();
+        QVERIFY(t["mean_joint_angle_rmse_deg"].toDouble() > mean);
+        const Run unknown = cli({"evaluate", session, "--algorithm", "magic"});
+        QCOMPARE(unknown.exitCode, 1);
+        QVERIFY(unknown.err.contains("unknown orientation estimator"));
+    }
+
     void badCellIsReportedWithLine()
     {
         QTemporaryDir dir;

@@ -5,12 +5,15 @@
 #include "core/body/BodyTracker.h"
 #include "core/body/JointAngles.h"
 #include "core/body/MountingCalibration.h"
+#include "core/body/MountingSettings.h"
 #include "core/body/NodePlacement.h"
 #include "core/body/RootPlacement.h"
 #include "core/simulate/NodeMount.h"
 
+#include <QTemporaryDir>
 #include <QtTest>
 
+#include <fstream>
 #include <numbers>
 #include <random>
 
@@ -259,6 +262,37 @@ private slots:
         QVERIFY(std::abs(poses.back().root.y()) < 0.05);
         QVERIFY(std::abs(poses.back().root.z() - poses.front().root.z()) < 0.05);
         QVERIFY((fixed.back().root - fixed.front().root).norm() < 1e-12);
+    }
+
+    void mountingSettingsRoundTripAndRefuseBadFiles()
+    {
+        QTemporaryDir dir;
+        const std::filesystem::path file = MountingSettings::pathIn(dir.path().toStdString());
+        QVERIFY(MountingSettings::load(file).corrections.empty()); // no file: none
+        MountingSettings s;
+        s.corrections[9] = {1.5, -12.25, 3.0};
+        s.corrections[3] = {}; // zero: not written
+        s.save(file);
+        const MountingSettings back = MountingSettings::load(file);
+        QCOMPARE(back.corrections.size(), std::size_t(1));
+        QCOMPARE(back.corrections.at(9).pitchDeg, -12.25);
+        QCOMPARE(back.corrections.at(9).rollDeg, 1.5);
+        const auto expectError = [&](const std::string& text, const std::string& words) {
+            std::ofstream(file) << text;
+            try {
+                MountingSettings::load(file);
+                QFAIL(text.c_str());
+            } catch (const FormatError& e) {
+                QCOMPARE(e.file(), file);
+                QVERIFY2(std::string(e.what()).find(words) != std::string::npos, e.what());
+            }
+        };
+        expectError("{\"schema_version\": 1, \"nodes\": [", "line");
+        expectError("{\"schema_version\": 2, \"nodes\": []}", "schema_version 2");
+        expectError("{\"schema_version\": 1, \"nodes\": [{\"id\": 4, \"yaw_deg\": 400}]}",
+                    "within +-180");
+        expectError("{\"schema_version\": 1, \"nodes\": [{\"id\": 4}, {\"id\": 4}]}",
+                    "listed twice");
     }
 
     void trackerRefusesBadInput()

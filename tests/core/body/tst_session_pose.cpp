@@ -79,6 +79,40 @@ private slots:
         QVERIFY(without > 10.0);
     }
 
+    void calibratesWhereTheSubjectStandsNotWhereItStarts()
+    {
+        // ADL 1 starts lying: the mounts come from the first time everyone stands still.
+        // ADL 3 never stands: the trunk is calibrated sitting upright, the thighs (level while
+        // sitting) keep their nominal straps, and the session says so.
+        QTemporaryDir lying;
+        const auto a1 = simulated(lying, 1, 34);
+        const TruthAlignedSession s1 = TruthAlignedSession::open(a1);
+        const SessionPose p1 = SessionPose::run(s1.synced, s1.manifest, {});
+        for (const auto& w : p1.standing) {
+            QVERIFY(w && w->first > 0);
+        }
+        QVERIFY(p1.warnings.empty());
+        const PoseScores scores = PoseEvaluation::evaluate(a1, {});
+        qInfo("ADL 1 (starts lying): mean joint-angle RMSE %.2f deg", scores.meanJointAngleRmseDeg);
+        QVERIFY(scores.meanJointAngleRmseDeg < 2.5);
+
+        QTemporaryDir sitting;
+        const auto a3 = simulated(sitting, 3, 34);
+        const TruthAlignedSession s3 = TruthAlignedSession::open(a3);
+        const SessionPose p3 = SessionPose::run(s3.synced, s3.manifest, {});
+        for (std::size_t k = 0; k < p3.nodeIds.size(); ++k) {
+            const BodyLocation l = s3.synced.report.nodes[k].location;
+            if (l == BodyLocation::Back || l == BodyLocation::Waist) {
+                QVERIFY(p3.standing[k].has_value());
+            }
+            if (l == BodyLocation::RightThigh || l == BodyLocation::LeftThigh) {
+                QVERIFY(!p3.standing[k].has_value());
+            }
+        }
+        QVERIFY(!p3.warnings.empty());
+        QVERIFY(p3.warnings.front().find("nominal strap") != std::string::npos);
+    }
+
     void footContactMovesTheHipAndFixedHipDoesNot()
     {
         // The simulator's walking moves the hip by itself and lets the feet slide (its stance
