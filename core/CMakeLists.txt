@@ -6,6 +6,7 @@ add_library(inertialab_core STATIC
   body/BodyModel.cpp
   body/Segment.cpp
   body/BodyTracker.cpp
+  body/JointHeadingCorrection.cpp
   body/JointAngles.cpp
   body/MountingCalibration.cpp
   body/MountingCorrection.cpp

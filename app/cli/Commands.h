@@ -54,11 +54,13 @@ struct EvaluateOptions {
     std::string algorithm = "smoother";
     std::string root = "fixed";  ///< "fixed" (the thesis's fixed hip) or "feet" (foot contact)
     bool thesisMounting = false; ///< nominal straps, no standing calibration (thesis 6.3.2)
+    bool noHingeHeading = false; ///< leave the headings across knees and elbows alone
     bool json = false;
 };
 
 struct SimulateOptions {
     std::string adl = "10"; ///< 1..10 or "all"
+    int repetitions = 5;    ///< of ADLs 1-9
     std::uint64_t seed = 1;
     std::optional<std::filesystem::path> bvh;
     std::filesystem::path output;

@@ -16,6 +16,7 @@ int runEvaluate(const EvaluateOptions& options)
     pose.estimator = options.algorithm;
     pose.root = options.root == "feet" ? RootMotion::FootContact : RootMotion::FixedHip;
     pose.estimateMounting = !options.thesisMounting;
+    pose.hingeHeading = !options.noHingeHeading;
     // The session's own corrections, as the workbench saved them.
     pose.corrections =
         MountingSettings::load(MountingSettings::pathIn(options.session)).corrections;
@@ -33,6 +34,13 @@ int runEvaluate(const EvaluateOptions& options)
         for (const JointAngleScore& j : scores.joints) {
             joints[std::string(toKey(j.angle))] = j.rmseDeg;
         }
+        nlohmann::json relative = nlohmann::json::array();
+        for (const RelativeHeadingScore& r : scores.relativeHeading) {
+            relative.push_back({{"proximal", std::string(toKey(r.proximal))},
+                                {"distal", std::string(toKey(r.distal))},
+                                {"rms_deg", r.rmsDeg},
+                                {"drift_deg_per_min", r.driftDegPerMin}});
+        }
         std::cout << nlohmann::json{{"session", options.session.generic_string()},
                                     {"algorithm", options.algorithm},
                                     {"root", options.root},
@@ -40,7 +48,9 @@ int runEvaluate(const EvaluateOptions& options)
                                     {"frames", scores.frames},
                                     {"segments", segments},
                                     {"joint_angle_rmse_deg", joints},
-                                    {"mean_joint_angle_rmse_deg", scores.meanJointAngleRmseDeg}}
+                                    {"mean_joint_angle_rmse_deg", scores.meanJointAngleRmseDeg},
+                                    {"hinge_heading", !options.noHingeHeading},
+                                    {"relative_heading", relative}}
                          .dump(2)
                   << '\n';
         return 0;
@@ -58,6 +68,13 @@ int runEvaluate(const EvaluateOptions& options)
         joints.addRow({std::string(toKey(j.angle)), TextTable::number(j.rmseDeg, 2)});
     }
     joints.print(std::cout);
+    std::cout << '\n';
+    TextTable relative({"segments", "relative heading RMS deg", "drift deg/min"});
+    for (const RelativeHeadingScore& r : scores.relativeHeading) {
+        relative.addRow({std::string(toKey(r.proximal)) + " - " + std::string(toKey(r.distal)),
+                         TextTable::number(r.rmsDeg, 2), TextTable::number(r.driftDegPerMin, 2)});
+    }
+    relative.print(std::cout);
     std::cout << "\nMean joint-angle RMSE over " << scores.frames << " frames ("
               << options.algorithm << "): " << TextTable::number(scores.meanJointAngleRmseDeg, 2)
               << " deg\n";

@@ -41,6 +41,7 @@ int runSimulate(const SimulateOptions& options)
         o.adl = adl == 0 ? 10 : adl;
         o.bvh = options.bvh;
         o.seed = options.seed;
+        o.repetitions = options.repetitions;
         o.noiseless = options.noiseless;
         o.calibrationRecordings = !options.noCalibration;
         o.dropProbability = options.dropProbability;

@@ -56,6 +56,11 @@ int run(int argc, char** argv)
         ->capture_default_str();
     simulateCmd->add_option("--seed", simulate.seed, "Random seed; same seed, same session")
         ->capture_default_str();
+    simulateCmd
+        ->add_option("--repetitions", simulate.repetitions,
+                     "Repetitions of ADLs 1-9 (the protocol's 5)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 1000));
     simulateCmd->add_option("--bvh", simulate.bvh, "Drive the body with a BVH clip instead")
         ->check(CLI::ExistingFile);
     simulateCmd->add_option("-o,--output", simulate.output, "Session folder to write")->required();
@@ -128,6 +133,8 @@ int run(int argc, char** argv)
         ->check(CLI::IsMember({"fixed", "feet"}));
     evaluateCmd->add_flag("--thesis-mounting", evaluate.thesisMounting,
                           "Nominal straps, no calibration from standing (thesis 6.3.2)");
+    evaluateCmd->add_flag("--no-hinge-heading", evaluate.noHingeHeading,
+                          "Do not hold the headings together across knees and elbows");
     evaluateCmd->add_flag("--json", evaluate.json, "Print a JSON object (docs/cli.md)");
 
     CLI11_PARSE(app, argc, argv);

@@ -1,10 +1,13 @@
 #include "core/analysis/PoseEvaluation.h"
 
+#include "core/Error.h"
 #include "core/analysis/OrientationError.h"
 #include "core/analysis/TruthAlignedSession.h"
+#include "core/body/MountingCalibration.h"
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace inertialab {
 
@@ -14,11 +17,18 @@ PoseScores PoseEvaluation::evaluate(const std::filesystem::path& sessionFolder,
     const TruthAlignedSession a = TruthAlignedSession::open(sessionFolder);
     const SessionPose estimate = SessionPose::run(a.synced, a.manifest, options);
     const PoseTrack& track = estimate.pose;
+    if (track.size() == 0) {
+        throw Error("the session has no samples that every node covers, so there is no pose to "
+                    "score.",
+                    a.folder);
+    }
     PoseScores out;
     out.frames = track.size();
     std::array<double, kSegmentCount> total{};
     std::array<double, kSegmentCount> inclination{};
     std::array<double, kJointAngleCount> joint{};
+    // Each segment's heading error (about earth z), per frame, for the relative scores.
+    std::vector<std::array<double, kSegmentCount>> headingError(track.size());
     for (std::size_t i = 0; i < track.size(); ++i) {
         BodyPose truth;
         const double t = a.timeOf(0, i); // every node's sample i was taken at the same time
@@ -27,6 +37,9 @@ PoseScores PoseEvaluation::evaluate(const std::filesystem::path& sessionFolder,
             const OrientationError e = OrientationError::between(track.poses[i][s], truth[s]);
             total[index(s)] += e.totalDeg * e.totalDeg;
             inclination[index(s)] += e.inclinationDeg * e.inclinationDeg;
+            const Eigen::Quaterniond h =
+                MountingCalibration::headingOf(track.poses[i][s] * truth[s].conjugate());
+            headingError[i][index(s)] = 2.0 * std::atan2(h.z(), h.w()) * 180.0 / std::numbers::pi;
         }
         const JointAngles trueAngles = JointAngles::of(truth);
         for (std::size_t j = 0; j < kJointAngleCount; ++j) {
@@ -48,6 +61,41 @@ PoseScores PoseEvaluation::evaluate(const std::filesystem::path& sessionFolder,
         sum += rmse;
     }
     out.meanJointAngleRmseDeg = sum / static_cast<double>(kJointAngleCount);
+    const std::array<std::pair<Segment, Segment>, 7> pairs = {
+        {{Segment::RightThigh, Segment::RightCalf},
+         {Segment::LeftThigh, Segment::LeftCalf},
+         {Segment::RightUpperArm, Segment::RightLowerArm},
+         {Segment::LeftUpperArm, Segment::LeftLowerArm},
+         {Segment::Pelvis, Segment::Trunk},
+         {Segment::Pelvis, Segment::RightThigh},
+         {Segment::Pelvis, Segment::LeftThigh}}};
+    for (const auto& [a, b] : pairs) {
+        if (!track.tracked(a) || !track.tracked(b) || track.size() < 2) {
+            continue;
+        }
+        // Relative error, unwrapped; then its RMS and least-squares slope against time.
+        double previous = 0.0;
+        double offset = 0.0;
+        double st = 0, se = 0, stt = 0, ste = 0, see = 0;
+        for (std::size_t i = 0; i < track.size(); ++i) {
+            double e = headingError[i][index(b)] - headingError[i][index(a)];
+            e = std::remainder(e, 360.0);
+            if (i > 0) {
+                offset -= 360.0 * std::round((e + offset - previous) / 360.0);
+            }
+            e += offset;
+            previous = e;
+            const double t = static_cast<double>(i) / track.rateHz / 60.0; // min
+            st += t;
+            se += e;
+            stt += t * t;
+            ste += t * e;
+            see += e * e;
+        }
+        const auto m = static_cast<double>(track.size());
+        const double slope = (m * ste - st * se) / (m * stt - st * st);
+        out.relativeHeading.push_back({a, b, std::sqrt(see / m), slope});
+    }
     return out;
 }
 

@@ -20,10 +20,21 @@ struct JointAngleScore {
     double rmseDeg = 0.0;
 };
 
+/// How far two segments' headings drift apart against the truth's.
+struct RelativeHeadingScore {
+    Segment proximal = Segment::Pelvis;
+    Segment distal = Segment::Pelvis;
+    double rmsDeg = 0.0;         ///< of the relative heading error
+    double driftDegPerMin = 0.0; ///< its least-squares slope
+};
+
 struct PoseScores {
     std::vector<SegmentPoseScore> segments; ///< the ten tracked ones first, in kAllSegments order
     std::vector<JointAngleScore> joints;    ///< every JointAngle
     double meanJointAngleRmseDeg = 0.0;
+    /// Across the knees and elbows (what HingeHeadingCorrection holds together) and, for
+    /// comparison, pelvis-trunk and pelvis-thighs (ball joints, nothing holds them).
+    std::vector<RelativeHeadingScore> relativeHeading;
     std::size_t frames = 0;
 };
 

@@ -46,10 +46,15 @@ TruthAlignedSession TruthAlignedSession::open(const std::filesystem::path& sessi
         }
         // Synchronized sample j is the node's own sample k = j + (common begin - its delay),
         // taken at start_time_s + k / rate of session time, between two truth frames.
+        if (s.stream.size() == 0) {
+            throw FormatError("node " + std::to_string(s.id) +
+                                  " has no samples in the range every node covers.",
+                              a.folder);
+        }
         const std::int64_t firstOwn = a.synced.report.commonBeginSample - r.delaySamples;
         const double first = t->startTimeS + static_cast<double>(firstOwn) / rate;
         const double last = first + static_cast<double>(s.stream.size() - 1) / rate;
-        if (firstOwn < 0 || s.stream.size() == 0 || last > truthEndS + 1.0 / rate) {
+        if (firstOwn < 0 || last > truthEndS + 1.0 / rate) {
             throw FormatError("node " + std::to_string(s.id) + "'s samples run to " +
                                   std::to_string(last) + " s but the truth ends at " +
                                   std::to_string(truthEndS) +

@@ -22,6 +22,13 @@ struct TruthAlignedSession {
     std::vector<double> firstSampleS;
     std::vector<const GroundTruthNode*> truthNodes; ///< into `truth`, per node
 
+    TruthAlignedSession() = default;
+    // truthNodes points into truth: a copy would point into the original.
+    TruthAlignedSession(const TruthAlignedSession&) = delete;
+    TruthAlignedSession& operator=(const TruthAlignedSession&) = delete;
+    TruthAlignedSession(TruthAlignedSession&&) = default;
+    TruthAlignedSession& operator=(TruthAlignedSession&&) = default;
+
     /// Throws the loaders' errors, SyncError, or FormatError (naming the file) for a session
     /// without ground truth, truth at another rate, clocks that run off, a node missing from
     /// the truth, or truth that does not cover the samples.

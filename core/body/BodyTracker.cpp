@@ -1,6 +1,7 @@
 #include "core/body/BodyTracker.h"
 
 #include "core/Error.h"
+#include "core/body/JointHeadingCorrection.h"
 #include "core/body/MountingCalibration.h"
 #include "core/body/NodePlacement.h"
 #include "core/body/RootPlacement.h"
@@ -67,6 +68,21 @@ PoseTrack BodyTracker::track(const BodyModel& model, const std::vector<BodyTrack
             if (!t.driver[index(s)]) {
                 const auto parent = model.parent(s);
                 pose[s] = parent ? pose[*parent] : Eigen::Quaterniond::Identity();
+            }
+        }
+    }
+    if (params.hingeHeading) {
+        std::array<bool, kSegmentCount> tracked{};
+        for (Segment s : kAllSegments) {
+            tracked[index(s)] = t.tracked(s);
+        }
+        JointHeadingCorrection::apply(t.poses, tracked, rateHz, params.headingSample);
+        for (BodyPose& pose : t.poses) {
+            for (Segment s : kAllSegments) {
+                if (!t.driver[index(s)]) {
+                    const auto parent = model.parent(s);
+                    pose[s] = parent ? pose[*parent] : Eigen::Quaterniond::Identity();
+                }
             }
         }
     }

@@ -29,6 +29,8 @@ struct BodyTrackerParams {
     /// Where every segment is taken to face forward (+x, no turn about its own axis): the
     /// heading alignment is read there. Any posture will do; the lead-in's is used.
     std::size_t headingSample = 0;
+    /// Keep the headings consistent across the joints (JointHeadingCorrection).
+    bool hingeHeading = true;
 };
 
 /// From node orientations to a moving body (ARCHITECTURE.md: BodyModel + mounting corrections

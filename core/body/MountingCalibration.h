@@ -7,7 +7,7 @@
 
 namespace inertialab {
 
-/// Sensor-to-segment alignment from the still standing window at the start (docs/body.md). In
+/// Sensor-to-segment alignment from a still standing window (docs/body.md). In
 /// the neutral standing pose every segment frame is the earth frame (x forward, z up), so
 /// gravity measured by a node tells how it is tilted on its segment; the rotation about the
 /// vertical, which gravity cannot see, comes from the nominal strap (Table 5.2, x along the

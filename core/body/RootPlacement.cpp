@@ -1,5 +1,6 @@
 #include "core/body/RootPlacement.h"
 
+#include <algorithm>
 #include <array>
 #include <optional>
 
@@ -27,6 +28,15 @@ void RootPlacement::apply(const BodyModel& model, RootMotion motion, std::vector
         const auto joints = model.jointPositions(pose);
         std::array<Eigen::Vector3d, 2> points = {joints[index(Segment::RightFoot)],
                                                  joints[index(Segment::LeftFoot)]};
+        if (!contact) {
+            // Start with the lower foot on the floor, whatever the first posture (lying,
+            // sitting), so that the body stands on the floor once it stands up.
+            const double lift = BodyModel::kAnkleHeight - std::min(points[0].z(), points[1].z());
+            root.z() += lift;
+            pose.root = root;
+            points[0].z() += lift;
+            points[1].z() += lift;
+        }
         if (contact) {
             // The foot that bore the weight up to now has not moved.
             const Eigen::Vector3d shift = planted - points[*contact];

@@ -38,7 +38,12 @@ SessionPose SessionPose::run(const SynchronizedSession& session, const SessionMa
         if (!options.estimateMounting) {
             // The thesis: the node is taken to sit exactly as strapped nominally on an upright
             // segment facing forward, so its track starts there.
-            orientation.initial.push_back(NodePlacement::nominalMount(location, model));
+            const auto c = options.corrections.find(n.id);
+            const Eigen::Quaterniond correction = c != options.corrections.end()
+                                                      ? c->second.rotation()
+                                                      : Eigen::Quaterniond::Identity();
+            orientation.initial.push_back(
+                (correction * NodePlacement::nominalMount(location, model)).normalized());
         }
         BodyTrackerNode b;
         b.id = n.id;
@@ -73,6 +78,7 @@ SessionPose SessionPose::run(const SynchronizedSession& session, const SessionMa
     BodyTrackerParams params;
     params.root = options.root;
     params.estimateMounting = options.estimateMounting;
+    params.hingeHeading = options.hingeHeading;
     params.headingSample = leadIn / 2;
     out.mounts = BodyTracker::mounts(model, tracked, params);
     out.pose = BodyTracker::track(model, tracked, rate, params);

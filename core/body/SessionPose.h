@@ -17,6 +17,7 @@ struct SessionPoseOptions {
     std::string estimator = "smoother";
     RootMotion root = RootMotion::FixedHip;
     bool estimateMounting = true; ///< false: the thesis's nominal straps (BodyTrackerParams)
+    bool hingeHeading = true;     ///< keep headings consistent across knees and elbows
     std::map<int, MountingCorrection> corrections; ///< by node id
     SessionOrientation::Options orientation;       ///< threads, progress, cancel
 };

@@ -1,11 +1,16 @@
 #include "core/body/StandingWindowFinder.h"
 
+#include "core/Error.h"
 #include "core/body/NodePlacement.h"
 
 #include <cmath>
 #include <numbers>
 
 namespace inertialab {
+
+namespace {
+constexpr double kGravity = 9.80665; ///< m/s^2, standard gravity
+} // namespace
 
 std::vector<std::optional<StandingWindowFinder::Window>>
 StandingWindowFinder::find(const std::vector<Node>& nodes, const BodyModel& model, double rateHz,
@@ -16,13 +21,20 @@ StandingWindowFinder::find(const std::vector<Node>& nodes, const BodyModel& mode
         return out;
     }
     const std::size_t n = nodes.front().gyr->size();
+    for (const Node& node : nodes) {
+        if (node.gyr == nullptr || node.acc == nullptr || node.gyr->size() != n ||
+            node.acc->size() != n) {
+            throw Error("every node needs gyroscope and accelerometer samples of one length to "
+                        "find where the subject stands.");
+        }
+    }
     const double maxRate = params.maxRateDegS * std::numbers::pi / 180.0;
     const double cosTilt = std::cos(params.maxTiltDeg * std::numbers::pi / 180.0);
     const auto minSamples = static_cast<std::size_t>(std::lround(params.minS * rateHz));
     auto still = [&](std::size_t i) {
         for (const Node& node : nodes) {
             if ((*node.gyr)[i].norm() > maxRate ||
-                std::abs((*node.acc)[i].norm() - 9.81) > params.maxAccDevMs2) {
+                std::abs((*node.acc)[i].norm() - kGravity) > params.maxAccDevMs2) {
                 return false;
             }
         }

@@ -20,8 +20,8 @@ struct StandingWindowParams {
 /// (docs/body.md): the calibration pose its mount comes from. A session may start lying
 /// (ADL 1) or sitting (ADL 3), so the first still window is not necessarily it; a segment is
 /// upright when its node sees gravity roughly where its nominal strap on an upright segment
-/// would (the straps' own tilts stay under 20 deg, 30 is allowed). Sitting upright calibrates
-/// the trunk, the pelvis and hanging arms, but not the thighs.
+/// would (the straps' own tilts stay under 13 deg, the back node's under 24; 30 is allowed).
+/// Sitting upright calibrates the trunk, the pelvis and hanging arms, but not the thighs.
 class StandingWindowFinder {
 public:
     struct Window {
@@ -34,7 +34,7 @@ public:
         const std::vector<Eigen::Vector3d>* acc = nullptr; ///< m/s^2
     };
     /// Per node, the first still stretch (as long as it lasts) in which its segment is upright;
-    /// nothing for a node whose segment never is (every track must have the same length).
+    /// nothing for a node whose segment never is. Throws Error when the tracks differ in length.
     static std::vector<std::optional<Window>> find(const std::vector<Node>& nodes,
                                                    const BodyModel& model, double rateHz,
                                                    const StandingWindowParams& params = {});

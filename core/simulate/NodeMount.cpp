@@ -26,10 +26,13 @@ NodeMount NodeMount::strap(BodyLocation location, const BodyModel& model, std::m
     if (location == BodyLocation::Back) {
         pitch += backPitchDeg;
     }
-    const Eigen::Quaterniond perturb =
-        Eigen::AngleAxisd(yaw(rng) * kDeg, Eigen::Vector3d::UnitZ()) *
-        Eigen::AngleAxisd(pitch * kDeg, Eigen::Vector3d::UnitY()) *
-        Eigen::AngleAxisd(tilt(rng) * kDeg, Eigen::Vector3d::UnitX());
+    // Drawn in this order (the order GCC happened to evaluate an earlier single expression
+    // in), so that every compiler simulates the same sessions.
+    const double rollDeg = tilt(rng);
+    const double yawDeg = yaw(rng);
+    const Eigen::Quaterniond perturb = Eigen::AngleAxisd(yawDeg * kDeg, Eigen::Vector3d::UnitZ()) *
+                                       Eigen::AngleAxisd(pitch * kDeg, Eigen::Vector3d::UnitY()) *
+                                       Eigen::AngleAxisd(rollDeg * kDeg, Eigen::Vector3d::UnitX());
     m.rotation = (base * perturb).normalized();
     return m;
 }

@@ -136,7 +136,10 @@ std::unique_ptr<MotionSource> SessionSimulator::makeMotion(double leadInS) const
     if (options_.bvh) {
         return std::make_unique<BvhMotion>(BvhMotion::load(*options_.bvh, model, leadInS));
     }
-    return std::make_unique<ProceduralMotion>(AdlLibrary::build(options_.adl, model, leadInS));
+    ManifestProtocol protocol;
+    protocol.repetitions = options_.repetitions;
+    return std::make_unique<ProceduralMotion>(
+        AdlLibrary::build(options_.adl, model, leadInS, protocol));
 }
 
 void SessionSimulator::record(const MotionSource& motion, std::vector<SimulatedNode>& nodes,
@@ -321,7 +324,7 @@ double SessionSimulator::write(const std::filesystem::path& folder, const Progre
     manifest.protocol.description =
         motion->description() + " (simulated, seed " + std::to_string(options_.seed) + ")";
     manifest.protocol.nodeStartStillS = leadIn - 5.0;
-    manifest.protocol.repetitions = options_.adl == 10 || options_.bvh ? 1 : 5;
+    manifest.protocol.repetitions = options_.adl == 10 || options_.bvh ? 1 : options_.repetitions;
 
     double firstStart = 1e9;
     std::int64_t firstSlot = std::numeric_limits<std::int64_t>::max();

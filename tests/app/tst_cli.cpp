@@ -303,6 +303,11 @@ private slots:
         QCOMPARE(tilted.exitCode, 0);
         const QJsonObject t = QJsonDocument::fromJson(tilted.out).object();
         QVERIFY(t["mean_joint_angle_rmse_deg"].toDouble() > mean);
+        QVERIFY(t["joint_angle_rmse_deg"].toObject()["right_hip_flexion"].toDouble() >
+                root["joint_angle_rmse_deg"].toObject()["right_hip_flexion"].toDouble() + 1.0);
+        const Run thesis = cli({"evaluate", session, "--thesis-mounting", "--root", "feet"});
+        QCOMPARE(thesis.exitCode, 0);
+        QVERIFY(thesis.out.contains("Mean joint-angle RMSE"));
         const Run unknown = cli({"evaluate", session, "--algorithm", "magic"});
         QCOMPARE(unknown.exitCode, 1);
         QVERIFY(unknown.err.contains("unknown orientation estimator"));

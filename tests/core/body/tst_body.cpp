@@ -4,6 +4,7 @@
 #include "core/analysis/OrientationError.h"
 #include "core/body/BodyTracker.h"
 #include "core/body/JointAngles.h"
+#include "core/body/JointHeadingCorrection.h"
 #include "core/body/MountingCalibration.h"
 #include "core/body/MountingSettings.h"
 #include "core/body/NodePlacement.h"
@@ -126,14 +127,13 @@ private slots:
         p[Segment::Trunk] = turn * about({0, 1, 0}, 30) * about({1, 0, 0}, 10);
         QVERIFY(std::abs(angle(JointAngle::TrunkInclination) - 30) < 1e-9);
         QVERIFY(std::abs(angle(JointAngle::TrunkLateralBend) - 10) < 1e-9);
-        // Hip angles are relative to the pelvis: turning the whole body changes nothing.
+        // Every angle is relative to the body: turning the whole body changes none.
         BodyPose turned;
         for (Segment s : kAllSegments) {
             turned[s] = turn * p[s];
         }
-        for (JointAngle j : {JointAngle::LeftHipAbduction, JointAngle::RightElbowFlexion,
-                             JointAngle::RightShoulderElevation}) {
-            QVERIFY(std::abs(JointAngles::of(turned)[j] - angle(j)) < 1e-9);
+        for (JointAngle j : kAllJointAngles) {
+            QVERIFY2(std::abs(JointAngles::of(turned)[j] - angle(j)) < 1e-9, toKey(j).data());
         }
     }
 
@@ -198,7 +198,7 @@ private slots:
                 worst =
                     std::max(worst, OrientationError::between(t.poses[i][s], truth[s]).totalDeg);
             }
-            // Untracked: the upper arm hangs with the trunk, the lower arm with it.
+            // Untracked: the left upper arm follows the trunk.
             QVERIFY(t.poses[i][Segment::LeftUpperArm].isApprox(t.poses[i][Segment::Trunk], 1e-12));
             QVERIFY(std::abs(t.angles[i][JointAngle::RightKneeFlexion] -
                              JointAngles::of(truth)[JointAngle::RightKneeFlexion]) < 1e-6);
@@ -293,6 +293,67 @@ private slots:
                     "within +-180");
         expectError("{\"schema_version\": 1, \"nodes\": [{\"id\": 4}, {\"id\": 4}]}",
                     "listed twice");
+    }
+
+    void jointHeadingCorrectionTakesOutDrift()
+    {
+        // Knees bending and the hip swinging for 5 minutes; the calf's heading drifts away at
+        // 6 deg/min and the thigh's at 10 deg/min against the pelvis (what gyro scale errors
+        // do in turns). The correction takes out all but a few degrees: what is left is the
+        // hip's flexion and abduction together, which tilt the thigh's lateral axis as a turn
+        // about it would, and the start, where the low-passed offset that is the reference
+        // already carries some later drift (measured: 4.6 deg thigh, 5.0 deg calf).
+        const double rate = 50.0;
+        const std::size_t n = 15000;
+        std::vector<BodyPose> truth(n);
+        std::vector<BodyPose> drifted(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const double t = static_cast<double>(i) / rate;
+            BodyPose& p = truth[i];
+            p[Segment::Pelvis] = about({0, 0, 1}, 30 * std::sin(0.05 * t));
+            p[Segment::RightThigh] = p[Segment::Pelvis] * about({0, -1, 0}, 40 * std::sin(t)) *
+                                     about({1, 0, 0}, -5 * std::sin(0.7 * t));
+            p[Segment::RightCalf] =
+                p[Segment::RightThigh] * about({0, 1, 0}, 30 + 30 * std::sin(1.3 * t));
+            drifted[i] = p;
+            const double minutes = t / 60.0;
+            const Eigen::Quaterniond thighDrift = about({0, 0, 1}, 10 * minutes);
+            drifted[i][Segment::RightThigh] = thighDrift * p[Segment::RightThigh];
+            drifted[i][Segment::RightCalf] =
+                about({0, 0, 1}, 6 * minutes) * thighDrift * p[Segment::RightCalf];
+        }
+        std::array<bool, kSegmentCount> tracked{};
+        for (Segment s : {Segment::Pelvis, Segment::RightThigh, Segment::RightCalf}) {
+            tracked[index(s)] = true;
+        }
+        JointHeadingCorrection::apply(drifted, tracked, rate, 0);
+        auto headingErrorDeg = [&](std::size_t i, Segment s) {
+            const Eigen::Quaterniond h =
+                MountingCalibration::headingOf(drifted[i][s] * truth[i][s].conjugate());
+            return std::abs(2 * std::atan2(h.z(), h.w())) / kRad;
+        };
+        // Away from the ends (the zero-phase low-pass has no past at the start and no future
+        // at the end of a recording: a minute there sees half its window).
+        double worstThigh = 0;
+        double worstCalf = 0;
+        double worstEnds = 0;
+        for (std::size_t i = 0; i < n; i += 10) {
+            const bool inside = i > 3000 && i < n - 3000;
+            const double thigh = headingErrorDeg(i, Segment::RightThigh);
+            const double calf = headingErrorDeg(i, Segment::RightCalf);
+            if (inside) {
+                worstThigh = std::max(worstThigh, thigh);
+                worstCalf = std::max(worstCalf, calf);
+            } else {
+                worstEnds = std::max({worstEnds, thigh, calf});
+            }
+        }
+        qInfo("5 min of drift (50 deg thigh, 80 deg calf): worst heading error left %.2f deg "
+              "(thigh), %.2f deg (calf); %.2f deg in the first and last minute",
+              worstThigh, worstCalf, worstEnds);
+        QVERIFY(worstThigh < 5.5);
+        QVERIFY(worstCalf < 6.0);
+        QVERIFY(worstEnds < 16.0); // 14.0 measured, against 50 and 80 deg of drift
     }
 
     void trackerRefusesBadInput()

@@ -113,6 +113,46 @@ private slots:
         QVERIFY(p3.warnings.front().find("nominal strap") != std::string::npos);
     }
 
+    void headingsStayTogetherOverTenMinutesOfWalking()
+    {
+        // ADL 4 thirty-one times (10 minutes of walking and turning): without a magnetometer
+        // the segments' headings drift apart by degrees per minute; held together across the
+        // joints they do not.
+        QTemporaryDir dir;
+        SimulationOptions o;
+        o.adl = 4;
+        o.seed = 35;
+        o.repetitions = 31;
+        SessionSimulator(o).write(dir.path().toStdString());
+        SessionPoseOptions held;
+        SessionPoseOptions free;
+        free.hingeHeading = false;
+        const PoseScores with = PoseEvaluation::evaluate(dir.path().toStdString(), held);
+        const PoseScores without = PoseEvaluation::evaluate(dir.path().toStdString(), free);
+        QCOMPARE(with.relativeHeading.size(), std::size_t(7));
+        double worstWith = 0;
+        double worstWithout = 0;
+        QString line;
+        for (std::size_t k = 0; k < with.relativeHeading.size(); ++k) {
+            const RelativeHeadingScore& a = with.relativeHeading[k];
+            const RelativeHeadingScore& b = without.relativeHeading[k];
+            line += QString("\n  %1 - %2: %3 deg/min held, %4 free")
+                        .arg(QString::fromUtf8(toKey(a.proximal).data()))
+                        .arg(QString::fromUtf8(toKey(a.distal).data()))
+                        .arg(a.driftDegPerMin, 0, 'f', 2)
+                        .arg(b.driftDegPerMin, 0, 'f', 2);
+            worstWith = std::max(worstWith, std::abs(a.driftDegPerMin));
+            worstWithout = std::max(worstWithout, std::abs(b.driftDegPerMin));
+        }
+        qInfo("10 min of walking, relative heading drift:%s\n  joint angles %.2f deg held, "
+              "%.2f free",
+              qPrintable(line), with.meanJointAngleRmseDeg, without.meanJointAngleRmseDeg);
+        QVERIFY(worstWith < 2.0);
+        QVERIFY(worstWithout > 4.0);
+        QVERIFY(with.meanJointAngleRmseDeg < without.meanJointAngleRmseDeg);
+        QVERIFY(with.meanJointAngleRmseDeg < 2.5);
+    }
+
     void footContactMovesTheHipAndFixedHipDoesNot()
     {
         // The simulator's walking moves the hip by itself and lets the feet slide (its stance
