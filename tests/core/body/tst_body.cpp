@@ -29,6 +29,73 @@ Eigen::Quaterniond about(const Eigen::Vector3d& axis, double deg)
     return Eigen::Quaterniond(Eigen::AngleAxisd(deg * kRad, axis.normalized()));
 }
 
+/// A planted gait by inverse kinematics, in the sagittal plane: the hip moves along `hip(t)`,
+/// each foot (ankle) stays where it was put and swings on an arc to its next place; thigh and
+/// calf angles follow from the two-link leg. Steps of `stride` forward and `rise` up; equal
+/// legs (the left calf as long as the right). Returns the poses and the true hip path.
+struct PlantedGait {
+    std::vector<BodyPose> poses;
+    std::vector<Eigen::Vector3d> hip;
+};
+
+PlantedGait plantedGait(const BodyModel& model, int steps, double stride, double rise)
+{
+    const double thigh = model.lengths().rightThigh;
+    const double calf = model.lengths().rightCalf;
+    const int perStep = 50;
+    const double hipHeight = 0.95 * (thigh + calf) + BodyModel::kAnkleHeight;
+    // Feet: the right starts half a stride behind, the left half a stride ahead; each step
+    // one foot moves two half strides forward and one rise up.
+    Eigen::Vector2d right(-0.25 * stride, BodyModel::kAnkleHeight);
+    Eigen::Vector2d left(0.25 * stride, BodyModel::kAnkleHeight);
+    PlantedGait g;
+    for (int k = 0; k < steps; ++k) {
+        const bool rightSwings = k % 2 == 0;
+        const Eigen::Vector2d from = rightSwings ? right : left;
+        const Eigen::Vector2d to = from + Eigen::Vector2d(stride, 2 * rise);
+        for (int i = 0; i < perStep; ++i) {
+            const double f = static_cast<double>(i) / perStep;
+            const double s = 0.5 - 0.5 * std::cos(std::numbers::pi * f); // smooth 0..1
+            Eigen::Vector2d swing = from + s * (to - from);
+            swing.y() += 0.08 * std::sin(std::numbers::pi * f) +
+                         (to.y() - from.y()) * 0.3 * std::sin(std::numbers::pi * f);
+            if (rightSwings) {
+                right = swing;
+            } else {
+                left = swing;
+            }
+            // The hip above the middle of the feet, at leg height above the lower one.
+            const Eigen::Vector2d mid = 0.5 * (right + left);
+            const Eigen::Vector2d hipXz(mid.x(), std::min(right.y(), left.y()) + hipHeight -
+                                                     BodyModel::kAnkleHeight +
+                                                     0.5 * std::abs(right.y() - left.y()));
+            BodyPose p;
+            for (const bool isRight : {true, false}) {
+                const Eigen::Vector2d foot = isRight ? right : left;
+                const Eigen::Vector2d d = foot - hipXz; // hip to ankle, (x, z)
+                const double reach = std::min(d.norm(), thigh + calf - 1e-6);
+                // Knee angle from the law of cosines; the thigh's angle from the vertical.
+                const double knee =
+                    std::numbers::pi -
+                    std::acos((thigh * thigh + calf * calf - reach * reach) / (2 * thigh * calf));
+                const double toFoot = std::atan2(d.x(), -d.y());
+                const double thighAngle =
+                    toFoot + std::asin(calf * std::sin(knee) / reach); // knee forward
+                const Eigen::Quaterniond q =
+                    Eigen::Quaterniond(Eigen::AngleAxisd(thighAngle, -Eigen::Vector3d::UnitY()));
+                const Eigen::Quaterniond c =
+                    q * Eigen::Quaterniond(Eigen::AngleAxisd(knee, Eigen::Vector3d::UnitY()));
+                p[isRight ? Segment::RightThigh : Segment::LeftThigh] = q;
+                p[isRight ? Segment::RightCalf : Segment::LeftCalf] = c;
+                p[isRight ? Segment::RightFoot : Segment::LeftFoot] = c;
+            }
+            g.poses.push_back(p);
+            g.hip.emplace_back(hipXz.x(), 0.0, hipXz.y());
+        }
+    }
+    return g;
+}
+
 } // namespace
 
 class TstBody : public QObject {
@@ -354,6 +421,44 @@ private slots:
         QVERIFY(worstThigh < 5.5);
         QVERIFY(worstCalf < 6.0);
         QVERIFY(worstEnds < 16.0); // 14.0 measured, against 50 and 80 deg of drift
+    }
+
+    void footContactFollowsAPlantedGaitAndClimbs_data()
+    {
+        QTest::addColumn<double>("rise");
+        QTest::newRow("level") << 0.0;
+        QTest::newRow("stairs") << 0.17;
+    }
+    void footContactFollowsAPlantedGaitAndClimbs()
+    {
+        // Ten steps of 0.6 m built by inverse kinematics with the feet planted, on the level
+        // and up stairs of 17 cm: foot contact recovers the hip's path from the leg angles on
+        // the level (2.99 m of 3.00 measured); up stairs it does not yet (1.49 m forward,
+        // none up, of 3.00 and 1.76).
+        QFETCH(double, rise);
+        SegmentLengths lengths;
+        lengths.leftCalf = lengths.rightCalf;
+        lengths.leftThigh = lengths.rightThigh;
+        const BodyModel model(lengths);
+        PlantedGait g = plantedGait(model, 10, 0.6, rise);
+        RootPlacement::apply(model, RootMotion::FootContact, g.poses);
+        const Eigen::Vector3d travelled = g.poses.back().root - g.poses.front().root;
+        const Eigen::Vector3d truth = g.hip.back() - g.hip.front();
+        qInfo("planted gait, rise %.2f m per step: hip moved (%.2f, %.2f) m, truly (%.2f, %.2f)",
+              rise, travelled.x(), travelled.z(), truth.x(), truth.z());
+        if (rise > 0.0) {
+            // The lower-ankle rule cannot climb (docs/body.md): leaving the lower step, the
+            // trailing foot is still the lower ankle, so the leading foot takes over at its
+            // height. Kept as a known failure until the stance is told otherwise.
+            QEXPECT_FAIL("stairs", "foot contact by the lower ankle does not climb stairs",
+                         Continue);
+        }
+        QVERIFY(std::abs(travelled.x() - truth.x()) < 0.05 * truth.x());
+        if (rise > 0.0) {
+            QEXPECT_FAIL("stairs", "foot contact by the lower ankle does not climb stairs",
+                         Continue);
+        }
+        QVERIFY(std::abs(travelled.z() - truth.z()) < 0.1 + 0.05 * truth.z());
     }
 
     void trackerRefusesBadInput()
