@@ -12,8 +12,10 @@ add_library(inertialab_core STATIC
   body/MountingCorrection.cpp
   body/MountingSettings.cpp
   body/NodePlacement.cpp
+  body/FloorLevels.cpp
   body/RootPlacement.cpp
   body/SessionPose.cpp
+  body/StanceSequence.cpp
   body/StandingWindowFinder.cpp
   io/AtomicFile.cpp
   io/BroadTrial.cpp

@@ -13,7 +13,7 @@ namespace inertialab {
 /// How the hip centre moves (docs/body.md).
 enum class RootMotion {
     FixedHip,    ///< the thesis: the hip centre stays where it stood
-    FootContact, ///< the lower foot stays planted, so walking moves forward and stairs go up
+    FootContact, ///< the stance foot stays planted, so walking moves forward and stairs go up
 };
 
 /// The moving body, one frame per synchronized sample: what the avatar, the plots and the

@@ -1,10 +1,20 @@
 #include "core/body/RootPlacement.h"
 
+#include "core/body/FloorLevels.h"
+#include "core/body/StanceSequence.h"
+
 #include <algorithm>
 #include <array>
-#include <optional>
 
 namespace inertialab {
+
+namespace {
+
+/// Share of a landing's height correction applied per frame (at 50 Hz about 0.1 s to settle),
+/// so that the hip does not jump when a foot is put on the level it stands on.
+constexpr double kSettlePerFrame = 0.2;
+
+} // namespace
 
 void RootPlacement::apply(const BodyModel& model, RootMotion motion, std::vector<BodyPose>& poses)
 {
@@ -15,38 +25,42 @@ void RootPlacement::apply(const BodyModel& model, RootMotion motion, std::vector
         }
         return;
     }
+    if (poses.empty()) {
+        return;
+    }
     // Foot contact: the nodes do not see the feet (Table 5.2 has none), so each foot is taken
-    // flat under its ankle and the lower ankle bears the weight and does not slide; each frame
-    // the hip moves so that it stays put. When the other ankle becomes the lower one, that foot
-    // takes over where it is. No margin: a margin keeps the trailing foot planted while it
-    // already swings (which walks the hip backwards), and flickering between two feet that
-    // are both down moves nothing, since both stay where they are.
-    std::optional<std::size_t> contact;
-    Eigen::Vector3d planted = Eigen::Vector3d::Zero();
-    for (BodyPose& pose : poses) {
-        pose.root = root;
-        const auto joints = model.jointPositions(pose);
-        std::array<Eigen::Vector3d, 2> points = {joints[index(Segment::RightFoot)],
-                                                 joints[index(Segment::LeftFoot)]};
-        if (!contact) {
-            // Start with the lower foot on the floor, whatever the first posture (lying,
-            // sitting), so that the body stands on the floor once it stands up.
-            const double lift = BodyModel::kAnkleHeight - std::min(points[0].z(), points[1].z());
-            root.z() += lift;
-            pose.root = root;
-            points[0].z() += lift;
-            points[1].z() += lift;
+    // flat under its ankle. The ankles relative to the hip tell which foot is down
+    // (StanceSequence); that one does not slide, so the hip moves by minus its step.
+    std::vector<std::array<Eigen::Vector3d, 2>> ankles(poses.size());
+    std::vector<Eigen::Vector3d> forward(poses.size());
+    for (std::size_t t = 0; t < poses.size(); ++t) {
+        BodyPose at = poses[t];
+        at.root.setZero();
+        const auto joints = model.jointPositions(at);
+        ankles[t] = {joints[index(Segment::RightFoot)], joints[index(Segment::LeftFoot)]};
+        Eigen::Vector3d ahead = at[Segment::Pelvis] * Eigen::Vector3d::UnitX();
+        ahead.z() = 0.0;
+        forward[t] = ahead.norm() > 1e-6 ? ahead.normalized() : Eigen::Vector3d::Zero();
+    }
+    const std::vector<std::uint8_t> stance = StanceSequence::of(ankles, forward);
+    // Start with the lower foot on the floor, whatever the first posture (lying, sitting), so
+    // that the body stands on the floor once it stands up.
+    root.z() = BodyModel::kAnkleHeight - std::min(ankles[0][0].z(), ankles[0][1].z());
+    FloorLevels floor(BodyModel::kAnkleHeight);
+    double settling = 0.0; // height correction still to apply, m
+    poses[0].root = root;
+    for (std::size_t t = 1; t < poses.size(); ++t) {
+        const std::uint8_t f = stance[t];
+        root += ankles[t - 1][f] - ankles[t][f];
+        if (f != stance[t - 1]) {
+            // A foot comes down: on the level it is nearest to, if it is near one.
+            const double height = root.z() + ankles[t][f].z();
+            settling += floor.landing(height) - height;
         }
-        if (contact) {
-            // The foot that bore the weight up to now has not moved.
-            const Eigen::Vector3d shift = planted - points[*contact];
-            root += shift;
-            pose.root = root;
-            points[0] += shift;
-            points[1] += shift;
-        }
-        contact = points[1].z() < points[0].z() ? 1 : 0;
-        planted = points[*contact];
+        const double now = kSettlePerFrame * settling;
+        root.z() += now;
+        settling -= now;
+        poses[t].root = root;
     }
 }
 

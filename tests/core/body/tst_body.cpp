@@ -29,13 +29,16 @@ Eigen::Quaterniond about(const Eigen::Vector3d& axis, double deg)
     return Eigen::Quaterniond(Eigen::AngleAxisd(deg * kRad, axis.normalized()));
 }
 
-/// A planted gait by inverse kinematics, in the sagittal plane: the hip moves along `hip(t)`,
-/// each foot (ankle) stays where it was put and swings on an arc to its next place; thigh and
-/// calf angles follow from the two-link leg. Steps of `stride` forward and `rise` up; equal
-/// legs (the left calf as long as the right). Returns the poses and the true hip path.
+/// A planted gait by inverse kinematics, in the sagittal plane: the hip moves forward at a
+/// steady speed; each foot (ankle) stays where it was put and, in the middle 80 % of a step
+/// (both feet are down in the rest), swings on an arc to its next place; thigh and calf angles
+/// follow from the two-link leg. Each step one foot moves `stride` forward and two `rise` up
+/// (it passes the other; a negative stride walks backwards, a negative rise down); equal legs
+/// (the left calf as long as the right). Returns the poses and the true hip path.
 struct PlantedGait {
     std::vector<BodyPose> poses;
     std::vector<Eigen::Vector3d> hip;
+    bool reachable = true; ///< every ankle within its leg's length of the hip
 };
 
 PlantedGait plantedGait(const BodyModel& model, int steps, double stride, double rise)
@@ -43,11 +46,11 @@ PlantedGait plantedGait(const BodyModel& model, int steps, double stride, double
     const double thigh = model.lengths().rightThigh;
     const double calf = model.lengths().rightCalf;
     const int perStep = 50;
-    const double hipHeight = 0.95 * (thigh + calf) + BodyModel::kAnkleHeight;
-    // Feet: the right starts half a stride behind, the left half a stride ahead; each step
-    // one foot moves two half strides forward and one rise up.
+    const double hipAboveFeet = 0.8 * (thigh + calf); // above the feet's mean height, m
+    // Feet: the right starts a quarter stride behind the hip, the left a quarter ahead and
+    // one rise up (on the first stair).
     Eigen::Vector2d right(-0.25 * stride, BodyModel::kAnkleHeight);
-    Eigen::Vector2d left(0.25 * stride, BodyModel::kAnkleHeight);
+    Eigen::Vector2d left(0.25 * stride, BodyModel::kAnkleHeight + rise);
     PlantedGait g;
     for (int k = 0; k < steps; ++k) {
         const bool rightSwings = k % 2 == 0;
@@ -55,25 +58,24 @@ PlantedGait plantedGait(const BodyModel& model, int steps, double stride, double
         const Eigen::Vector2d to = from + Eigen::Vector2d(stride, 2 * rise);
         for (int i = 0; i < perStep; ++i) {
             const double f = static_cast<double>(i) / perStep;
-            const double s = 0.5 - 0.5 * std::cos(std::numbers::pi * f); // smooth 0..1
-            Eigen::Vector2d swing = from + s * (to - from);
-            swing.y() += 0.08 * std::sin(std::numbers::pi * f) +
-                         (to.y() - from.y()) * 0.3 * std::sin(std::numbers::pi * f);
+            const double swing = std::clamp((f - 0.1) / 0.8, 0.0, 1.0);
+            const double s = 0.5 - 0.5 * std::cos(std::numbers::pi * swing); // smooth 0..1
+            Eigen::Vector2d foot = from + s * (to - from);
+            foot.y() += (0.08 + 0.5 * std::max(0.0, to.y() - from.y())) *
+                        std::sin(std::numbers::pi * swing);
             if (rightSwings) {
-                right = swing;
+                right = foot;
             } else {
-                left = swing;
+                left = foot;
             }
-            // The hip above the middle of the feet, at leg height above the lower one.
-            const Eigen::Vector2d mid = 0.5 * (right + left);
-            const Eigen::Vector2d hipXz(mid.x(), std::min(right.y(), left.y()) + hipHeight -
-                                                     BodyModel::kAnkleHeight +
-                                                     0.5 * std::abs(right.y() - left.y()));
+            const Eigen::Vector2d hipXz(0.5 * stride * (k + f), BodyModel::kAnkleHeight +
+                                                                    rise * (k + f + 0.5) +
+                                                                    hipAboveFeet);
             BodyPose p;
             for (const bool isRight : {true, false}) {
-                const Eigen::Vector2d foot = isRight ? right : left;
-                const Eigen::Vector2d d = foot - hipXz; // hip to ankle, (x, z)
-                const double reach = std::min(d.norm(), thigh + calf - 1e-6);
+                const Eigen::Vector2d d = (isRight ? right : left) - hipXz; // hip to ankle
+                const double reach = d.norm();
+                g.reachable = g.reachable && reach < thigh + calf;
                 // Knee angle from the law of cosines; the thigh's angle from the vertical.
                 const double knee =
                     std::numbers::pi -
@@ -94,6 +96,41 @@ PlantedGait plantedGait(const BodyModel& model, int steps, double stride, double
         }
     }
     return g;
+}
+
+/// Leg errors like the estimators': each thigh and calf turned by up to `deg` about every
+/// axis, steadily and varying over 5-20 s (frames at 50 Hz), plus `whiteDeg` of white noise.
+/// The feet follow their calves.
+void addLegErrors(std::vector<BodyPose>& poses, double deg, double whiteDeg)
+{
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::normal_distribution<double> white(0.0, whiteDeg * kRad);
+    for (const Segment s :
+         {Segment::RightThigh, Segment::RightCalf, Segment::LeftThigh, Segment::LeftCalf}) {
+        std::array<double, 3> offset{}, amplitude{}, period{}, phase{};
+        for (int k = 0; k < 3; ++k) {
+            offset[k] = deg * kRad * (2 * unit(rng) - 1);
+            amplitude[k] = deg * kRad * unit(rng);
+            period[k] = 5.0 + 15.0 * unit(rng);
+            phase[k] = 2 * std::numbers::pi * unit(rng);
+        }
+        for (std::size_t t = 0; t < poses.size(); ++t) {
+            Eigen::Vector3d e;
+            for (int k = 0; k < 3; ++k) {
+                e[k] = offset[k] +
+                       amplitude[k] *
+                           std::sin(2 * std::numbers::pi * t / (50.0 * period[k]) + phase[k]) +
+                       white(rng);
+            }
+            poses[t][s] =
+                poses[t][s] * Eigen::Quaterniond(Eigen::AngleAxisd(e.norm(), e.normalized()));
+        }
+    }
+    for (BodyPose& p : poses) {
+        p[Segment::RightFoot] = p[Segment::RightCalf];
+        p[Segment::LeftFoot] = p[Segment::LeftCalf];
+    }
 }
 
 } // namespace
@@ -425,40 +462,77 @@ private slots:
 
     void footContactFollowsAPlantedGaitAndClimbs_data()
     {
+        QTest::addColumn<int>("steps");
+        QTest::addColumn<double>("stride");
         QTest::addColumn<double>("rise");
-        QTest::newRow("level") << 0.0;
-        QTest::newRow("stairs") << 0.17;
+        QTest::addColumn<double>("noiseDeg");
+        QTest::newRow("level") << 10 << 0.6 << 0.0 << 0.0;
+        QTest::newRow("up stairs") << 10 << 0.6 << 0.17 << 0.0;
+        QTest::newRow("down stairs") << 10 << 0.6 << -0.17 << 0.0;
+        QTest::newRow("backwards") << 6 << -0.6 << 0.0 << 0.0;
+        QTest::newRow("level, leg errors") << 60 << 0.6 << 0.0 << 1.0;
+        QTest::newRow("up stairs, leg errors") << 10 << 0.6 << 0.17 << 1.0;
     }
     void footContactFollowsAPlantedGaitAndClimbs()
     {
-        // Ten steps of 0.6 m built by inverse kinematics with the feet planted, on the level
-        // and up stairs of 17 cm: foot contact recovers the hip's path from the leg angles on
-        // the level (2.99 m of 3.00 measured); up stairs it does not yet (1.49 m forward,
-        // none up, of 3.00 and 1.76).
+        // Gaits built by inverse kinematics with the feet planted and the hip at a steady pace
+        // (docs/body.md, "Root motion"): foot contact recovers the hip's path from the leg
+        // angles alone, on the level, up and down stairs of 17 cm and backwards. With leg
+        // errors like the estimators' (each thigh and calf off by up to `noiseDeg` about every
+        // axis, steadily and varying over seconds, plus 0.1 deg of white noise) the floor
+        // stays level over 60 steps and the stairs still go up.
+        QFETCH(int, steps);
+        QFETCH(double, stride);
         QFETCH(double, rise);
+        QFETCH(double, noiseDeg);
         SegmentLengths lengths;
         lengths.leftCalf = lengths.rightCalf;
         lengths.leftThigh = lengths.rightThigh;
         const BodyModel model(lengths);
-        PlantedGait g = plantedGait(model, 10, 0.6, rise);
+        PlantedGait g = plantedGait(model, steps, stride, rise);
+        QVERIFY(g.reachable);
+        if (noiseDeg > 0.0) {
+            addLegErrors(g.poses, noiseDeg, 0.1);
+        }
         RootPlacement::apply(model, RootMotion::FootContact, g.poses);
+        double worst = 0;
+        for (std::size_t t = 0; t < g.poses.size(); ++t) {
+            worst = std::max(
+                worst,
+                ((g.poses[t].root - g.poses.front().root) - (g.hip[t] - g.hip.front())).norm());
+        }
         const Eigen::Vector3d travelled = g.poses.back().root - g.poses.front().root;
         const Eigen::Vector3d truth = g.hip.back() - g.hip.front();
-        qInfo("planted gait, rise %.2f m per step: hip moved (%.2f, %.2f) m, truly (%.2f, %.2f)",
-              rise, travelled.x(), travelled.z(), truth.x(), truth.z());
-        if (rise > 0.0) {
-            // The lower-ankle rule cannot climb (docs/body.md): leaving the lower step, the
-            // trailing foot is still the lower ankle, so the leading foot takes over at its
-            // height. Kept as a known failure until the stance is told otherwise.
-            QEXPECT_FAIL("stairs", "foot contact by the lower ankle does not climb stairs",
-                         Continue);
+        qInfo("planted gait, %d steps of %.2f m, rise %.2f m, leg errors %.1f deg: hip moved "
+              "(%.2f, %.2f) m, truly (%.2f, %.2f); worst %.3f m off",
+              steps, stride, rise, noiseDeg, travelled.x(), travelled.z(), truth.x(), truth.z(),
+              worst);
+        // Without errors the hip is only ever off by the steps' discreteness; with them by a
+        // few percent of the way (leg lengths projected through 1-degree tilts).
+        const double allowed = noiseDeg > 0.0 ? 0.05 + 0.03 * truth.norm() : 0.01;
+        QVERIFY2(worst < allowed, qPrintable(QString::number(worst)));
+        // The floor does not climb or sink: each foot comes down on the level it stood on
+        // (0.11 m up over the 60 steps with leg errors if it is not held; FloorLevels).
+        QVERIFY(std::abs(travelled.z() - truth.z()) < 0.05);
+    }
+
+    void footContactStandingStaysPut()
+    {
+        // Ten minutes of standing on both feet with leg errors (1 deg, and 0.05 deg of white
+        // noise: the estimators integrate the gyroscope and correct it over seconds, so their
+        // errors change slowly). The stance may change feet, each change moving the hip by the
+        // change of the estimated ankle-to-ankle vector since the last; the price of a change
+        // keeps that from adding up (0.02 m measured; 0.22 m with 0.3 deg of white noise).
+        const BodyModel model;
+        std::vector<BodyPose> poses(30000);
+        addLegErrors(poses, 1.0, 0.05);
+        RootPlacement::apply(model, RootMotion::FootContact, poses);
+        double farthest = 0;
+        for (const BodyPose& p : poses) {
+            farthest = std::max(farthest, (p.root - poses.front().root).norm());
         }
-        QVERIFY(std::abs(travelled.x() - truth.x()) < 0.05 * truth.x());
-        if (rise > 0.0) {
-            QEXPECT_FAIL("stairs", "foot contact by the lower ankle does not climb stairs",
-                         Continue);
-        }
-        QVERIFY(std::abs(travelled.z() - truth.z()) < 0.1 + 0.05 * truth.z());
+        qInfo("10 min standing with leg errors: the hip wanders up to %.3f m", farthest);
+        QVERIFY(farthest < 0.05);
     }
 
     void trackerRefusesBadInput()
