@@ -82,6 +82,8 @@ inertialab_add_test(tst_body core/body/tst_body.cpp LABELS core)
 inertialab_add_test(tst_session_pose core/body/tst_session_pose.cpp LABELS core)
 inertialab_add_test(tst_session_orientation core/analysis/tst_session_orientation.cpp LABELS core)
 set_property(TEST tst_session_orientation APPEND PROPERTY ENVIRONMENT "INERTIALAB_CMU_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu")
+set_property(TEST tst_session_sync tst_session_pose APPEND PROPERTY ENVIRONMENT
+  "INERTIALAB_CMU_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu")
 # Thirty simulated sessions, or ten minutes of walking, in one function: room for a slow
 # machine under the address sanitizer.
 set_property(TEST tst_session_orientation tst_session_pose APPEND PROPERTY ENVIRONMENT

@@ -58,7 +58,7 @@ int run(int argc, char** argv)
         ->capture_default_str();
     simulateCmd
         ->add_option("--repetitions", simulate.repetitions,
-                     "Repetitions of ADLs 1-9 (the protocol's 5)")
+                     "Repetitions of ADLs 1-9 or of a BVH clip (the protocol's 5)")
         ->capture_default_str()
         ->check(CLI::Range(1, 1000));
     simulateCmd->add_option("--bvh", simulate.bvh, "Drive the body with a BVH clip instead")

@@ -1,6 +1,7 @@
 #include "core/simulate/BvhMotion.h"
 
 #include "core/Error.h"
+#include "core/simulate/MinimumJerk.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +9,9 @@
 namespace inertialab {
 namespace {
 
-constexpr double kTailS = 3.0;
+constexpr double kTailS = 3.0; ///< still after the last repetition, s
+constexpr double kHoldS = 1.0; ///< the clip's last pose held, s
+constexpr double kRestS = 5.0; ///< standing between repetitions (the protocol's rest), s
 
 /// Uniform cubic B-spline basis at u in [0, 1) for control points i-1, i, i+1, i+2.
 std::array<double, 4> bspline(double u)
@@ -98,20 +101,22 @@ const std::vector<std::string>& BvhMotion::candidateNames(Segment s)
     return names[index(s)];
 }
 
-BvhMotion BvhMotion::load(const std::filesystem::path& file, const BodyModel& model, double leadInS)
+BvhMotion BvhMotion::load(const std::filesystem::path& file, const BodyModel& model, double leadInS,
+                          int repetitions)
 {
     const BvhFile bvh = BvhFile::load(file);
     try {
-        return {bvh, model, leadInS, file.filename().string()};
+        return {bvh, model, leadInS, file.filename().string(), repetitions};
     } catch (const FormatError& e) {
         throw FormatError(e.sentence(), file);
     }
 }
 
 BvhMotion::BvhMotion(const BvhFile& bvh, const BodyModel& model, double leadInS,
-                     const std::string& name)
+                     const std::string& name, int repetitions)
     : frameTime_(bvh.frameTime())
     , leadInS_(leadInS)
+    , repetitions_(std::max(1, repetitions))
 {
     for (Segment s : kAllSegments) {
         int found = -1;
@@ -203,32 +208,99 @@ BvhMotion::BvhMotion(const BvhFile& bvh, const BodyModel& model, double leadInS,
         }
         frames_.push_back(pose);
     }
+    // Face +x at the first frame: the pelvis's forward axis, projected on the floor.
+    if (!frames_.empty()) {
+        const Eigen::Vector3d ahead = frames_.front()[Segment::Pelvis] * Eigen::Vector3d::UnitX();
+        const double yaw = std::atan2(ahead.y(), ahead.x());
+        facing_ = Eigen::Quaterniond(Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()));
+        for (BodyPose& pose : frames_) {
+            for (Segment s : kAllSegments) {
+                pose[s] = (facing_ * pose[s]).normalized();
+            }
+            pose.root = facing_ * pose.root;
+        }
+    }
+    standing_.root = Eigen::Vector3d(0.0, 0.0, model.standingHipHeight());
     description_ = "motion capture " + name + " (" + std::to_string(frames_.size()) +
                    " frames at " + std::to_string(static_cast<int>(std::lround(1.0 / frameTime_))) +
                    " Hz)";
 }
 
+double BvhMotion::clipDuration() const
+{
+    return static_cast<double>(frames_.size() - 1) * frameTime_;
+}
+
+double BvhMotion::repetitionLength() const
+{
+    return 2.0 * kBlendS + kSettleS + clipDuration() + kHoldS + kRestS;
+}
+
+double BvhMotion::repetitionStart(int r) const
+{
+    return leadInS_ + r * repetitionLength();
+}
+
 double BvhMotion::duration() const
 {
-    return leadInS_ + static_cast<double>(frames_.size() - 1) * frameTime_ + kTailS;
+    return repetitionStart(repetitions_) - kRestS + kTailS;
 }
 
 std::vector<MotionPhase> BvhMotion::phases() const
 {
-    const double clipEnd = leadInS_ + static_cast<double>(frames_.size() - 1) * frameTime_;
-    return {{"still", 0.0, leadInS_},
-            {"motion capture clip", leadInS_, clipEnd},
-            {"still", clipEnd, duration()}};
+    std::vector<MotionPhase> out = {{"still", 0.0, leadInS_}};
+    for (int r = 0; r < repetitions_; ++r) {
+        const double clipEnd = clipStart(r) + clipDuration();
+        const double back = clipEnd + kHoldS;
+        const double rest = back + kBlendS;
+        out.push_back(
+            {"into the clip's first pose", repetitionStart(r), repetitionStart(r) + kBlendS});
+        out.push_back(
+            {"still in the clip's first pose", repetitionStart(r) + kBlendS, clipStart(r)});
+        out.push_back({"motion capture clip", clipStart(r), clipEnd});
+        out.push_back({"hold the clip's last pose", clipEnd, back});
+        out.push_back({"back to standing", back, rest});
+        out.push_back({r + 1 == repetitions_ ? "still" : "rest", rest,
+                       r + 1 == repetitions_ ? duration() : repetitionStart(r + 1)});
+    }
+    return out;
 }
 
 BodyPose BvhMotion::pose(double t) const
 {
+    if (t <= leadInS_) {
+        return standing_;
+    }
+    const int r = std::min(repetitions_ - 1,
+                           static_cast<int>(std::floor((t - leadInS_) / repetitionLength())));
+    const double since = t - repetitionStart(r);
+    auto blend = [&](const BodyPose& from, const BodyPose& to, double u) {
+        BodyPose out;
+        out.root = from.root + u * (to.root - from.root);
+        for (Segment s : kAllSegments) {
+            out[s] = from[s].slerp(u, to[s]).normalized();
+        }
+        return out;
+    };
+    if (since < kBlendS) {
+        return blend(standing_, clipPose(0.0), minimumJerk(since / kBlendS));
+    }
+    const double clipTime = since - kBlendS - kSettleS;
+    if (clipTime < clipDuration() + kHoldS) {
+        return clipPose(clipTime);
+    }
+    const double back = clipTime - clipDuration() - kHoldS;
+    return blend(clipPose(clipDuration()), standing_, minimumJerk(back / kBlendS));
+}
+
+BodyPose BvhMotion::clipPose(double clipTime) const
+{
     if (frames_.size() == 1) {
         return frames_.front();
     }
-    // Before and after the clip the spline is held at its ends, so the pose stays continuous.
+    // After the clip the spline is held at its end, so the pose stays continuous.
     const auto last = static_cast<double>(frames_.size() - 1);
-    const double x = std::clamp((t - leadInS_) / frameTime_, 0.0, std::nextafter(last, 0.0));
+    const double x = std::clamp(clipTime / frameTime_, 0.0, std::nextafter(last, 0.0));
     const auto i = static_cast<std::size_t>(std::floor(x));
     const std::array<double, 4> w = bspline(x - static_cast<double>(i));
     const std::size_t idx[4] = {i == 0 ? 0 : i - 1, i, std::min(i + 1, frames_.size() - 1),

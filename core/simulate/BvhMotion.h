@@ -17,14 +17,29 @@ namespace inertialab {
 /// DAZ), expressed in our earth frame (BVH y up, z forward -> our z up, x forward) and aligned so
 /// that in the BVH's rest pose our segment points along the BVH bone. Frames are joined by a
 /// uniform cubic B-spline (C2) on rotation vectors and the hip position; the hip path is scaled
-/// by our leg length over the clip's. The clip is preceded by `leadInS` and followed by 3 s of
-/// holding its first and last poses.
+/// by our leg length over the clip's, and the clip is turned about the vertical so that its
+/// first frame faces +x (our earth frame's forward at the start). Like every recording of the
+/// protocol, the session starts with the subject standing still in the neutral pose for
+/// `leadInS`. Each repetition then moves into the clip's first pose over kBlendS (minimum
+/// jerk) and holds it still for kSettleS, so that the clip starts from rest for every node
+/// (the synchronizer pairs the nodes' motion starts, docs/synchronization.md); then it plays
+/// the clip, holds its last pose for 1 s, comes back to standing over kBlendS and rests (the
+/// protocol's 5 s between repetitions, 3 s after the last).
 class BvhMotion : public MotionSource {
 public:
+    /// Time to move from standing into the clip's first pose (sitting, bending...), s.
+    static constexpr double kBlendS = 2.5;
+    /// Still in the clip's first pose before it plays, s. With kBlendS, 5 s from the start of
+    /// the move to the clip: as far as can be from a whole number of 2-s counter wraps, so
+    /// that a node whose first motion is the move is never paired a wrap off with one whose
+    /// first motion is the clip.
+    static constexpr double kSettleS = 2.5;
+
     /// Throws FormatError naming the file when a segment has no matching joint.
-    static BvhMotion load(const std::filesystem::path& file, const BodyModel& model,
-                          double leadInS);
-    BvhMotion(const BvhFile& bvh, const BodyModel& model, double leadInS, const std::string& name);
+    static BvhMotion load(const std::filesystem::path& file, const BodyModel& model, double leadInS,
+                          int repetitions = 1);
+    BvhMotion(const BvhFile& bvh, const BodyModel& model, double leadInS, const std::string& name,
+              int repetitions = 1);
 
     double duration() const override;
     BodyPose pose(double t) const override;
@@ -39,6 +54,12 @@ public:
     static const std::vector<std::string>& candidateNames(Segment s);
     /// The BVH-to-earth axis change (BVH y up, z forward).
     static Eigen::Matrix3d bvhToEarth();
+    /// The turn about the vertical applied after bvhToEarth() so the clip starts facing +x.
+    const Eigen::Quaterniond& facing() const { return facing_; }
+    /// Session time of the clip's first frame in repetition `r` (from 0), s.
+    double clipStart(int r = 0) const { return repetitionStart(r) + kBlendS + kSettleS; }
+    /// The clip's length, first to last frame, s.
+    double clipDuration() const;
 
 private:
     std::array<int, kSegmentCount> mapping_{};
@@ -46,7 +67,15 @@ private:
     double frameTime_ = 0.0;
     bool skippedRestFrame_ = false;
     double leadInS_ = 0.0;
+    Eigen::Quaterniond facing_ = Eigen::Quaterniond::Identity();
+    BodyPose standing_; ///< the neutral pose of the lead-in
     std::string description_;
+
+    int repetitions_ = 1;
+
+    BodyPose clipPose(double clipTime) const;
+    double repetitionStart(int r) const;
+    double repetitionLength() const; ///< into the pose, clip, hold, back, the 5-s rest
 };
 
 } // namespace inertialab

@@ -1,5 +1,7 @@
 #include "core/simulate/ProceduralMotion.h"
 
+#include "core/simulate/MinimumJerk.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -9,13 +11,6 @@ namespace inertialab {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-/// Minimum-jerk blend 0 -> 1 with zero first and second derivatives at both ends.
-double minimumJerk(double u)
-{
-    u = std::clamp(u, 0.0, 1.0);
-    return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
-}
 
 /// Walking speed of a minimum-jerk blend relative to its peak (30u^2(1-u)^2 / 1.875), in [0, 1].
 double relativeSpeed(double u)

@@ -134,7 +134,8 @@ std::unique_ptr<MotionSource> SessionSimulator::makeMotion(double leadInS) const
 {
     const BodyModel model(options_.lengths);
     if (options_.bvh) {
-        return std::make_unique<BvhMotion>(BvhMotion::load(*options_.bvh, model, leadInS));
+        return std::make_unique<BvhMotion>(
+            BvhMotion::load(*options_.bvh, model, leadInS, options_.repetitions));
     }
     ManifestProtocol protocol;
     protocol.repetitions = options_.repetitions;

@@ -20,8 +20,9 @@
 namespace inertialab {
 
 struct SimulationOptions {
-    int adl = 10;        ///< thesis ADL 1..10 (ignored with a BVH file)
-    int repetitions = 5; ///< of ADLs 1-9 (the protocol's 5); ADL 10 is one sequence
+    int adl = 10; ///< thesis ADL 1..10 (ignored with a BVH file)
+    int repetitions =
+        5; ///< of ADLs 1-9 and of a BVH clip (the protocol's 5); ADL 10 is one sequence
     std::optional<std::filesystem::path> bvh; ///< drive the body with motion capture instead
     std::uint64_t seed = 1;
     std::string subjectId = "S01";

@@ -83,13 +83,19 @@ Alignment align(const NodeWork& ref, const NodeWork& node, std::int64_t delay, s
     return a;
 }
 
-/// More matched starts wins; on a tie, the alignment that pairs the first starts (the first
-/// movement after the still lead-in is the same for every node: the thesis's premise, used only
-/// to break ties), then the smaller summed offset.
+/// More matched starts wins; on a tie, the alignment whose pairs lie closer (summed offset, in
+/// samples, more than one sample per pair apart), then the one that pairs the first starts
+/// (the thesis's premise: the first movement after the still lead-in is the same for every
+/// node). Closeness comes first because a node can have starts the reference lacks: a segment
+/// that moves while the waist stays still (arms settling into a posture) has a first start
+/// the waist does not, and pairing those two firsts puts it a wrap off.
 bool better(const Alignment& a, const Alignment& b)
 {
     if (a.matched != b.matched) {
         return a.matched > b.matched;
+    }
+    if (std::abs(a.residual - b.residual) > static_cast<double>(a.matched)) {
+        return a.residual < b.residual;
     }
     if (a.firstStartsPair != b.firstStartsPair) {
         return a.firstStartsPair;

@@ -153,6 +153,33 @@ private slots:
         QVERIFY(with.meanJointAngleRmseDeg < 2.5);
     }
 
+    void motionCaptureClipsAgainstTheTruth_data()
+    {
+        QTest::addColumn<QString>("clip");
+        QTest::newRow("111_10 get up from chair") << "111_10.bvh";
+        QTest::newRow("115_06 pick up a box") << "115_06.bvh";
+    }
+    void motionCaptureClipsAgainstTheTruth()
+    {
+        // Real human motion (CMU) through the simulator, five repetitions from standing:
+        // issue 6's accuracy for CMU-driven sessions, smoother beside the thesis's optimal.
+        QFETCH(QString, clip);
+        QTemporaryDir dir;
+        SimulationOptions o;
+        o.bvh = qEnvironmentVariable("INERTIALAB_CMU_DIR").toStdString() + "/" + clip.toStdString();
+        o.seed = 5;
+        SessionSimulator(o).write(dir.path().toStdString());
+        const PoseScores best = PoseEvaluation::evaluate(dir.path().toStdString(), {});
+        SessionPoseOptions thesis;
+        thesis.estimator = "optimal";
+        const PoseScores optimal = PoseEvaluation::evaluate(dir.path().toStdString(), thesis);
+        qInfo("%s: mean joint-angle RMSE %.2f deg (optimal %.2f), trunk inclination %.2f",
+              qPrintable(clip), best.meanJointAngleRmseDeg, optimal.meanJointAngleRmseDeg,
+              trunkScore(best));
+        QVERIFY(best.meanJointAngleRmseDeg < 2.5); // 0.40-1.05 measured over seeds 1-3
+        QVERIFY(best.meanJointAngleRmseDeg < optimal.meanJointAngleRmseDeg);
+    }
+
     void footContactMovesTheHipAndFixedHipDoesNot()
     {
         // The simulator's walking moves the hip by itself and lets the feet slide (its stance

@@ -188,15 +188,65 @@ private slots:
                 c * global[static_cast<std::size_t>(bvh.find("RightLeg"))].translation();
             const Eigen::Vector3d ankle =
                 c * global[static_cast<std::size_t>(bvh.find("RightFoot"))].translation();
-            const double t = 2.0 + static_cast<double>(f - 1) * bvh.frameTime();
+            const double t = motion.clipStart() + static_cast<double>(f - 1) * bvh.frameTime();
             const BodyPose pose = motion.pose(t);
             const Eigen::Vector3d ours = pose[Segment::RightCalf] * model.axis(Segment::RightCalf);
-            const double angle = std::acos(
-                std::clamp(ours.normalized().dot((ankle - knee).normalized()), -1.0, 1.0));
+            const double angle = std::acos(std::clamp(
+                ours.normalized().dot(motion.facing() * (ankle - knee).normalized()), -1.0, 1.0));
             // The B-spline smooths frame to frame; allow 3 degrees.
             QVERIFY2(angle < 3.0 * std::numbers::pi / 180.0,
                      qPrintable(QString("frame %1: %2 rad").arg(f).arg(angle)));
         }
+    }
+
+    void clipStartsFromStandingFacingForward()
+    {
+        // Like a recording of the protocol: the neutral standing pose for the lead-in, then
+        // into the clip's first pose (111_10 starts seated), which faces +x.
+        const BvhFile bvh = BvhFile::load(clip("111_10.bvh"));
+        const BodyModel model;
+        const BvhMotion motion(bvh, model, 3.0, "111_10.bvh");
+        QCOMPARE(motion.clipStart(), 3.0 + BvhMotion::kBlendS + BvhMotion::kSettleS);
+        const BodyPose still = motion.pose(1.0);
+        for (Segment s : kAllSegments) {
+            QVERIFY(still[s].angularDistance(Eigen::Quaterniond::Identity()) < 1e-12);
+        }
+        QVERIFY((still.root - Eigen::Vector3d(0, 0, model.standingHipHeight())).norm() < 1e-12);
+        const BodyPose first = motion.pose(motion.clipStart());
+        const Eigen::Vector3d ahead = first[Segment::Pelvis] * Eigen::Vector3d::UnitX();
+        QVERIFY2(std::abs(std::atan2(ahead.y(), ahead.x())) < 2.0 * std::numbers::pi / 180.0,
+                 qPrintable(QString::number(std::atan2(ahead.y(), ahead.x()))));
+        // Seated: the hip well below standing height, the thighs near horizontal.
+        QVERIFY(first.root.z() < model.standingHipHeight() - 0.2);
+        // The blend is continuous: no jump between samples 10 ms apart.
+        double worst = 0;
+        for (double t = 2.9; t < motion.clipStart() + 0.2; t += 0.01) {
+            const BodyPose a = motion.pose(t);
+            const BodyPose b = motion.pose(t + 0.01);
+            for (Segment s : kAllSegments) {
+                worst = std::max(worst, a[s].angularDistance(b[s]));
+            }
+        }
+        QVERIFY2(worst < 0.05, qPrintable(QString::number(worst)));
+        const auto phases = motion.phases();
+        QCOMPARE(phases.size(), std::size_t(7));
+        QCOMPARE(phases[1].begin, 3.0);
+        QCOMPARE(phases[3].begin, motion.clipStart());
+        // Repetitions come back to standing and rest in between.
+        const BvhMotion twice(bvh, model, 3.0, "111_10.bvh", 2);
+        QCOMPARE(twice.phases().size(), std::size_t(13));
+        const double rest = twice.clipStart(1) - BvhMotion::kBlendS - BvhMotion::kSettleS - 2.0;
+        const BodyPose resting = twice.pose(rest);
+        for (Segment s : kAllSegments) {
+            QVERIFY(resting[s].angularDistance(Eigen::Quaterniond::Identity()) < 1e-9);
+        }
+        const BodyPose again = twice.pose(twice.clipStart(1) + 0.5);
+        const BodyPose once = motion.pose(motion.clipStart() + 0.5);
+        for (Segment s : kAllSegments) {
+            QVERIFY(again[s].angularDistance(once[s]) < 1e-9);
+        }
+        QVERIFY(std::abs(twice.duration() - motion.duration() -
+                         (twice.clipStart(1) - twice.clipStart(0))) < 1e-9);
     }
 
     void missingSegmentIsNamed()

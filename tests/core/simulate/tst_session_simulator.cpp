@@ -4,6 +4,7 @@
 #include "core/io/TextFile.h"
 #include "core/session/Session.h"
 #include "core/simulate/AdlLibrary.h"
+#include "core/simulate/BvhMotion.h"
 #include "core/simulate/SessionSimulator.h"
 
 #include <QTemporaryDir>
@@ -194,8 +195,12 @@ private slots:
         o.seed = 2;
         const double duration = SessionSimulator(o).write(path(dir));
         const json truth = truthOf(path(dir));
-        const double clip = 448 * (1.0 / 120.0); // frames 1..449 after the rest pose
-        QVERIFY(std::abs(duration - (truth["lead_in_s"].get<double>() + clip + 3.0)) < 0.02);
+        // Frames 1..449 after the rest pose; five repetitions of: into the first pose, still
+        // in it, the clip, 1 s held, back to standing, 5 s of rest (3 s after the last).
+        const double clip = 448 * (1.0 / 120.0);
+        const double repetition = 2 * BvhMotion::kBlendS + BvhMotion::kSettleS + clip + 1.0 + 5.0;
+        QVERIFY(std::abs(duration - (truth["lead_in_s"].get<double>() + 5 * repetition - 2.0)) <
+                0.02);
         QVERIFY(truth["adl"].is_null());
         const Session s = Session::open(path(dir));
         QVERIFY(!s.manifest().protocol.adl.has_value());

@@ -357,6 +357,23 @@ private slots:
         QVERIFY(warned);
     }
 
+    void aFirstStartTheWaistLacksDoesNotPickTheWrongWrap()
+    {
+        // CMU 115_06 (picking up a box): moving from standing into the clip's first pose turns
+        // the arms and legs but hardly the pelvis, so every node but the waist and back has a
+        // first start 4.5 s before the waist's, near two whole wraps. Pairing the first starts
+        // explains as many of the waist's starts as the true alignment does, but 0.45 s apart
+        // instead of together; the closer alignment wins.
+        SimulationOptions o;
+        o.bvh = qEnvironmentVariable("INERTIALAB_CMU_DIR").toStdString() + "/115_06.bvh";
+        o.seed = 1;
+        Simulated s = simulate(o);
+        const SynchronizedSession out = SessionSynchronizer().run(std::move(s.inputs));
+        for (std::size_t i = 0; i < out.report.nodes.size(); ++i) {
+            QCOMPARE(out.report.nodes[i].delaySamples, s.startDelay[i]);
+        }
+    }
+
     void aNodeThatNeverMovesIsNamed()
     {
         Simulated s = simulate(optionsFor(6, 3));
