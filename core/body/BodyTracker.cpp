@@ -86,7 +86,7 @@ PoseTrack BodyTracker::track(const BodyModel& model, const std::vector<BodyTrack
             }
         }
     }
-    RootPlacement::apply(model, params.root, t.poses);
+    RootPlacement::apply(model, params.root, t.poses, rateHz);
     t.joints.resize(n);
     t.angles.resize(n);
     for (std::size_t i = 0; i < n; ++i) {

@@ -5,18 +5,20 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace inertialab {
 
 namespace {
 
-/// Share of a landing's height correction applied per frame (at 50 Hz about 0.1 s to settle),
+/// Share of a landing's height correction applied per frame at 50 Hz (about 0.1 s to settle),
 /// so that the hip does not jump when a foot is put on the level it stands on.
-constexpr double kSettlePerFrame = 0.2;
+constexpr double kSettlePerFrameAt50Hz = 0.2;
 
 } // namespace
 
-void RootPlacement::apply(const BodyModel& model, RootMotion motion, std::vector<BodyPose>& poses)
+void RootPlacement::apply(const BodyModel& model, RootMotion motion, std::vector<BodyPose>& poses,
+                          double rateHz)
 {
     Eigen::Vector3d root(0.0, 0.0, model.standingHipHeight());
     if (motion == RootMotion::FixedHip) {
@@ -42,22 +44,24 @@ void RootPlacement::apply(const BodyModel& model, RootMotion motion, std::vector
         ahead.z() = 0.0;
         forward[t] = ahead.norm() > 1e-6 ? ahead.normalized() : Eigen::Vector3d::Zero();
     }
-    const std::vector<std::uint8_t> stance = StanceSequence::of(ankles, forward);
+    const std::vector<std::uint8_t> stance = StanceSequence::of(ankles, forward, rateHz);
     // Start with the lower foot on the floor, whatever the first posture (lying, sitting), so
     // that the body stands on the floor once it stands up.
     root.z() = BodyModel::kAnkleHeight - std::min(ankles[0][0].z(), ankles[0][1].z());
     FloorLevels floor(BodyModel::kAnkleHeight);
     double settling = 0.0; // height correction still to apply, m
+    const double settlePerFrame = 1.0 - std::pow(1.0 - kSettlePerFrameAt50Hz, 50.0 / rateHz);
     poses[0].root = root;
     for (std::size_t t = 1; t < poses.size(); ++t) {
         const std::uint8_t f = stance[t];
         root += ankles[t - 1][f] - ankles[t][f];
         if (f != stance[t - 1]) {
-            // A foot comes down: on the level it is nearest to, if it is near one.
+            // A foot comes down: on the level it is nearest to, if it is near one. Its height
+            // counts the correction still settling, which the new level replaces.
             const double height = root.z() + ankles[t][f].z();
-            settling += floor.landing(height) - height;
+            settling = floor.landing(height + settling) - height;
         }
-        const double now = kSettlePerFrame * settling;
+        const double now = settlePerFrame * settling;
         root.z() += now;
         settling -= now;
         poses[t].root = root;

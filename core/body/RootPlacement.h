@@ -11,9 +11,10 @@ namespace inertialab {
 /// (docs/body.md, "Root motion").
 class RootPlacement {
 public:
-    /// Sets every pose's root. The first frame stands with the hip centre at the standing
-    /// height above the origin.
-    static void apply(const BodyModel& model, RootMotion motion, std::vector<BodyPose>& poses);
+    /// Sets every pose's root (frames at `rateHz`). The first frame stands with the hip centre at
+    /// the standing height above the origin.
+    static void apply(const BodyModel& model, RootMotion motion, std::vector<BodyPose>& poses,
+                      double rateHz = 50.0);
 };
 
 } // namespace inertialab

@@ -14,12 +14,13 @@ namespace inertialab {
 /// sequence chosen is the one whose hip path has the least squared change of velocity over the
 /// whole recording (a two-state Viterbi search), plus a price for every change of foot and a
 /// small one for moving backwards, which decides gaits that would be as smooth either way.
-/// Costs are per frame, in m^2 of hip step (m per frame); the figures are for 50 Hz.
+/// Costs are in m^2 of hip step per frame at 50 Hz; at other rates the terms are scaled so that
+/// they weigh the same physical motion (acceleration^2 and backward speed^2 over time).
 class StanceSequence {
 public:
-    /// Frames either side the ankles are averaged over before the hip's pace is compared
-    /// (0.1 s in all at 50 Hz, short against a step's 0.5 s).
-    static constexpr std::size_t kSmoothing = 2;
+    /// Time either side the ankles are averaged over before the hip's pace is compared, s
+    /// (2 frames at 50 Hz: 0.1 s in all, short against a step's 0.5 s).
+    static constexpr double kSmoothingS = 0.04;
 
     struct Costs {
         /// One change of stance foot: keeps the stance from flickering between two feet that
@@ -36,12 +37,13 @@ public:
     /// `forward[t]`: the pelvis's horizontal forward direction (unit). Returns the stance
     /// foot per frame; frame 0's is frame 1's, the lower ankle if the two are alike.
     static std::vector<std::uint8_t> of(const std::vector<std::array<Eigen::Vector3d, 2>>& ankles,
-                                        const std::vector<Eigen::Vector3d>& forward,
+                                        const std::vector<Eigen::Vector3d>& forward, double rateHz,
                                         const Costs& costs);
     static std::vector<std::uint8_t> of(const std::vector<std::array<Eigen::Vector3d, 2>>& ankles,
-                                        const std::vector<Eigen::Vector3d>& forward)
+                                        const std::vector<Eigen::Vector3d>& forward,
+                                        double rateHz = 50.0)
     {
-        return of(ankles, forward, Costs{});
+        return of(ankles, forward, rateHz, Costs{});
     }
 };
 

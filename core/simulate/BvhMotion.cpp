@@ -208,10 +208,11 @@ BvhMotion::BvhMotion(const BvhFile& bvh, const BodyModel& model, double leadInS,
         }
         frames_.push_back(pose);
     }
-    // Face +x at the first frame: the pelvis's forward axis, projected on the floor.
+    // Face +x at the first frame: forward is the pelvis's left axis turned right by 90 degrees
+    // on the floor (defined even when the clip starts bent over or lying, unlike its own x).
     if (!frames_.empty()) {
-        const Eigen::Vector3d ahead = frames_.front()[Segment::Pelvis] * Eigen::Vector3d::UnitX();
-        const double yaw = std::atan2(ahead.y(), ahead.x());
+        const Eigen::Vector3d left = frames_.front()[Segment::Pelvis] * Eigen::Vector3d::UnitY();
+        const double yaw = std::atan2(-left.x(), left.y());
         facing_ = Eigen::Quaterniond(Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()));
         for (BodyPose& pose : frames_) {
             for (Segment s : kAllSegments) {
@@ -271,8 +272,9 @@ BodyPose BvhMotion::pose(double t) const
     if (t <= leadInS_) {
         return standing_;
     }
-    const int r = std::min(repetitions_ - 1,
-                           static_cast<int>(std::floor((t - leadInS_) / repetitionLength())));
+    const double cycles = std::clamp(std::floor((t - leadInS_) / repetitionLength()), 0.0,
+                                     static_cast<double>(repetitions_ - 1));
+    const int r = std::isfinite(cycles) ? static_cast<int>(cycles) : repetitions_ - 1;
     const double since = t - repetitionStart(r);
     auto blend = [&](const BodyPose& from, const BodyPose& to, double u) {
         BodyPose out;

@@ -29,10 +29,11 @@ class BvhMotion : public MotionSource {
 public:
     /// Time to move from standing into the clip's first pose (sitting, bending...), s.
     static constexpr double kBlendS = 2.5;
-    /// Still in the clip's first pose before it plays, s. With kBlendS, 5 s from the start of
-    /// the move to the clip: as far as can be from a whole number of 2-s counter wraps, so
-    /// that a node whose first motion is the move is never paired a wrap off with one whose
-    /// first motion is the clip.
+    /// Still in the clip's first pose before it plays, s: the clip then starts from rest for
+    /// every node, a motion start the synchronizer can pair. Nodes that also move into the
+    /// pose (its start is detected 0.3-0.5 s into the move) have a first start about 4.5 s,
+    /// near two counter wraps, before those that do not; the synchronizer's closeness
+    /// tie-break tells them apart (docs/synchronization.md).
     static constexpr double kSettleS = 2.5;
 
     /// Throws FormatError naming the file when a segment has no matching joint.

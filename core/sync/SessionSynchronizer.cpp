@@ -83,19 +83,33 @@ Alignment align(const NodeWork& ref, const NodeWork& node, std::int64_t delay, s
     return a;
 }
 
-/// More matched starts wins; on a tie, the alignment whose pairs lie closer (summed offset, in
-/// samples, more than one sample per pair apart), then the one that pairs the first starts
-/// (the thesis's premise: the first movement after the still lead-in is the same for every
-/// node). Closeness comes first because a node can have starts the reference lacks: a segment
-/// that moves while the waist stays still (arms settling into a posture) has a first start
-/// the waist does not, and pairing those two firsts puts it a wrap off.
-bool better(const Alignment& a, const Alignment& b)
+/// On equally many matched starts: whether `a`'s pairs lie clearly closer than `b`'s (by more
+/// than a quarter of the match tolerance per pair on average, so noise in late-detected starts
+/// does not decide).
+bool clearlyCloser(const Alignment& a, const Alignment& b, std::int64_t tol)
+{
+    return a.matched == b.matched && a.matched > 0 &&
+           b.residual - a.residual >
+               0.25 * static_cast<double>(tol) * static_cast<double>(a.matched);
+}
+
+/// More matched starts wins; on a tie, the alignment whose pairs lie clearly closer
+/// (clearlyCloser), then the one that pairs the first starts (the thesis's premise: the first
+/// movement after the still lead-in is the same for every node), then the smaller summed
+/// offset. Closeness comes before the first starts because a node can have a start the
+/// reference lacks: a segment that moves while the waist stays still (arms and legs settling
+/// into a posture) has a first start the waist does not, and pairing those two firsts puts it
+/// a wrap off.
+bool better(const Alignment& a, const Alignment& b, std::int64_t tol)
 {
     if (a.matched != b.matched) {
         return a.matched > b.matched;
     }
-    if (std::abs(a.residual - b.residual) > static_cast<double>(a.matched)) {
-        return a.residual < b.residual;
+    if (clearlyCloser(a, b, tol)) {
+        return true;
+    }
+    if (clearlyCloser(b, a, tol)) {
+        return false;
     }
     if (a.firstStartsPair != b.firstStartsPair) {
         return a.firstStartsPair;
@@ -412,13 +426,13 @@ SynchronizedSession SessionSynchronizer::run(std::vector<SyncInput> inputs,
         bool haveBest = false;
         for (const std::int64_t d : candidates) {
             Alignment a = align(ref, node, d, tol);
-            if (!haveBest || better(a, best)) {
+            if (!haveBest || better(a, best, tol)) {
                 if (haveBest && (stamps || std::abs(best.delay - d) > tol)) {
                     second = best;
                 }
                 best = std::move(a);
                 haveBest = true;
-            } else if ((stamps || std::abs(a.delay - best.delay) > tol) && better(a, second)) {
+            } else if ((stamps || std::abs(a.delay - best.delay) > tol) && better(a, second, tol)) {
                 second = std::move(a);
             }
         }
@@ -444,7 +458,9 @@ SynchronizedSession SessionSynchronizer::run(std::vector<SyncInput> inputs,
         // Each motion start that the chosen alignment explains and the next best does not halves
         // the doubt: one decisive start gives 0.5, three give 0.875.
         const std::size_t margin = best.matched - std::min(best.matched, second.matched);
-        r.confidence = 1.0 - std::pow(0.5, static_cast<double>(margin));
+        // A tie that closeness decided counts as one decisive start.
+        const bool byCloseness = margin == 0 && clearlyCloser(best, second, tol);
+        r.confidence = 1.0 - std::pow(0.5, static_cast<double>(byCloseness ? 1 : margin));
         if (stamps) {
             r.method = SyncMethod::Timestamps;
             // The thesis's choice: the wrap nearest the first motion starts.
@@ -497,7 +513,14 @@ SynchronizedSession SessionSynchronizer::run(std::vector<SyncInput> inputs,
             }
             r.confidence *= std::max(0.0, corr / static_cast<double>(best.pairs.size()));
         }
-        if (margin < 2) {
+        if (byCloseness) {
+            r.warnings.push_back(
+                "another alignment matches as many motion starts, but " +
+                seconds(second.residual / static_cast<double>(second.matched) / rateHz_) +
+                " apart on average against " +
+                seconds(best.residual / static_cast<double>(best.matched) / rateHz_) +
+                "; the closer one was chosen. Check it in the plots.");
+        } else if (margin < 2) {
             r.warnings.emplace_back(
                 margin == 0 ? "the alignment is ambiguous: another one matches the motion starts "
                               "as well."

@@ -360,9 +360,9 @@ private slots:
                                 std::sin(legDeg * kRad);
         qInfo("planted gait, 10 steps: the hip travels %.2f m (legs alone: %.2f m)", travelled,
               expected);
-        // 5.19 measured: for a frame or two after each touch-down the trailing foot, already
-        // swinging, is still the lower one.
-        QVERIFY(travelled > 0.9 * expected && travelled < 1.02 * expected);
+        // 5.50 measured (5.19 with the earlier lower-ankle rule, which kept the trailing foot
+        // planted for a frame or two after each touch-down).
+        QVERIFY(travelled > 0.98 * expected && travelled < 1.02 * expected);
         QVERIFY(std::abs(poses.back().root.y()) < 0.05);
         QVERIFY(std::abs(poses.back().root.z() - poses.front().root.z()) < 0.05);
         QVERIFY((fixed.back().root - fixed.front().root).norm() < 1e-12);

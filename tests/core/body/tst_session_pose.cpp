@@ -166,6 +166,9 @@ private slots:
         QFETCH(QString, clip);
         QTemporaryDir dir;
         SimulationOptions o;
+        if (qEnvironmentVariableIsEmpty("INERTIALAB_CMU_DIR")) {
+            QSKIP("INERTIALAB_CMU_DIR is not set (ctest sets it)");
+        }
         o.bvh = qEnvironmentVariable("INERTIALAB_CMU_DIR").toStdString() + "/" + clip.toStdString();
         o.seed = 5;
         SessionSimulator(o).write(dir.path().toStdString());

@@ -206,28 +206,43 @@ private slots:
         const BvhFile bvh = BvhFile::load(clip("111_10.bvh"));
         const BodyModel model;
         const BvhMotion motion(bvh, model, 3.0, "111_10.bvh");
-        QCOMPARE(motion.clipStart(), 3.0 + BvhMotion::kBlendS + BvhMotion::kSettleS);
         const BodyPose still = motion.pose(1.0);
         for (Segment s : kAllSegments) {
             QVERIFY(still[s].angularDistance(Eigen::Quaterniond::Identity()) < 1e-12);
         }
         QVERIFY((still.root - Eigen::Vector3d(0, 0, model.standingHipHeight())).norm() < 1e-12);
         const BodyPose first = motion.pose(motion.clipStart());
-        const Eigen::Vector3d ahead = first[Segment::Pelvis] * Eigen::Vector3d::UnitX();
-        QVERIFY2(std::abs(std::atan2(ahead.y(), ahead.x())) < 2.0 * std::numbers::pi / 180.0,
-                 qPrintable(QString::number(std::atan2(ahead.y(), ahead.x()))));
+        // Facing +x: the pelvis's left axis points along +y on the floor (the clip starts
+        // seated with the pelvis tilted back, so its own x axis is no guide).
+        const Eigen::Vector3d left = first[Segment::Pelvis] * Eigen::Vector3d::UnitY();
+        QVERIFY2(std::abs(std::atan2(-left.x(), left.y())) < 2.0 * std::numbers::pi / 180.0,
+                 qPrintable(QString::number(std::atan2(-left.x(), left.y()))));
         // Seated: the hip well below standing height, the thighs near horizontal.
         QVERIFY(first.root.z() < model.standingHipHeight() - 0.2);
-        // The blend is continuous: no jump between samples 10 ms apart.
+        // Continuous at every join (into the pose, the clip, its end held, back to standing,
+        // the rest, the next repetition): no jump between samples 10 ms apart outside the
+        // clip itself, whose pelvis turns at up to 4 deg per 10 ms.
+        const BvhMotion thrice(bvh, model, 3.0, "111_10.bvh", 3);
         double worst = 0;
-        for (double t = 2.9; t < motion.clipStart() + 0.2; t += 0.01) {
-            const BodyPose a = motion.pose(t);
-            const BodyPose b = motion.pose(t + 0.01);
+        double worstRoot = 0;
+        for (double t = 2.9; t < thrice.duration() + 0.5; t += 0.01) {
+            bool inClip = false;
+            for (int r = 0; r < 3; ++r) {
+                inClip = inClip || (t > thrice.clipStart(r) + 0.1 &&
+                                    t < thrice.clipStart(r) + thrice.clipDuration() - 0.1);
+            }
+            if (inClip) {
+                continue;
+            }
+            const BodyPose a = thrice.pose(t);
+            const BodyPose b = thrice.pose(t + 0.01);
             for (Segment s : kAllSegments) {
                 worst = std::max(worst, a[s].angularDistance(b[s]));
             }
+            worstRoot = std::max(worstRoot, (a.root - b.root).norm());
         }
         QVERIFY2(worst < 0.05, qPrintable(QString::number(worst)));
+        QVERIFY2(worstRoot < 0.02, qPrintable(QString::number(worstRoot)));
         const auto phases = motion.phases();
         QCOMPARE(phases.size(), std::size_t(7));
         QCOMPARE(phases[1].begin, 3.0);

@@ -365,6 +365,9 @@ private slots:
         // explains as many of the waist's starts as the true alignment does, but 0.45 s apart
         // instead of together; the closer alignment wins.
         SimulationOptions o;
+        if (qEnvironmentVariableIsEmpty("INERTIALAB_CMU_DIR")) {
+            QSKIP("INERTIALAB_CMU_DIR is not set (ctest sets it)");
+        }
         o.bvh = qEnvironmentVariable("INERTIALAB_CMU_DIR").toStdString() + "/115_06.bvh";
         o.seed = 1;
         Simulated s = simulate(o);
