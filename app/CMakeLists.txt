@@ -19,6 +19,7 @@ if(INERTIALAB_BUILD_GUI)
     ScreenshotTaker.cpp
     SessionDocument.cpp
     SyncReportDialog.cpp
+    PoseJob.cpp
     SessionLoader.cpp
   )
   target_link_libraries(inertialab_app PUBLIC inertialab_widgets Qt6::Concurrent PkgConfig::AVUTIL)

@@ -1,7 +1,10 @@
 #include "app/MainWindow.h"
 
+#include "app/PoseJob.h"
 #include "app/SessionLoader.h"
 #include "app/SyncReportDialog.h"
+#include "core/body/NodePlacement.h"
+#include "widgets/NodePalette.h"
 #include "widgets/SignalPlotWidget.h"
 #include "widgets/TimelineBar.h"
 #include "widgets/TimelineController.h"
@@ -17,12 +20,19 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTableWidget>
+#include <QToolBar>
 #include <QVBoxLayout>
 #include <QtGlobal>
 #include <vtkVersion.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <tuple>
 
 extern "C" {
 #include <libavutil/avutil.h>
@@ -39,6 +49,23 @@ QString noteStyle()
     return QStringLiteral("color: palette(mid); padding: 12px;");
 }
 
+/// The estimators offered, with the id EstimatorRegistry knows them by.
+const std::vector<std::pair<QString, QString>>& estimatorChoices()
+{
+    static const std::vector<std::pair<QString, QString>> choices = {
+        {"smoother", QObject::tr("Smoother (whole recording)")},
+        {"filter", QObject::tr("Filter (causal)")},
+        {"optimal", QObject::tr("Thesis: optimal")},
+        {"exact", QObject::tr("Gyroscope only (exact)")},
+        {"single", QObject::tr("Thesis: single, Z-X-Y")},
+        {"single:Z-Y-X", QObject::tr("Thesis: single, Z-Y-X")},
+        {"single:X-Y-Z", QObject::tr("Thesis: single, X-Y-Z")},
+        {"single:X-Z-Y", QObject::tr("Thesis: single, X-Z-Y")},
+        {"single:Y-X-Z", QObject::tr("Thesis: single, Y-X-Z")},
+        {"single:Y-Z-X", QObject::tr("Thesis: single, Y-Z-X")}};
+    return choices;
+}
+
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent)
@@ -47,6 +74,7 @@ MainWindow::MainWindow(QWidget* parent)
     , loader_(new SessionLoader(this))
     , scene_(new VtkSceneWidget(this))
     , timelineBar_(new TimelineBar(timeline_, this))
+    , poseJob_(new PoseJob(this))
 {
     setWindowTitle(tr("InertiaLab"));
     setObjectName("mainWindow");
@@ -63,14 +91,20 @@ MainWindow::MainWindow(QWidget* parent)
     setCentralWidget(centre);
 
     buildDocks();
+    buildToolBar();
     buildMenus();
 
     progress_ = new QProgressBar(this);
     progress_->setMaximumWidth(220);
     progress_->setVisible(false);
+    cancelButton_ = new QPushButton(tr("Cancel"), this);
+    cancelButton_->setObjectName("cancelButton");
+    cancelButton_->setVisible(false);
+    connect(cancelButton_, &QPushButton::clicked, poseJob_, &PoseJob::cancel);
     sessionLabel_ = new QLabel(tr("No session open"), this);
     statusBar()->addPermanentWidget(sessionLabel_);
     statusBar()->addPermanentWidget(progress_);
+    statusBar()->addPermanentWidget(cancelButton_);
     statusBar()->showMessage(tr("Open a session with File > Open session... (Ctrl+O)"));
 
     connect(loader_, &SessionLoader::progress, this, [this](int done, int total) {
@@ -82,6 +116,18 @@ MainWindow::MainWindow(QWidget* parent)
     connect(loader_, &SessionLoader::loaded, this, &MainWindow::onLoaded);
     connect(loader_, &SessionLoader::failed, this, &MainWindow::onFailed);
     connect(timeline_, &TimelineController::cursorChanged, plot_, &SignalPlotWidget::setCursor);
+    connect(timeline_, &TimelineController::cursorChanged, this, &MainWindow::showFrame);
+    connect(poseJob_, &PoseJob::progress, this, [this](int done, int total) {
+        progress_->setRange(0, total);
+        progress_->setValue(done);
+        statusBar()->showMessage(tr("Estimating orientations: node %1 of %2...")
+                                     .arg(std::min(done + 1, total))
+                                     .arg(total));
+    });
+    connect(poseJob_, &PoseJob::finished, this, &MainWindow::onPoseFinished);
+    connect(poseJob_, &PoseJob::failed, this, &MainWindow::onPoseEnded);
+    connect(poseJob_, &PoseJob::cancelled, this,
+            [this] { onPoseEnded(tr("Cancelled: the avatar shows no pose.")); });
 }
 
 MainWindow::~MainWindow() = default;
@@ -151,6 +197,86 @@ void MainWindow::buildDocks()
     resizeDocks({nodesDock}, {230}, Qt::Vertical);
 }
 
+void MainWindow::buildToolBar()
+{
+    toolBar_ = addToolBar(tr("Processing"));
+    toolBar_->setObjectName("processingToolBar");
+    toolBar_->addWidget(new QLabel(tr(" Orientation: "), toolBar_));
+    estimatorChoice_ = new QComboBox(toolBar_);
+    estimatorChoice_->setObjectName("estimatorChoice");
+    estimatorChoice_->setToolTip(tr("Orientation estimator; switching recomputes the body"));
+    for (const auto& [id, label] : estimatorChoices()) {
+        estimatorChoice_->addItem(label, id);
+    }
+    toolBar_->addWidget(estimatorChoice_);
+    connect(estimatorChoice_, qOverload<int>(&QComboBox::activated), this,
+            [this](int) { startPose(); });
+    toolBar_->addWidget(new QLabel(tr("  Hip: "), toolBar_));
+    rootChoice_ = new QComboBox(toolBar_);
+    rootChoice_->setObjectName("rootChoice");
+    rootChoice_->addItem(tr("fixed (thesis)"), "fixed");
+    rootChoice_->addItem(tr("foot contact"), "feet");
+    rootChoice_->setCurrentIndex(1); // sitting down then sits on the chair, not in the air
+    rootChoice_->setToolTip(tr("Root motion: the hip stays where it stood, or the stance foot "
+                               "stays planted so walking moves and stairs climb"));
+    toolBar_->addWidget(rootChoice_);
+    connect(rootChoice_, qOverload<int>(&QComboBox::activated), this, [this](int) { startPose(); });
+    toolBar_->addSeparator();
+    using Preset = VtkSceneWidget::CameraPreset;
+    const std::array<std::tuple<QString, QString, Preset, QKeySequence>, 4> presets = {
+        {{tr("Front"), "cameraFront", Preset::Front, QKeySequence(Qt::CTRL | Qt::Key_1)},
+         {tr("Side"), "cameraSide", Preset::Side, QKeySequence(Qt::CTRL | Qt::Key_2)},
+         {tr("Top"), "cameraTop", Preset::Top, QKeySequence(Qt::CTRL | Qt::Key_3)},
+         {tr("3/4"), "cameraPerspective", Preset::Perspective,
+          QKeySequence(Qt::CTRL | Qt::Key_4)}}};
+    for (const auto& [label, name, preset, key] : presets) {
+        QAction* a =
+            toolBar_->addAction(label, this, [this, p = preset] { scene_->setCameraPreset(p); });
+        a->setObjectName(name);
+        a->setShortcut(key);
+        a->setToolTip(tr("%1 view (%2)").arg(label, key.toString(QKeySequence::NativeText)));
+    }
+    QAction* follow = toolBar_->addAction(tr("Follow"));
+    follow->setObjectName("cameraFollow");
+    follow->setCheckable(true);
+    follow->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_5));
+    follow->setToolTip(tr("Move the camera with the hip (Ctrl+5)"));
+    connect(follow, &QAction::toggled, scene_, &VtkSceneWidget::setFollow);
+}
+
+void MainWindow::buildPlaybackMenu()
+{
+    QMenu* playback = menuBar()->addMenu(tr("&Playback"));
+    auto add = [this, playback](const QString& text, const QString& name,
+                                const QList<QKeySequence>& keys, auto slot) {
+        QAction* a = playback->addAction(text, this, slot);
+        a->setObjectName(name);
+        a->setShortcuts(keys);
+        a->setShortcutContext(Qt::WindowShortcut);
+        return a;
+    };
+    TimelineController* t = timeline_;
+    add(tr("Play / pause"), "actionPlay", {QKeySequence(Qt::Key_Space)}, [t] { t->togglePlay(); });
+    playback->addSeparator();
+    add(tr("Next frame"), "actionNextFrame", {QKeySequence(Qt::Key_Right)},
+        [t] { t->stepFrames(1); });
+    add(tr("Previous frame"), "actionPreviousFrame", {QKeySequence(Qt::Key_Left)},
+        [t] { t->stepFrames(-1); });
+    add(tr("Forward one second"), "actionNextSecond", {QKeySequence(Qt::SHIFT | Qt::Key_Right)},
+        [t] { t->stepSeconds(1.0); });
+    add(tr("Back one second"), "actionPreviousSecond", {QKeySequence(Qt::SHIFT | Qt::Key_Left)},
+        [t] { t->stepSeconds(-1.0); });
+    add(tr("To the start"), "actionStart", {QKeySequence(Qt::Key_Home)}, [t] { t->toStart(); });
+    add(tr("To the end"), "actionEnd", {QKeySequence(Qt::Key_End)}, [t] { t->toEnd(); });
+    playback->addSeparator();
+    add(tr("Shuttle backwards"), "actionShuttleBack", {QKeySequence(Qt::Key_J)},
+        [t] { t->shuttleBackward(); });
+    add(tr("Shuttle stop"), "actionShuttleStop", {QKeySequence(Qt::Key_K)},
+        [t] { t->shuttleStop(); });
+    add(tr("Shuttle forwards"), "actionShuttleForward", {QKeySequence(Qt::Key_L)},
+        [t] { t->shuttleForward(); });
+}
+
 void MainWindow::buildMenus()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
@@ -175,7 +301,8 @@ void MainWindow::buildMenus()
     syncReport->setObjectName("actionSyncReport");
     QAction* reset =
         viewMenu_->addAction(tr("&Reset 3D camera"), scene_, &VtkSceneWidget::resetCamera);
-    reset->setShortcut(Qt::Key_Home);
+    reset->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+    buildPlaybackMenu();
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* about = help->addAction(tr("&About InertiaLab"), this, &MainWindow::showAbout);
@@ -220,6 +347,7 @@ void MainWindow::chooseSession()
 
 void MainWindow::openSession(const QString& folder)
 {
+    poseJob_->cancel();
     if (loader_->isRunning()) {
         statusBar()->showMessage(tr("A session is still loading; wait for it to finish."));
         return;
@@ -284,10 +412,114 @@ void MainWindow::onLoaded(const std::shared_ptr<const SessionDocument>& document
     annotationNote_->setText(m.annotationsFile ? tr("This session has an annotations file; this "
                                                     "version of InertiaLab does not show it yet.")
                                                : tr("This session has no annotations."));
+    pose_.reset();
+    scene_->clearBody();
+    timeline_->setFrame(static_cast<TimeNs>(
+        std::llround(1e9 / std::max(1.0, document_->session.manifest().samplingRateHz))));
     timeline_->setRange(document_->range);
     timeline_->setCursor(document_->range.begin);
     rememberRecent(folder);
+    startPose();
     emit sessionLoaded();
+}
+
+void MainWindow::setEstimator(const QString& id)
+{
+    const int i = estimatorChoice_->findData(id);
+    if (i < 0) {
+        statusBar()->showMessage(tr("Unknown estimator %1").arg(id));
+        return;
+    }
+    estimatorChoice_->setCurrentIndex(i);
+    startPose();
+}
+
+void MainWindow::startPose()
+{
+    if (!document_) {
+        return;
+    }
+    SessionPoseOptions options;
+    options.estimator = estimatorChoice_->currentData().toString().toStdString();
+    options.root = rootChoice_->currentData().toString() == "feet" ? RootMotion::FootContact
+                                                                   : RootMotion::FixedHip;
+    poseSettled_ = false;
+    progress_->setRange(0, 0);
+    progress_->setVisible(true);
+    cancelButton_->setVisible(true);
+    statusBar()->showMessage(
+        tr("Estimating orientations (%1)...").arg(estimatorChoice_->currentText()));
+    poseJob_->start(document_, options);
+}
+
+void MainWindow::onPoseFinished(const std::shared_ptr<const SessionPose>& pose,
+                                const QString& estimator)
+{
+    progress_->setVisible(false);
+    cancelButton_->setVisible(false);
+    const bool first = !pose_;
+    pose_ = pose;
+    poseEstimator_ = estimator;
+    std::array<bool, kSegmentCount> tracked{};
+    for (Segment s : kAllSegments) {
+        tracked[index(s)] = pose_->pose.tracked(s);
+    }
+    const BodyModel model(document_->session.manifest().segmentLengths);
+    std::vector<BodyAvatar::NodeBox> boxes;
+    const auto& nodes = document_->session.nodes();
+    for (std::size_t i = 0; i < nodes.size() && i < pose_->mounts.size(); ++i) {
+        const BodyLocation where = nodes[i].entry.location;
+        boxes.push_back({NodePlacement::segmentOf(where), NodePlacement::mountPoint(where, model),
+                         pose_->mounts[i], nodeColor(static_cast<int>(i))});
+    }
+    scene_->showBody(model, tracked, boxes);
+    showFrame();
+    if (first) {
+        scene_->setCameraPreset(VtkSceneWidget::CameraPreset::Perspective);
+    }
+    QString message = tr("Body from %1").arg(estimatorChoice_->currentText());
+    if (!pose_->warnings.empty()) {
+        message += tr(" (%n warning(s); see the status tip)", nullptr,
+                      static_cast<int>(pose_->warnings.size()));
+        QStringList lines;
+        for (const std::string& w : pose_->warnings) {
+            lines << QString::fromStdString(w);
+        }
+        statusBar()->setToolTip(lines.join('\n'));
+    }
+    statusBar()->showMessage(message);
+    poseSettled_ = true;
+    emit poseSettled();
+}
+
+void MainWindow::onPoseEnded(const QString& message)
+{
+    progress_->setVisible(false);
+    cancelButton_->setVisible(false);
+    if (!pose_) {
+        scene_->clearBody();
+    }
+    statusBar()->showMessage(message);
+    poseSettled_ = true;
+    emit poseSettled();
+}
+
+std::ptrdiff_t MainWindow::currentFrame() const
+{
+    if (!pose_ || pose_->pose.size() == 0) {
+        return -1;
+    }
+    return std::clamp<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(timeline_->frameIndex()), 0,
+                                      static_cast<std::ptrdiff_t>(pose_->pose.size()) - 1);
+}
+
+void MainWindow::showFrame()
+{
+    const std::ptrdiff_t i = currentFrame();
+    if (i < 0) {
+        return;
+    }
+    scene_->setPose(pose_->pose.poses[static_cast<std::size_t>(i)]);
 }
 
 void MainWindow::onFailed(const QString& message, const QString& folder)
@@ -335,11 +567,11 @@ void MainWindow::fillNodeTable()
 
 void MainWindow::showNode(int index)
 {
-    if (!document_ || index < 0 || index >= static_cast<int>(document_->calibrated.size())) {
+    if (!document_ || index < 0 || index >= static_cast<int>(document_->nodeCount())) {
         plot_->clear();
         return;
     }
-    plot_->setStream(document_->calibrated[static_cast<std::size_t>(index)]);
+    plot_->setStream(document_->stream(static_cast<std::size_t>(index)));
     plot_->setCursor(timeline_->cursor());
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "app/SessionDocument.h"
+#include "core/body/SessionPose.h"
 
 #include <QMainWindow>
 
@@ -10,10 +11,13 @@ class QComboBox;
 class QLabel;
 class QMenu;
 class QProgressBar;
+class QPushButton;
 class QTableWidget;
+class QToolBar;
 
 namespace inertialab {
 
+class PoseJob;
 class SessionLoader;
 class SyncReportDialog;
 class SignalPlotWidget;
@@ -32,22 +36,43 @@ public:
     /// Starts loading a session in the background; sessionLoaded() or sessionFailed() follow.
     void openSession(const QString& folder);
     const SessionDocument* document() const { return document_.get(); }
+    /// The moving body of the open session with the chosen estimator; null until computed.
+    const SessionPose* pose() const { return pose_.get(); }
+    /// The estimator id the pose was computed with.
+    QString poseEstimator() const { return poseEstimator_; }
+    /// False while the orientation and body steps run.
+    bool isPoseSettled() const { return poseSettled_; }
+    /// Chooses the estimator (an EstimatorRegistry id, "single:Z-Y-X" for an order) and
+    /// recomputes from the orientation step.
+    void setEstimator(const QString& id);
+    /// The pose frame shown at the cursor, or -1 without a pose.
+    std::ptrdiff_t currentFrame() const;
     static QString aboutText();
 
     VtkSceneWidget* sceneView() const { return scene_; }
     SignalPlotWidget* signalPlot() const { return plot_; }
     QTableWidget* nodeTable() const { return nodeTable_; }
     TimelineController* timeline() const { return timeline_; }
+    TimelineBar* timelineBar() const { return timelineBar_; }
+    QComboBox* estimatorChoice() const { return estimatorChoice_; }
     QString lastError() const { return lastError_; }
     SyncReportDialog* syncReportDialog() const { return syncDialog_; }
 
 signals:
     void sessionLoaded();
     void sessionFailed(const QString& message);
+    /// A pose run ended (computed, failed or cancelled).
+    void poseSettled();
 
 private:
     void buildMenus();
+    void buildPlaybackMenu();
+    void buildToolBar();
     void buildDocks();
+    void startPose();
+    void onPoseFinished(const std::shared_ptr<const SessionPose>& pose, const QString& estimator);
+    void onPoseEnded(const QString& message);
+    void showFrame();
     void chooseSession();
     void showAbout();
     void showSyncReport();
@@ -74,6 +99,14 @@ private:
     QLabel* sessionLabel_ = nullptr;
     QString lastError_;
     SyncReportDialog* syncDialog_ = nullptr;
+    PoseJob* poseJob_;
+    std::shared_ptr<const SessionPose> pose_;
+    QString poseEstimator_;
+    bool poseSettled_ = true;
+    QToolBar* toolBar_ = nullptr;
+    QComboBox* estimatorChoice_ = nullptr;
+    QComboBox* rootChoice_ = nullptr;
+    QPushButton* cancelButton_ = nullptr;
 };
 
 } // namespace inertialab

@@ -1,11 +1,13 @@
 #include "app/ScreenshotTaker.h"
 
 #include "app/MainWindow.h"
+#include "widgets/TimelineController.h"
 
 #include <QApplication>
 #include <QPixmap>
 #include <QTimer>
 
+#include <cmath>
 #include <cstdio>
 
 namespace inertialab {
@@ -13,14 +15,22 @@ namespace {
 constexpr int kSettleMs = 400; ///< lets docks lay out and the GL view paint at least once
 }
 
-ScreenshotTaker::ScreenshotTaker(MainWindow* window, QString file, bool waitForSession)
+ScreenshotTaker::ScreenshotTaker(MainWindow* window, QString file, bool waitForSession,
+                                 std::optional<double> timeS)
     : QObject(window)
     , window_(window)
     , file_(std::move(file))
+    , timeS_(timeS)
 {
     if (waitForSession) {
-        connect(window_, &MainWindow::sessionLoaded, this,
-                [this] { QTimer::singleShot(kSettleMs, this, &ScreenshotTaker::capture); });
+        connect(window_, &MainWindow::sessionLoaded, this, [this] {
+            if (window_->isPoseSettled()) {
+                settle();
+            } else {
+                connect(window_, &MainWindow::poseSettled, this, &ScreenshotTaker::settle,
+                        Qt::SingleShotConnection);
+            }
+        });
         connect(window_, &MainWindow::sessionFailed, this, [this](const QString& message) {
             sessionFailed_ = true;
             std::fprintf(stderr, "inertialab: %s\n", message.toLocal8Bit().constData());
@@ -29,6 +39,15 @@ ScreenshotTaker::ScreenshotTaker(MainWindow* window, QString file, bool waitForS
     } else {
         QTimer::singleShot(kSettleMs, this, &ScreenshotTaker::capture);
     }
+}
+
+void ScreenshotTaker::settle()
+{
+    if (timeS_) {
+        TimelineController* t = window_->timeline();
+        t->setCursor(t->range().begin + static_cast<TimeNs>(std::llround(*timeS_ * 1e9)));
+    }
+    QTimer::singleShot(kSettleMs, this, &ScreenshotTaker::capture);
 }
 
 void ScreenshotTaker::capture()

@@ -12,7 +12,7 @@ std::shared_ptr<const SessionDocument> SessionDocument::load(const std::filesyst
                                                              const Session::Progress& progress)
 {
     auto doc = std::make_shared<SessionDocument>(
-        SessionDocument{Session::open(folder, progress), {}, {}, {}, {}, {}, {}});
+        SessionDocument{Session::open(folder, progress), {}, {}, {}, {}, {}, {}, {}});
     doc->warnings = doc->session.warnings();
     for (const SessionNode& node : doc->session.nodes()) {
         doc->calibrated.push_back(StreamCalibrator::apply(node.recording, node.calibration));
@@ -24,10 +24,8 @@ std::shared_ptr<const SessionDocument> SessionDocument::load(const std::filesyst
     try {
         SynchronizedSession synced = SessionSynchronizer({}, doc->session.manifest().samplingRateHz)
                                          .run(SessionSynchronizer::inputsOf(doc->session));
-        for (std::size_t i = 0; i < synced.nodes.size(); ++i) {
-            doc->calibrated[i] = std::move(synced.nodes[i].stream);
-        }
-        const CalibratedStream& first = doc->calibrated.front();
+        doc->calibrated.clear();
+        const CalibratedStream& first = synced.nodes.front().stream;
         doc->range = {first.time.front(), first.time.back()};
         try {
             synced.report.save(SyncReport::pathIn(doc->session.folder()));
@@ -35,7 +33,8 @@ std::shared_ptr<const SessionDocument> SessionDocument::load(const std::filesyst
             doc->warnings.push_back(std::string("the synchronization report was not kept: ") +
                                     e.what());
         }
-        doc->sync = std::move(synced.report);
+        doc->sync = synced.report;
+        doc->synced = std::make_shared<const SynchronizedSession>(std::move(synced));
     } catch (const Error& e) {
         doc->syncError = e.what();
         doc->warnings.push_back("not synchronized: " + doc->syncError);

@@ -3,6 +3,7 @@
 #include "core/analysis/RecordingInspection.h"
 #include "core/io/CalibratedStream.h"
 #include "core/session/Session.h"
+#include "core/sync/SessionSynchronizer.h"
 #include "core/sync/SyncReport.h"
 
 #include <filesystem>
@@ -19,12 +20,23 @@ namespace inertialab {
 /// on its own clock and syncError says why.
 struct SessionDocument {
     Session session;
-    std::vector<CalibratedStream> calibrated; ///< same order as session.nodes()
+    /// Unsynchronized streams, same order as session.nodes(); empty once `synced` holds them.
+    std::vector<CalibratedStream> calibrated;
     std::vector<RecordingInspection> inspections;
     TimeRange range; ///< the common range when synchronized, else the union of the nodes'
     std::optional<SyncReport> sync;
+    /// The synchronized streams (the orientation and body steps need them); null when
+    /// synchronization failed.
+    std::shared_ptr<const SynchronizedSession> synced;
     std::string syncError;
     std::vector<std::string> warnings; ///< the session's, and anything loading added
+
+    /// Node `i`'s calibrated stream on the session time base (synchronized when it could be).
+    const CalibratedStream& stream(std::size_t i) const
+    {
+        return synced ? synced->nodes[i].stream : calibrated[i];
+    }
+    std::size_t nodeCount() const { return session.nodes().size(); }
 
     /// Opens and prepares a session (blocking; run it off the GUI thread).
     static std::shared_ptr<const SessionDocument> load(const std::filesystem::path& folder,

@@ -7,6 +7,9 @@
 #include <QFileInfo>
 #include <QSurfaceFormat>
 
+#include <cstdio>
+#include <optional>
+
 int main(int argc, char** argv)
 {
     // VTK needs a 3.2 core profile; set it before any GL widget exists.
@@ -31,6 +34,11 @@ int main(int argc, char** argv)
     parser.addOption(screenshot);
     QCommandLineOption empty("empty", "Start without opening the demo session.");
     parser.addOption(empty);
+    QCommandLineOption time("time",
+                            "With --screenshot: the time to show, seconds from the "
+                            "session's start.",
+                            "SECONDS");
+    parser.addOption(time);
     parser.addPositionalArgument("SESSION", "Session folder to open.", "[SESSION]");
     parser.process(app);
 
@@ -43,7 +51,19 @@ int main(int argc, char** argv)
         session = demo;
     }
     if (parser.isSet(screenshot)) {
-        new inertialab::ScreenshotTaker(&window, parser.value(screenshot), !session.isEmpty());
+        std::optional<double> at;
+        if (parser.isSet(time)) {
+            bool ok = false;
+            at = parser.value(time).toDouble(&ok);
+            if (!ok || *at < 0.0) {
+                std::fprintf(stderr,
+                             "inertialab: --time wants seconds from the session's "
+                             "start (a number at or above 0), not \"%s\"\n",
+                             parser.value(time).toLocal8Bit().constData());
+                return 2;
+            }
+        }
+        new inertialab::ScreenshotTaker(&window, parser.value(screenshot), !session.isEmpty(), at);
     }
     window.show();
     if (!session.isEmpty()) {

@@ -1,5 +1,7 @@
 # inertialab_widgets: Qt6 views over core results. No science here.
 add_library(inertialab_widgets STATIC
+  BodyAvatar.cpp
+  NodePalette.cpp
   SignalPlotWidget.cpp
   TimelineBar.cpp
   TimelineController.cpp
@@ -8,7 +10,7 @@ add_library(inertialab_widgets STATIC
 target_link_libraries(inertialab_widgets
   PUBLIC inertialab_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
          QCustomPlotQt6::QCustomPlotQt6
-         VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::RenderingCore
+         VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::RenderingCore
          VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::InteractionStyle
          VTK::RenderingFreeType)
 vtk_module_autoinit(TARGETS inertialab_widgets MODULES

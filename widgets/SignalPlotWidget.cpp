@@ -121,6 +121,11 @@ void SignalPlotWidget::setCursor(TimeNs t)
     plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
+double SignalPlotWidget::cursorSeconds() const
+{
+    return accCursor_->point1->coords().x();
+}
+
 int SignalPlotWidget::graphPointCount() const
 {
     int total = 0;

@@ -22,6 +22,8 @@ public:
     void setStream(const CalibratedStream& stream, TimeNs offset = 0);
     void clear();
     void setCursor(TimeNs t);
+    /// Where the cursor line is drawn, s of session time.
+    double cursorSeconds() const;
 
     QCustomPlot* plot() const { return plot_; }
     int graphPointCount() const;

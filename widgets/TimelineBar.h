@@ -2,15 +2,18 @@
 
 #include <QWidget>
 
+class QComboBox;
 class QLabel;
 class QSlider;
+class QToolButton;
 
 namespace inertialab {
 
 class TimelineController;
 
-/// The strip under the 3D view: a slider over the session's time range and the cursor time.
-/// Disabled until a session is open. Slider steps are 10 ms.
+/// The strip under the 3D view: play/pause, the speed, a slider over the session's time range
+/// and the cursor as time (m:ss.mmm) and sample index. Disabled until a session is open. Slider
+/// steps are 10 ms.
 class TimelineBar : public QWidget {
     Q_OBJECT
 public:
@@ -18,11 +21,16 @@ public:
 
     QSlider* slider() const { return slider_; }
     QLabel* timeLabel() const { return time_; }
+    QToolButton* playButton() const { return play_; }
+    QComboBox* speedChoice() const { return speed_; }
 
 private:
     void syncFromController();
+    void syncPlayState();
 
     TimelineController* timeline_;
+    QToolButton* play_;
+    QComboBox* speed_;
     QSlider* slider_;
     QLabel* time_;
 };

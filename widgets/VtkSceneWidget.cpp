@@ -84,6 +84,8 @@ VtkSceneWidget::VtkSceneWidget(QWidget* parent)
 VtkSceneWidget::~VtkSceneWidget()
 {
     makeCurrent();
+    avatar_.reset();
+    ghost_.reset();
     window_->Finalize();
     doneCurrent();
 }
@@ -98,6 +100,9 @@ void VtkSceneWidget::buildScene()
     renderer_->SetBackground(0.16, 0.17, 0.19);
     renderer_->SetBackground2(0.33, 0.35, 0.39);
     renderer_->GradientBackgroundOn();
+    // The ghost avatar is translucent: sort its fragments so it blends correctly.
+    renderer_->SetUseDepthPeeling(1);
+    renderer_->SetMaximumNumberOfPeels(4);
     renderer_->AddActor(gridActor(5.0, 0.25, 0.32, 1.0));
     auto major = gridActor(5.0, 1.0, 0.58, 2.0);
     major->SetPosition(0.0, 0.0, 0.002); // 2 mm above the minor lines, so they never z-fight
@@ -120,6 +125,103 @@ void VtkSceneWidget::resetCamera()
     camera->SetViewUp(0.0, 0.0, 1.0);
     camera->SetViewAngle(40.0);
     renderer_->ResetCameraClippingRange();
+    update();
+}
+
+Eigen::Vector3d VtkSceneWidget::lookAt() const
+{
+    // The hip centre of the avatar, or a standing subject's at the origin.
+    if (avatar_) {
+        const Eigen::Vector3d hip = avatar_->segmentOrigin(Segment::Pelvis);
+        return {hip.x(), hip.y(), 0.85};
+    }
+    return {0.0, 0.0, 0.85};
+}
+
+void VtkSceneWidget::setCameraPreset(CameraPreset preset)
+{
+    const Eigen::Vector3d f = lookAt();
+    Eigen::Vector3d offset(2.9, -2.5, 0.9); // the three-quarter view
+    Eigen::Vector3d up(0, 0, 1);
+    switch (preset) {
+    case CameraPreset::Front: offset = {3.6, 0.0, 0.2}; break; // the subject faces +x
+    case CameraPreset::Side: offset = {0.0, -3.6, 0.2}; break; // from its right
+    case CameraPreset::Top:
+        offset = {0.0, 0.0, 4.5};
+        up = {1, 0, 0};
+        break;
+    case CameraPreset::Perspective: break;
+    }
+    vtkCamera* camera = renderer_->GetActiveCamera();
+    camera->SetFocalPoint(f.x(), f.y(), f.z());
+    camera->SetPosition(f.x() + offset.x(), f.y() + offset.y(), f.z() + offset.z());
+    camera->SetViewUp(up.x(), up.y(), up.z());
+    camera->SetViewAngle(40.0);
+    followed_ = f;
+    renderer_->ResetCameraClippingRange();
+    update();
+}
+
+void VtkSceneWidget::setFollow(bool follow)
+{
+    follow_ = follow;
+    followed_ = lookAt();
+}
+
+void VtkSceneWidget::showBody(const BodyModel& model,
+                              const std::array<bool, kSegmentCount>& tracked,
+                              const std::vector<BodyAvatar::NodeBox>& nodes)
+{
+    clearBody();
+    avatar_ = std::make_unique<BodyAvatar>(model);
+    avatar_->setTracked(tracked);
+    avatar_->setNodes(nodes);
+    avatar_->addTo(renderer_);
+    ghost_ = std::make_unique<BodyAvatar>(model);
+    ghost_->setGhost(QColor(90, 170, 255), 0.35);
+    ghost_->setVisible(false);
+    ghost_->addTo(renderer_);
+    update();
+}
+
+void VtkSceneWidget::clearBody()
+{
+    avatar_.reset(); // BodyAvatar removes its actors from the renderer
+    ghost_.reset();
+    update();
+}
+
+void VtkSceneWidget::setPose(const BodyPose& pose)
+{
+    if (!avatar_) {
+        return;
+    }
+    avatar_->setPose(pose);
+    if (follow_) {
+        const Eigen::Vector3d now = lookAt();
+        const Eigen::Vector3d d = now - followed_;
+        vtkCamera* camera = renderer_->GetActiveCamera();
+        double p[3];
+        double fp[3];
+        camera->GetPosition(p);
+        camera->GetFocalPoint(fp);
+        camera->SetPosition(p[0] + d.x(), p[1] + d.y(), p[2] + d.z());
+        camera->SetFocalPoint(fp[0] + d.x(), fp[1] + d.y(), fp[2] + d.z());
+        followed_ = now;
+        renderer_->ResetCameraClippingRange();
+    }
+    update();
+}
+
+void VtkSceneWidget::setGhostPose(const BodyPose* pose)
+{
+    if (!ghost_) {
+        return;
+    }
+    ghost_->setVisible(pose != nullptr);
+    if (pose != nullptr) {
+        ghost_->setPose(*pose);
+    }
     update();
 }
 

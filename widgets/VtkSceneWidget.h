@@ -1,8 +1,14 @@
 #pragma once
 
+#include "core/body/BodyModel.h"
+#include "core/body/BodyPose.h"
+#include "widgets/BodyAvatar.h"
+
 #include <QOpenGLWidget>
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
+
+#include <memory>
 
 class vtkGenericOpenGLRenderWindow;
 class vtkGenericRenderWindowInteractor;
@@ -13,14 +19,33 @@ namespace inertialab {
 /// The workbench's 3D view: VTK rendering inside a Qt6 QOpenGLWidget (Debian's VTK Qt module is
 /// built for Qt5, so QVTKOpenGLNativeWidget cannot be used). Shows the lab floor (1 m grid, 0.25 m
 /// minor lines) and the world axes (x red, y green, z up blue), metres; mouse rotates/zooms.
+/// Holds the session's avatar and, for comparisons, a ghost avatar.
 class VtkSceneWidget : public QOpenGLWidget {
     Q_OBJECT
 public:
+    enum class CameraPreset { Front, Side, Top, Perspective };
+
     explicit VtkSceneWidget(QWidget* parent = nullptr);
     ~VtkSceneWidget() override;
 
     vtkRenderer* renderer() const;
     void resetCamera();
+    /// Looks at the avatar from the front (along -x), the right side (+y), above, or the
+    /// default three-quarter view, at the avatar's current place.
+    void setCameraPreset(CameraPreset preset);
+    /// Follow: the camera keeps its direction and distance and moves with the hip.
+    void setFollow(bool follow);
+    bool follows() const { return follow_; }
+
+    /// A new avatar for a subject (replacing any), tracked segments and node boxes as given.
+    void showBody(const BodyModel& model, const std::array<bool, kSegmentCount>& tracked,
+                  const std::vector<BodyAvatar::NodeBox>& nodes);
+    void clearBody();
+    void setPose(const BodyPose& pose);
+    /// The comparison avatar (a second estimator or the truth); null pose hides it.
+    void setGhostPose(const BodyPose* pose);
+    BodyAvatar* avatar() const { return avatar_.get(); }
+    BodyAvatar* ghost() const { return ghost_.get(); }
 
 protected:
     void initializeGL() override;
@@ -35,9 +60,15 @@ private:
     void buildScene();
     void forwardMouse(QMouseEvent* event, unsigned long vtkEvent);
 
+    Eigen::Vector3d lookAt() const;
+
     vtkNew<vtkGenericOpenGLRenderWindow> window_;
     vtkNew<vtkRenderer> renderer_;
     vtkNew<vtkGenericRenderWindowInteractor> interactor_;
+    std::unique_ptr<BodyAvatar> avatar_;
+    std::unique_ptr<BodyAvatar> ghost_;
+    bool follow_ = false;
+    Eigen::Vector3d followed_ = Eigen::Vector3d::Zero(); ///< the hip the camera last moved with
 };
 
 } // namespace inertialab

@@ -2,22 +2,27 @@
 #include "app/MainWindow.h"
 #include "app/SyncReportDialog.h"
 #include "tests/support/TestSessionWriter.h"
+#include "widgets/BodyAvatar.h"
 #include "widgets/SignalPlotWidget.h"
 #include "widgets/TimelineBar.h"
 #include "widgets/TimelineController.h"
 #include "widgets/VtkSceneWidget.h"
 
+#include <QComboBox>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QToolButton>
 #include <QtTest>
 
+#include <cmath>
 #include <set>
 
 using namespace inertialab;
@@ -37,6 +42,18 @@ int distinctColours(const QImage& image, int cap = 64)
         }
     }
     return static_cast<int>(colours.size());
+}
+
+/// Opens a session and waits until its body has been computed (or failed).
+void openAndWaitForPose(MainWindow& w, const QString& folder)
+{
+    QSignalSpy loaded(&w, &MainWindow::sessionLoaded);
+    QSignalSpy settled(&w, &MainWindow::poseSettled);
+    w.openSession(folder);
+    QVERIFY(loaded.wait(60000));
+    if (!w.isPoseSettled()) {
+        QVERIFY(settled.wait(120000));
+    }
 }
 
 } // namespace
@@ -68,7 +85,7 @@ private slots:
         for (QAction* a : w.menuBar()->actions()) {
             titles << a->text().remove('&');
         }
-        QCOMPARE(titles, (QStringList{"File", "View", "Help"}));
+        QCOMPARE(titles, (QStringList{"File", "View", "Playback", "Help"}));
         QVERIFY(w.findChild<QAction*>("actionOpenSession") != nullptr);
         QVERIFY(w.findChild<QAction*>("actionQuit") != nullptr);
         QVERIFY(w.findChild<QMenu*>("recentMenu") != nullptr);
@@ -94,14 +111,150 @@ private slots:
         // Three nodes staggered by 0.4 s on the same counter: each spans 11.98 s.
         QCOMPARE(w.timeline()->range().duration(), CounterClockNs(11.98));
 
+        // Shortcuts work in the active window, as the user's is.
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
         auto* slider = w.findChild<QSlider*>("timelineSlider");
         QVERIFY(slider->isEnabled());
         slider->setFocus();
         QTest::keyClick(slider, Qt::Key_PageUp);
         QCOMPARE(w.timeline()->cursor(), kNanosPerSecond);
+        // Right is the window's "next frame": one sample, 20 ms, wherever the focus is.
         QTest::keyClick(slider, Qt::Key_Right);
-        QCOMPARE(w.timeline()->cursor(), kNanosPerSecond + 10 * kNanosPerMilli);
-        QVERIFY(w.findChild<TimelineBar*>()->timeLabel()->text().startsWith("0:01.010 / 0:11.980"));
+        QCOMPARE(w.timeline()->cursor(), kNanosPerSecond + 20 * kNanosPerMilli);
+        const QString label = w.findChild<TimelineBar*>()->timeLabel()->text();
+        QVERIFY2(label.startsWith("0:01.020 / 0:11.980") && label.endsWith("sample 51"),
+                 qPrintable(label));
+    }
+
+    void demoSessionDrivesTheAvatar()
+    {
+        // Open the demo as a user would, let the body be computed, seek: the avatar's segments
+        // stand where the PoseTrack puts them at that frame, and the plot's cursor follows.
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        openAndWaitForPose(w, qEnvironmentVariable("INERTIALAB_DEMO"));
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        QVERIFY2(w.pose() != nullptr, qPrintable(w.statusBar()->currentMessage()));
+        QCOMPARE(w.poseEstimator(), QString("smoother"));
+        const SessionPose& pose = *w.pose();
+        QCOMPARE(pose.pose.size(), w.document()->stream(0).size());
+        for (const double seconds : {0.0, 12.34, 47.0}) {
+            TimelineController* t = w.timeline();
+            t->setCursor(t->range().begin + static_cast<TimeNs>(seconds * 1e9));
+            const auto frame = static_cast<std::size_t>(std::lround(seconds * 50.0));
+            QCOMPARE(w.currentFrame(), static_cast<std::ptrdiff_t>(frame));
+            const BodyAvatar* avatar = w.sceneView()->avatar();
+            QVERIFY(avatar != nullptr);
+            for (Segment s : kAllSegments) {
+                const Eigen::Vector3d drawn = avatar->segmentOrigin(s);
+                QVERIFY2((drawn - pose.pose.joints[frame][index(s)]).norm() < 1e-9,
+                         qPrintable(QString("%1 at %2 s").arg(toKey(s).data()).arg(seconds)));
+            }
+            QCOMPARE(w.signalPlot()->cursorSeconds(), toSeconds(t->cursor()));
+        }
+        // Every segment of the demo has a node but the head and feet, which follow.
+        QVERIFY(w.sceneView()->avatar()->tracked(Segment::Trunk));
+        QVERIFY(!w.sceneView()->avatar()->tracked(Segment::Head));
+        QCOMPARE(w.sceneView()->avatar()->nodeCount(), std::size_t(10));
+        const QImage frame = w.sceneView()->grabFramebuffer();
+        QVERIFY(distinctColours(frame) > 16);
+    }
+
+    void keyboardHabitsOfVideoTools()
+    {
+        QTemporaryDir dir;
+        test::TestSessionWriter::write(dir.path().toStdString(), 3, 12.0);
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QSignalSpy loaded(&w, &MainWindow::sessionLoaded);
+        w.openSession(dir.path());
+        QVERIFY(loaded.wait(20000));
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        TimelineController* t = w.timeline();
+        const TimeNs begin = t->range().begin;
+        QWidget* focus = w.sceneView();
+        focus->setFocus();
+        QTest::keyClick(focus, Qt::Key_Right);
+        QCOMPARE(t->cursor(), begin + 20 * kNanosPerMilli);
+        QTest::keyClick(focus, Qt::Key_Right, Qt::ShiftModifier);
+        QCOMPARE(t->cursor(), begin + 1020 * kNanosPerMilli);
+        QTest::keyClick(focus, Qt::Key_Left);
+        QCOMPARE(t->cursor(), begin + kNanosPerSecond);
+        QTest::keyClick(focus, Qt::Key_Left, Qt::ShiftModifier);
+        QCOMPARE(t->cursor(), begin);
+        QTest::keyClick(focus, Qt::Key_End);
+        QCOMPARE(t->cursor(), t->range().end);
+        QTest::keyClick(focus, Qt::Key_Home);
+        QCOMPARE(t->cursor(), begin);
+        // Space plays in real time and pauses.
+        QTest::keyClick(focus, Qt::Key_Space);
+        QVERIFY(t->isPlaying());
+        QTest::qWait(500);
+        QTest::keyClick(focus, Qt::Key_Space);
+        QVERIFY(!t->isPlaying());
+        const double played = toSeconds(t->cursor() - begin);
+        QVERIFY2(played > 0.3 && played < 1.5, qPrintable(QString::number(played)));
+        // J K L: L plays forwards, again twice as fast; K stops; J plays backwards.
+        QTest::keyClick(focus, Qt::Key_L);
+        QVERIFY(t->isPlaying());
+        QCOMPARE(t->speed(), 1.0);
+        QTest::keyClick(focus, Qt::Key_L);
+        QCOMPARE(t->speed(), 2.0);
+        QTest::keyClick(focus, Qt::Key_K);
+        QVERIFY(!t->isPlaying());
+        const TimeNs before = t->cursor();
+        QTest::keyClick(focus, Qt::Key_J);
+        QVERIFY(t->isPlaying());
+        QCOMPARE(t->speed(), -1.0);
+        QTest::qWait(300);
+        QTest::keyClick(focus, Qt::Key_K);
+        QVERIFY(t->cursor() < before);
+        // The play button shows the state and toggles it.
+        auto* bar = w.timelineBar();
+        bar->playButton()->click();
+        QVERIFY(t->isPlaying());
+        bar->playButton()->click();
+        QVERIFY(!t->isPlaying());
+    }
+
+    void switchingTheEstimatorRecomputesTheBody()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        openAndWaitForPose(w, qEnvironmentVariable("INERTIALAB_DEMO"));
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        QVERIFY(w.pose() != nullptr);
+        TimelineController* t = w.timeline();
+        t->setCursor(t->range().begin + 60 * kNanosPerSecond);
+        const Eigen::Vector3d wrist =
+            w.sceneView()->avatar()->segmentOrigin(Segment::RightLowerArm);
+        // The toolbar's choice, as a user picks it.
+        QComboBox* choice = w.estimatorChoice();
+        const int single = choice->findData("single");
+        QVERIFY(single >= 0);
+        QSignalSpy settled(&w, &MainWindow::poseSettled);
+        choice->setCurrentIndex(single);
+        emit choice->activated(single);
+        QVERIFY(settled.wait(60000));
+        QCOMPARE(w.poseEstimator(), QString("single"));
+        // The thesis's single-order integration drifts: after a minute the elbow is elsewhere,
+        // and the avatar shows the new track at the same frame.
+        const Eigen::Vector3d moved =
+            w.sceneView()->avatar()->segmentOrigin(Segment::RightLowerArm);
+        QVERIFY2((moved - wrist).norm() > 0.01,
+                 qPrintable(QString::number((moved - wrist).norm())));
+        const auto frame = static_cast<std::size_t>(w.currentFrame());
+        QVERIFY((moved - w.pose()->pose.joints[frame][index(Segment::RightLowerArm)]).norm() <
+                1e-9);
     }
 
     void demoSessionIsSynchronizedAndItsReportShown()
@@ -114,9 +267,9 @@ private slots:
         const SessionDocument* doc = w.document();
         QVERIFY2(doc->sync.has_value(), doc->syncError.c_str());
         // Every node on one time base: same samples, same times.
-        for (const CalibratedStream& s : doc->calibrated) {
-            QCOMPARE(s.size(), doc->calibrated.front().size());
-            QCOMPARE(s.time.front(), doc->range.begin);
+        for (std::size_t i = 0; i < doc->nodeCount(); ++i) {
+            QCOMPARE(doc->stream(i).size(), doc->stream(0).size());
+            QCOMPARE(doc->stream(i).time.front(), doc->range.begin);
         }
         QVERIFY(QFile::exists(qEnvironmentVariable("INERTIALAB_DEMO") + "/processing/sync.json"));
         // View > Synchronization report lists the ten nodes.

@@ -1,0 +1,103 @@
+#include "app/PoseJob.h"
+
+#include "core/Error.h"
+
+#include <QtConcurrent/QtConcurrentRun>
+
+namespace inertialab {
+
+PoseJob::PoseJob(QObject* parent)
+    : QObject(parent)
+{
+    connect(&watcher_, &QFutureWatcher<Outcome>::finished, this, &PoseJob::onFinished);
+}
+
+PoseJob::~PoseJob()
+{
+    disconnect(this, nullptr, nullptr, nullptr);
+    watcher_.disconnect();
+    if (cancel_) {
+        cancel_->store(true);
+    }
+    watcher_.waitForFinished();
+}
+
+bool PoseJob::isRunning() const
+{
+    return watcher_.isRunning() || queued_.has_value();
+}
+
+void PoseJob::start(std::shared_ptr<const SessionDocument> document,
+                    const SessionPoseOptions& options)
+{
+    if (watcher_.isRunning()) {
+        // One run at a time: stop this one; the newest request starts when it has.
+        cancel_->store(true);
+        queued_.emplace(std::move(document), options);
+        return;
+    }
+    if (!document || !document->synced) {
+        emit failed(tr("The session is not synchronized, so its nodes cannot be put on one body "
+                       "(%1)")
+                        .arg(document ? QString::fromStdString(document->syncError) : QString()));
+        return;
+    }
+    cancel_ = std::make_shared<std::atomic<bool>>(false);
+    const int generation = ++generation_;
+    const auto cancel = cancel_;
+    watcher_.setFuture(QtConcurrent::run([this, document, options, cancel, generation]() {
+        Outcome out;
+        out.generation = generation;
+        out.estimator = QString::fromStdString(options.estimator);
+        try {
+            SessionPoseOptions o = options;
+            o.orientation.cancel = cancel.get();
+            o.orientation.progress = [this](std::size_t done, std::size_t total) {
+                QMetaObject::invokeMethod(
+                    this,
+                    [this, done, total] {
+                        emit progress(static_cast<int>(done), static_cast<int>(total));
+                    },
+                    Qt::QueuedConnection);
+            };
+            out.pose = std::make_shared<const SessionPose>(
+                SessionPose::run(*document->synced, document->session.manifest(), o));
+        } catch (const SessionOrientation::Cancelled&) {
+            out.cancelled = true;
+        } catch (const std::exception& e) {
+            out.error = QString::fromStdString(e.what());
+        }
+        return out;
+    }));
+}
+
+void PoseJob::cancel()
+{
+    queued_.reset();
+    if (cancel_) {
+        cancel_->store(true);
+    }
+}
+
+void PoseJob::onFinished()
+{
+    const Outcome out = watcher_.result();
+    if (queued_) {
+        auto next = std::move(*queued_);
+        queued_.reset();
+        start(std::move(next.first), next.second);
+        return;
+    }
+    if (out.generation != generation_) {
+        return;
+    }
+    if (out.cancelled) {
+        emit cancelled();
+    } else if (out.pose) {
+        emit finished(out.pose, out.estimator);
+    } else {
+        emit failed(out.error);
+    }
+}
+
+} // namespace inertialab

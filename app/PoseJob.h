@@ -1,0 +1,54 @@
+#pragma once
+
+#include "app/SessionDocument.h"
+#include "core/body/SessionPose.h"
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QString>
+
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <utility>
+
+namespace inertialab {
+
+/// The orientation and body steps (SessionPose) for an open session, on a worker thread:
+/// progress per node, Cancel, and the result or the error sentence. Starting again while a run
+/// is going cancels it; only the newest run's outcome is reported.
+class PoseJob : public QObject {
+    Q_OBJECT
+public:
+    explicit PoseJob(QObject* parent = nullptr);
+    /// Cancels and waits for a run still going.
+    ~PoseJob() override;
+
+    bool isRunning() const;
+    void start(std::shared_ptr<const SessionDocument> document, const SessionPoseOptions& options);
+    void cancel();
+
+signals:
+    void progress(int done, int total);
+    void finished(std::shared_ptr<const inertialab::SessionPose> pose, const QString& estimator);
+    void failed(const QString& message);
+    void cancelled();
+
+private:
+    struct Outcome {
+        std::shared_ptr<const SessionPose> pose;
+        QString error;
+        bool cancelled = false;
+        int generation = 0;
+        QString estimator;
+    };
+    void onFinished();
+
+    QFutureWatcher<Outcome> watcher_;
+    std::shared_ptr<std::atomic<bool>> cancel_;
+    int generation_ = 0;
+    /// A run asked for while another was still stopping: started when that one ends.
+    std::optional<std::pair<std::shared_ptr<const SessionDocument>, SessionPoseOptions>> queued_;
+};
+
+} // namespace inertialab

@@ -1,0 +1,274 @@
+#include "widgets/BodyAvatar.h"
+
+#include "core/body/NodePlacement.h"
+
+#include <vtkActor.h>
+#include <vtkAppendPolyData.h>
+#include <vtkCubeSource.h>
+#include <vtkLineSource.h>
+#include <vtkMatrix4x4.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTubeFilter.h>
+
+#include <algorithm>
+
+namespace inertialab {
+namespace {
+
+using V = Eigen::Vector3d;
+
+/// Node boxes, node frame (x along the segment, z out of the skin), m: a Shimmer-sized unit.
+constexpr double kBoxX = 0.052;
+constexpr double kBoxY = 0.034;
+constexpr double kBoxZ = 0.016;
+
+/// A capsule from a to b (segment frame, m): a tube with a sphere on each end.
+void addCapsule(vtkAppendPolyData* append, const V& a, const V& b, double radius)
+{
+    auto line = vtkSmartPointer<vtkLineSource>::New();
+    line->SetPoint1(a.x(), a.y(), a.z());
+    line->SetPoint2(b.x(), b.y(), b.z());
+    auto tube = vtkSmartPointer<vtkTubeFilter>::New();
+    tube->SetInputConnection(line->GetOutputPort());
+    tube->SetRadius(radius);
+    tube->SetNumberOfSides(24);
+    tube->Update();
+    append->AddInputData(tube->GetOutput());
+    for (const V& end : {a, b}) {
+        auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+        sphere->SetCenter(end.x(), end.y(), end.z());
+        sphere->SetRadius(radius);
+        sphere->SetThetaResolution(24);
+        sphere->SetPhiResolution(16);
+        sphere->Update();
+        append->AddInputData(sphere->GetOutput());
+    }
+}
+
+/// The limb's radius where its node sits (the model's skin depth), slightly slimmer so the
+/// node boxes show on the surface.
+double limbRadius(Segment s)
+{
+    for (BodyLocation l : kAllBodyLocations) {
+        if (NodePlacement::segmentOf(l) == s) {
+            return 0.85 * NodePlacement::surfaceDepth(l);
+        }
+    }
+    return 0.04;
+}
+
+vtkSmartPointer<vtkPolyData> segmentShape(const BodyModel& m, Segment s)
+{
+    auto append = vtkSmartPointer<vtkAppendPolyData>::New();
+    const V axis = m.axis(s);
+    switch (s) {
+    case Segment::Pelvis:
+        addCapsule(append, m.jointInParent(Segment::RightThigh),
+                   m.jointInParent(Segment::LeftThigh), 0.085);
+        addCapsule(append, V(0, 0, 0.03), axis, 0.1);
+        break;
+    case Segment::Trunk:
+        addCapsule(append, V(0, 0, 0.06), axis - V(0, 0, 0.06), 0.12);
+        addCapsule(append, m.jointInParent(Segment::RightUpperArm),
+                   m.jointInParent(Segment::LeftUpperArm), 0.055);
+        break;
+    case Segment::Head: {
+        addCapsule(append, V::Zero(), 0.3 * axis, 0.045); // the neck
+        auto skull = vtkSmartPointer<vtkSphereSource>::New();
+        const V c = 0.6 * axis;
+        skull->SetCenter(c.x(), c.y(), c.z());
+        skull->SetRadius(0.1);
+        skull->SetThetaResolution(32);
+        skull->SetPhiResolution(24);
+        skull->Update();
+        append->AddInputData(skull->GetOutput());
+        break;
+    }
+    case Segment::RightFoot:
+    case Segment::LeftFoot: addCapsule(append, V::Zero(), axis, 0.035); break;
+    default: addCapsule(append, V::Zero(), axis, limbRadius(s)); break;
+    }
+    append->Update();
+    auto out = vtkSmartPointer<vtkPolyData>::New();
+    out->ShallowCopy(append->GetOutput());
+    return out;
+}
+
+vtkSmartPointer<vtkActor> actorFor(vtkPolyData* shape)
+{
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(shape);
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->SetUserMatrix(vtkSmartPointer<vtkMatrix4x4>::New());
+    actor->GetProperty()->SetSpecular(0.25);
+    actor->GetProperty()->SetSpecularPower(20.0);
+    return actor;
+}
+
+void place(vtkActor* actor, const Eigen::Quaterniond& q, const V& origin)
+{
+    const Eigen::Matrix3d r = q.toRotationMatrix();
+    vtkMatrix4x4* m = actor->GetUserMatrix();
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+            m->SetElement(i, j, r(i, j));
+        }
+        m->SetElement(i, 3, origin[i]);
+    }
+    m->Modified();
+}
+
+} // namespace
+
+BodyAvatar::BodyAvatar(const BodyModel& model)
+    : model_(model)
+{
+    tracked_.fill(true);
+    for (Segment s : kAllSegments) {
+        segments_[index(s)] = actorFor(segmentShape(model_, s));
+    }
+    applyColours();
+    setPose(BodyPose{});
+}
+
+BodyAvatar::~BodyAvatar()
+{
+    for (vtkRenderer* r : std::vector<vtkRenderer*>(renderers_)) {
+        removeFrom(r);
+    }
+}
+
+void BodyAvatar::addTo(vtkRenderer* renderer)
+{
+    if (std::find(renderers_.begin(), renderers_.end(), renderer) != renderers_.end()) {
+        return;
+    }
+    renderers_.push_back(renderer);
+    for (const auto& a : segments_) {
+        renderer->AddActor(a);
+    }
+    for (const auto& a : nodeActors_) {
+        renderer->AddActor(a);
+    }
+}
+
+void BodyAvatar::removeFrom(vtkRenderer* renderer)
+{
+    const auto it = std::find(renderers_.begin(), renderers_.end(), renderer);
+    if (it == renderers_.end()) {
+        return;
+    }
+    renderers_.erase(it);
+    for (const auto& a : segments_) {
+        renderer->RemoveActor(a);
+    }
+    for (const auto& a : nodeActors_) {
+        renderer->RemoveActor(a);
+    }
+}
+
+void BodyAvatar::setVisible(bool visible)
+{
+    visible_ = visible;
+    for (const auto& a : segments_) {
+        a->SetVisibility(visible ? 1 : 0);
+    }
+    for (const auto& a : nodeActors_) {
+        a->SetVisibility(visible ? 1 : 0);
+    }
+}
+
+void BodyAvatar::setTracked(const std::array<bool, kSegmentCount>& tracked)
+{
+    tracked_ = tracked;
+    applyColours();
+}
+
+void BodyAvatar::setNodes(const std::vector<NodeBox>& nodes)
+{
+    for (vtkRenderer* r : renderers_) {
+        for (const auto& a : nodeActors_) {
+            r->RemoveActor(a);
+        }
+    }
+    nodes_ = nodes;
+    nodeActors_.clear();
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        auto box = vtkSmartPointer<vtkCubeSource>::New();
+        box->SetXLength(kBoxX);
+        box->SetYLength(kBoxY);
+        box->SetZLength(kBoxZ);
+        box->Update();
+        auto shape = vtkSmartPointer<vtkPolyData>::New();
+        shape->ShallowCopy(box->GetOutput());
+        nodeActors_.push_back(actorFor(shape));
+        nodeActors_.back()->SetVisibility(visible_ ? 1 : 0);
+        for (vtkRenderer* r : renderers_) {
+            r->AddActor(nodeActors_.back());
+        }
+    }
+    applyColours();
+    setPose(pose_);
+}
+
+void BodyAvatar::setGhost(const QColor& color, double opacity)
+{
+    ghost_ = color;
+    ghostOpacity_ = opacity;
+    applyColours();
+}
+
+void BodyAvatar::applyColours()
+{
+    auto set = [](vtkActor* a, const QColor& c, double opacity) {
+        a->GetProperty()->SetColor(c.redF(), c.greenF(), c.blueF());
+        a->GetProperty()->SetOpacity(opacity);
+    };
+    for (Segment s : kAllSegments) {
+        vtkActor* a = segments_[index(s)];
+        if (ghost_.isValid()) {
+            set(a, ghost_, ghostOpacity_);
+        } else if (tracked_[index(s)]) {
+            set(a, QColor(222, 206, 186), 1.0);
+        } else {
+            set(a, QColor(140, 150, 166), 1.0); // untracked: follows its parent
+        }
+    }
+    for (std::size_t i = 0; i < nodeActors_.size(); ++i) {
+        set(nodeActors_[i], ghost_.isValid() ? ghost_ : nodes_[i].color,
+            ghost_.isValid() ? ghostOpacity_ : 1.0);
+    }
+}
+
+void BodyAvatar::setPose(const BodyPose& pose)
+{
+    pose_ = pose;
+    const auto joints = model_.jointPositions(pose);
+    for (Segment s : kAllSegments) {
+        place(segments_[index(s)], pose[s], joints[index(s)]);
+    }
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        const NodeBox& n = nodes_[i];
+        place(nodeActors_[i], pose[n.segment] * n.mount,
+              joints[index(n.segment)] + pose[n.segment] * n.position);
+    }
+}
+
+Eigen::Vector3d BodyAvatar::segmentOrigin(Segment s) const
+{
+    vtkMatrix4x4* m = segments_[index(s)]->GetUserMatrix();
+    return {m->GetElement(0, 3), m->GetElement(1, 3), m->GetElement(2, 3)};
+}
+
+Eigen::Vector3d BodyAvatar::nodePosition(std::size_t node) const
+{
+    vtkMatrix4x4* m = nodeActors_.at(node)->GetUserMatrix();
+    return {m->GetElement(0, 3), m->GetElement(1, 3), m->GetElement(2, 3)};
+}
+
+} // namespace inertialab
