@@ -16,6 +16,7 @@ if(INERTIALAB_BUILD_GUI)
   # Everything of the GUI but main(), so tests can drive the real window.
   add_library(inertialab_app STATIC
     MainWindow.cpp
+    MountingEditCommand.cpp
     ScreenshotTaker.cpp
     SessionDocument.cpp
     SyncReportDialog.cpp

@@ -1,9 +1,13 @@
 #include "app/MainWindow.h"
 
+#include "app/MountingEditCommand.h"
 #include "app/PoseJob.h"
 #include "app/SessionLoader.h"
 #include "app/SyncReportDialog.h"
+#include "core/Error.h"
+#include "core/body/MountingSettings.h"
 #include "core/body/NodePlacement.h"
+#include "widgets/MountingPanel.h"
 #include "widgets/NodePalette.h"
 #include "widgets/SignalPlotWidget.h"
 #include "widgets/TimelineBar.h"
@@ -12,6 +16,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCloseEvent>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -25,6 +30,7 @@
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QToolBar>
+#include <QUndoStack>
 #include <QVBoxLayout>
 #include <QtGlobal>
 #include <vtkVersion.h>
@@ -75,6 +81,7 @@ MainWindow::MainWindow(QWidget* parent)
     , scene_(new VtkSceneWidget(this))
     , timelineBar_(new TimelineBar(timeline_, this))
     , poseJob_(new PoseJob(this))
+    , undo_(new QUndoStack(this))
 {
     setWindowTitle(tr("InertiaLab"));
     setObjectName("mainWindow");
@@ -128,6 +135,13 @@ MainWindow::MainWindow(QWidget* parent)
     connect(poseJob_, &PoseJob::failed, this, &MainWindow::onPoseEnded);
     connect(poseJob_, &PoseJob::cancelled, this,
             [this] { onPoseEnded(tr("Cancelled: the avatar shows no pose.")); });
+}
+
+void MainWindow::restoreLayout()
+{
+    const QSettings settings;
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
 }
 
 MainWindow::~MainWindow() = default;
@@ -189,7 +203,21 @@ void MainWindow::buildDocks()
     QDockWidget* videoDock = addDock(tr("Video"), "videoDock", videoNote_, Qt::RightDockWidgetArea);
     QDockWidget* annotationsDock =
         addDock(tr("Annotations"), "annotationsDock", annotationNote_, Qt::BottomDockWidgetArea);
+    mounting_ = new MountingPanel(this);
+    mounting_->setObjectName("mountingPanel");
+    QDockWidget* mountingDock =
+        addDock(tr("Mounting"), "mountingDock", mounting_, Qt::RightDockWidgetArea);
+    connect(mounting_, &MountingPanel::correctionEdited, this, &MainWindow::editCorrection);
+    connect(mounting_, &MountingPanel::resetRequested, this, [this] {
+        if (corrections_.empty()) {
+            return;
+        }
+        undo_->push(new MountingEditCommand(
+            corrections_, {}, [this](const auto& c) { applyCorrections(c); }, -1, false));
+    });
     splitDockWidget(signalsDock, videoDock, Qt::Vertical);
+    tabifyDockWidget(videoDock, mountingDock);
+    videoDock->raise();
     tabifyDockWidget(nodesDock, annotationsDock);
     nodesDock->raise();
     resizeDocks({signalsDock}, {620}, Qt::Horizontal);
@@ -286,10 +314,26 @@ void MainWindow::buildMenus()
     recentMenu_ = file->addMenu(tr("Open &recent"));
     recentMenu_->setObjectName("recentMenu");
     rebuildRecentMenu();
+    QAction* save =
+        file->addAction(tr("&Save processing settings"), this, [this] { saveSettings(); });
+    save->setShortcut(QKeySequence::Save);
+    save->setObjectName("actionSave");
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
     quit->setShortcut(QKeySequence::Quit);
     quit->setObjectName("actionQuit");
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    undo->setObjectName("actionUndo");
+    QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
+    redo->setShortcuts(
+        {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    redo->setObjectName("actionRedo");
+    edit->addAction(undo);
+    edit->addAction(redo);
+    connect(undo_, &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     for (QDockWidget* dock : findChildren<QDockWidget*>()) {
@@ -365,7 +409,30 @@ void MainWindow::onLoaded(const std::shared_ptr<const SessionDocument>& document
     document_ = document;
     lastError_.clear();
     const SessionManifest& m = document_->session.manifest();
-    setWindowTitle(tr("InertiaLab - %1").arg(folder));
+    folder_ = folder;
+    undo_->clear();
+    corrections_.clear();
+    try {
+        corrections_ = MountingSettings::load(MountingSettings::pathIn(document_->session.folder()))
+                           .corrections;
+    } catch (const Error& e) {
+        // Keep working without them; the sentence names the file.
+        QMessageBox::warning(this, tr("Mounting corrections not read"),
+                             QString::fromStdString(e.what()));
+    }
+    {
+        std::vector<MountingPanel::NodeRow> rows;
+        const auto& nodes = document_->session.nodes();
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            rows.push_back(
+                {nodes[i].entry.id, nodes[i].entry.location, nodeColor(static_cast<int>(i))});
+        }
+        mounting_->setNodes(rows);
+        for (const auto& [id, c] : corrections_) {
+            mounting_->setCorrection(id, c);
+        }
+    }
+    updateTitle();
     QString label = tr("Subject %1, %2 nodes, %3")
                         .arg(QString::fromStdString(m.subjectId))
                         .arg(document_->session.nodes().size())
@@ -434,15 +501,97 @@ void MainWindow::setEstimator(const QString& id)
     startPose();
 }
 
+SessionPoseOptions MainWindow::poseOptions() const
+{
+    SessionPoseOptions options;
+    options.estimator = estimatorChoice_->currentData().toString().toStdString();
+    options.root = rootChoice_->currentData().toString() == "feet" ? RootMotion::FootContact
+                                                                   : RootMotion::FixedHip;
+    options.corrections = corrections_;
+    return options;
+}
+
+void MainWindow::applyCorrections(const std::map<int, MountingCorrection>& corrections)
+{
+    corrections_ = corrections;
+    if (document_) {
+        for (const SessionNode& n : document_->session.nodes()) {
+            const auto c = corrections_.find(n.entry.id);
+            mounting_->setCorrection(n.entry.id,
+                                     c != corrections_.end() ? c->second : MountingCorrection{});
+        }
+    }
+    if (!document_ || !pose_) {
+        return;
+    }
+    // Only the body step again, on the orientations already estimated.
+    poseSettled_ = false;
+    poseJob_->start(document_, poseOptions(), pose_, poseEstimator_);
+}
+
+void MainWindow::editCorrection(int nodeId, const MountingCorrection& c, bool final)
+{
+    auto after = corrections_;
+    if (c.isZero()) {
+        after.erase(nodeId);
+    } else {
+        after[nodeId] = c;
+    }
+    undo_->push(new MountingEditCommand(
+        corrections_, after, [this](const auto& m) { applyCorrections(m); }, nodeId, !final));
+}
+
+bool MainWindow::saveSettings()
+{
+    if (!document_) {
+        return false;
+    }
+    const auto file = MountingSettings::pathIn(document_->session.folder());
+    try {
+        MountingSettings{corrections_}.save(file);
+    } catch (const Error& e) {
+        QMessageBox::warning(this, tr("Settings not saved"), QString::fromStdString(e.what()));
+        return false;
+    }
+    undo_->setClean();
+    statusBar()->showMessage(tr("Saved %1").arg(QString::fromStdString(file.string())));
+    return true;
+}
+
+void MainWindow::updateTitle()
+{
+    if (folder_.isEmpty()) {
+        setWindowTitle(tr("InertiaLab"));
+        return;
+    }
+    setWindowTitle(tr("InertiaLab - %1%2").arg(folder_, undo_->isClean() ? "" : " *"));
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (!undo_->isClean()) {
+        const auto answer = QMessageBox::question(
+            this, tr("Unsaved mounting corrections"),
+            tr("The mounting corrections have changed. Save them with the session's processing "
+               "settings?"),
+            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+        if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !saveSettings())) {
+            event->ignore();
+            return;
+        }
+    }
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+    event->accept();
+}
+
 void MainWindow::startPose()
 {
     if (!document_) {
         return;
     }
-    SessionPoseOptions options;
-    options.estimator = estimatorChoice_->currentData().toString().toStdString();
-    options.root = rootChoice_->currentData().toString() == "feet" ? RootMotion::FootContact
-                                                                   : RootMotion::FixedHip;
+    const SessionPoseOptions options = poseOptions();
     poseSettled_ = false;
     progress_->setRange(0, 0);
     progress_->setVisible(true);
@@ -472,7 +621,13 @@ void MainWindow::onPoseFinished(const std::shared_ptr<const SessionPose>& pose,
         boxes.push_back({NodePlacement::segmentOf(where), NodePlacement::mountPoint(where, model),
                          pose_->mounts[i], nodeColor(static_cast<int>(i))});
     }
-    scene_->showBody(model, tracked, boxes);
+    if (first || !scene_->avatar()) {
+        scene_->showBody(model, tracked, boxes);
+    } else {
+        // A retrack or another estimator: the same subject, new mounts.
+        scene_->avatar()->setTracked(tracked);
+        scene_->avatar()->setNodes(boxes);
+    }
     showFrame();
     if (first) {
         scene_->setCameraPreset(VtkSceneWidget::CameraPreset::Perspective);

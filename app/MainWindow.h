@@ -5,6 +5,7 @@
 
 #include <QMainWindow>
 
+#include <map>
 #include <memory>
 
 class QComboBox;
@@ -14,9 +15,11 @@ class QProgressBar;
 class QPushButton;
 class QTableWidget;
 class QToolBar;
+class QUndoStack;
 
 namespace inertialab {
 
+class MountingPanel;
 class PoseJob;
 class SessionLoader;
 class SyncReportDialog;
@@ -55,8 +58,19 @@ public:
     TimelineController* timeline() const { return timeline_; }
     TimelineBar* timelineBar() const { return timelineBar_; }
     QComboBox* estimatorChoice() const { return estimatorChoice_; }
+    MountingPanel* mountingPanel() const { return mounting_; }
+    QUndoStack* undoStack() const { return undo_; }
+    const std::map<int, MountingCorrection>& corrections() const { return corrections_; }
+    /// Ctrl+S: the processing settings (mounting corrections) into the session's processing
+    /// folder, atomically. False (and a message) when it cannot be written.
+    bool saveSettings();
+    /// The window's size and dock layout as the user left them (kept when the window closes).
+    void restoreLayout();
     QString lastError() const { return lastError_; }
     SyncReportDialog* syncReportDialog() const { return syncDialog_; }
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
 
 signals:
     void sessionLoaded();
@@ -73,6 +87,10 @@ private:
     void onPoseFinished(const std::shared_ptr<const SessionPose>& pose, const QString& estimator);
     void onPoseEnded(const QString& message);
     void showFrame();
+    void applyCorrections(const std::map<int, MountingCorrection>& corrections);
+    void editCorrection(int nodeId, const MountingCorrection& c, bool final);
+    void updateTitle();
+    SessionPoseOptions poseOptions() const;
     void chooseSession();
     void showAbout();
     void showSyncReport();
@@ -107,6 +125,10 @@ private:
     QComboBox* estimatorChoice_ = nullptr;
     QComboBox* rootChoice_ = nullptr;
     QPushButton* cancelButton_ = nullptr;
+    MountingPanel* mounting_ = nullptr;
+    QUndoStack* undo_ = nullptr;
+    std::map<int, MountingCorrection> corrections_;
+    QString folder_;
 };
 
 } // namespace inertialab

@@ -28,12 +28,13 @@ bool PoseJob::isRunning() const
 }
 
 void PoseJob::start(std::shared_ptr<const SessionDocument> document,
-                    const SessionPoseOptions& options)
+                    const SessionPoseOptions& options, std::shared_ptr<const SessionPose> previous,
+                    const QString& previousEstimator)
 {
     if (watcher_.isRunning()) {
         // One run at a time: stop this one; the newest request starts when it has.
         cancel_->store(true);
-        queued_.emplace(std::move(document), options);
+        queued_ = Request{std::move(document), options, std::move(previous), previousEstimator};
         return;
     }
     if (!document || !document->synced) {
@@ -45,7 +46,9 @@ void PoseJob::start(std::shared_ptr<const SessionDocument> document,
     cancel_ = std::make_shared<std::atomic<bool>>(false);
     const int generation = ++generation_;
     const auto cancel = cancel_;
-    watcher_.setFuture(QtConcurrent::run([this, document, options, cancel, generation]() {
+    const std::string before = previousEstimator.toStdString();
+    watcher_.setFuture(QtConcurrent::run([this, document, options, cancel, generation, previous,
+                                          before]() {
         Outcome out;
         out.generation = generation;
         out.estimator = QString::fromStdString(options.estimator);
@@ -60,8 +63,10 @@ void PoseJob::start(std::shared_ptr<const SessionDocument> document,
                     },
                     Qt::QueuedConnection);
             };
+            const SessionManifest& manifest = document->session.manifest();
             out.pose = std::make_shared<const SessionPose>(
-                SessionPose::run(*document->synced, document->session.manifest(), o));
+                previous ? SessionPose::retrack(*previous, before, *document->synced, manifest, o)
+                         : SessionPose::run(*document->synced, manifest, o));
         } catch (const SessionOrientation::Cancelled&) {
             out.cancelled = true;
         } catch (const std::exception& e) {
@@ -83,9 +88,10 @@ void PoseJob::onFinished()
 {
     const Outcome out = watcher_.result();
     if (queued_) {
-        auto next = std::move(*queued_);
+        Request next = std::move(*queued_);
         queued_.reset();
-        start(std::move(next.first), next.second);
+        start(std::move(next.document), next.options, std::move(next.previous),
+              next.previousEstimator);
         return;
     }
     if (out.generation != generation_) {

@@ -10,7 +10,6 @@
 #include <atomic>
 #include <memory>
 #include <optional>
-#include <utility>
 
 namespace inertialab {
 
@@ -25,7 +24,11 @@ public:
     ~PoseJob() override;
 
     bool isRunning() const;
-    void start(std::shared_ptr<const SessionDocument> document, const SessionPoseOptions& options);
+    /// With `previous` (and the estimator it was computed with), only the body step runs again
+    /// where it can (SessionPose::retrack): what mounting edits need.
+    void start(std::shared_ptr<const SessionDocument> document, const SessionPoseOptions& options,
+               std::shared_ptr<const SessionPose> previous = {},
+               const QString& previousEstimator = {});
     void cancel();
 
 signals:
@@ -48,7 +51,13 @@ private:
     std::shared_ptr<std::atomic<bool>> cancel_;
     int generation_ = 0;
     /// A run asked for while another was still stopping: started when that one ends.
-    std::optional<std::pair<std::shared_ptr<const SessionDocument>, SessionPoseOptions>> queued_;
+    struct Request {
+        std::shared_ptr<const SessionDocument> document;
+        SessionPoseOptions options;
+        std::shared_ptr<const SessionPose> previous;
+        QString previousEstimator;
+    };
+    std::optional<Request> queued_;
 };
 
 } // namespace inertialab

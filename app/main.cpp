@@ -65,6 +65,9 @@ int main(int argc, char** argv)
         }
         new inertialab::ScreenshotTaker(&window, parser.value(screenshot), !session.isEmpty(), at);
     }
+    if (!parser.isSet(screenshot)) {
+        window.restoreLayout(); // screenshots keep the default layout, so they compare
+    }
     window.show();
     if (!session.isEmpty()) {
         window.openSession(session);

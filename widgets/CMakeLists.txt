@@ -1,6 +1,7 @@
 # inertialab_widgets: Qt6 views over core results. No science here.
 add_library(inertialab_widgets STATIC
   BodyAvatar.cpp
+  MountingPanel.cpp
   NodePalette.cpp
   SignalPlotWidget.cpp
   TimelineBar.cpp

@@ -10,6 +10,22 @@ namespace inertialab {
 SessionPose SessionPose::run(const SynchronizedSession& session, const SessionManifest& manifest,
                              const SessionPoseOptions& options)
 {
+    return compute(session, manifest, options, nullptr);
+}
+
+SessionPose SessionPose::retrack(const SessionPose& previous, const std::string& previousEstimator,
+                                 const SynchronizedSession& session,
+                                 const SessionManifest& manifest, const SessionPoseOptions& options)
+{
+    const bool reusable = options.estimateMounting && previousEstimator == options.estimator &&
+                          previous.orientations.size() == session.nodes.size();
+    return compute(session, manifest, options, reusable ? &previous.orientations : nullptr);
+}
+
+SessionPose SessionPose::compute(const SynchronizedSession& session,
+                                 const SessionManifest& manifest, const SessionPoseOptions& options,
+                                 const std::vector<std::vector<Eigen::Quaterniond>>* orientations)
+{
     const BodyModel model(manifest.segmentLengths);
     const double rate = session.report.rateHz;
     SessionPose out;
@@ -71,7 +87,9 @@ SessionPose SessionPose::run(const SynchronizedSession& session, const SessionMa
         tracked.push_back(b);
         out.nodeIds.push_back(n.id);
     }
-    out.orientations = SessionOrientation::run(signals, options.estimator, rate, orientation);
+    out.orientations = orientations != nullptr
+                           ? *orientations
+                           : SessionOrientation::run(signals, options.estimator, rate, orientation);
     for (std::size_t k = 0; k < tracked.size(); ++k) {
         tracked[k].orientation = &out.orientations[k];
     }

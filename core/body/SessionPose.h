@@ -38,6 +38,19 @@ struct SessionPose {
     /// Throws what SessionOrientation and BodyTracker throw.
     static SessionPose run(const SynchronizedSession& session, const SessionManifest& manifest,
                            const SessionPoseOptions& options);
+    /// The body step again on `previous`'s node orientations, with other mounting corrections,
+    /// root motion or heading options (what the mounting panel changes while dragging): the
+    /// same as run() with `options` but without the orientation step, unless the nominal
+    /// straps are used (the corrections then move where the tracks start) or the estimator
+    /// differs, when it is run().
+    static SessionPose retrack(const SessionPose& previous, const std::string& previousEstimator,
+                               const SynchronizedSession& session, const SessionManifest& manifest,
+                               const SessionPoseOptions& options);
+
+private:
+    static SessionPose compute(const SynchronizedSession& session, const SessionManifest& manifest,
+                               const SessionPoseOptions& options,
+                               const std::vector<std::vector<Eigen::Quaterniond>>* orientations);
 };
 
 } // namespace inertialab

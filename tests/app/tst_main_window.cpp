@@ -1,14 +1,17 @@
 // Drives the real workbench window under Xvfb as a user would.
 #include "app/MainWindow.h"
 #include "app/SyncReportDialog.h"
+#include "core/body/MountingSettings.h"
 #include "tests/support/TestSessionWriter.h"
 #include "widgets/BodyAvatar.h"
+#include "widgets/MountingPanel.h"
 #include "widgets/SignalPlotWidget.h"
 #include "widgets/TimelineBar.h"
 #include "widgets/TimelineController.h"
 #include "widgets/VtkSceneWidget.h"
 
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -20,9 +23,11 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QToolButton>
+#include <QUndoStack>
 #include <QtTest>
 
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 using namespace inertialab;
@@ -85,7 +90,7 @@ private slots:
         for (QAction* a : w.menuBar()->actions()) {
             titles << a->text().remove('&');
         }
-        QCOMPARE(titles, (QStringList{"File", "View", "Playback", "Help"}));
+        QCOMPARE(titles, (QStringList{"File", "Edit", "View", "Playback", "Help"}));
         QVERIFY(w.findChild<QAction*>("actionOpenSession") != nullptr);
         QVERIFY(w.findChild<QAction*>("actionQuit") != nullptr);
         QVERIFY(w.findChild<QMenu*>("recentMenu") != nullptr);
@@ -255,6 +260,77 @@ private slots:
         const auto frame = static_cast<std::size_t>(w.currentFrame());
         QVERIFY((moved - w.pose()->pose.joints[frame][index(Segment::RightLowerArm)]).norm() <
                 1e-9);
+    }
+
+    void mountingCorrectionFollowsUndoesAndSaves()
+    {
+        // A copy of the demo: saving writes into the session's processing folder.
+        QTemporaryDir dir;
+        std::filesystem::copy(qEnvironmentVariable("INERTIALAB_DEMO").toStdString(),
+                              dir.path().toStdString(), std::filesystem::copy_options::recursive);
+        std::filesystem::remove_all(dir.path().toStdString() + "/processing");
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        openAndWaitForPose(w, dir.path());
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        int back = -1;
+        for (const SessionNode& n : w.document()->session.nodes()) {
+            back = n.entry.location == BodyLocation::Back ? n.entry.id : back;
+        }
+        QVERIFY(back > 0);
+        TimelineController* t = w.timeline();
+        t->setCursor(t->range().begin + 20 * kNanosPerSecond);
+        const Eigen::Vector3d neck = w.sceneView()->avatar()->segmentOrigin(Segment::Head);
+        QSignalSpy settled(&w, &MainWindow::poseSettled);
+        // Type a pitch for the back node: the trunk leans, the neck moves.
+        MountingPanel* panel = w.mountingPanel();
+        panel->spinBoxes(back)[1]->setValue(10.0);
+        QVERIFY(settled.wait(30000));
+        const Eigen::Vector3d leaned = w.sceneView()->avatar()->segmentOrigin(Segment::Head);
+        QVERIFY2((leaned - neck).norm() > 0.05,
+                 qPrintable(QString::number((leaned - neck).norm())));
+        QCOMPARE(w.corrections().at(back).pitchDeg, 10.0);
+        QVERIFY(w.windowTitle().endsWith(" *"));
+        QCOMPARE(w.undoStack()->count(), 1);
+        // Drag the yaw slider: the avatar follows while dragging; the drag is one undo step.
+        QSlider* yaw = panel->sliders(back)[2];
+        yaw->setSliderDown(true);
+        for (int v : {20, 60, 100, 150}) {
+            yaw->setValue(v); // tenths of a degree
+            QTest::qWait(20);
+        }
+        yaw->setSliderDown(false);
+        while (!w.isPoseSettled() || w.corrections().at(back).yawDeg != 15.0) {
+            QVERIFY(settled.wait(30000));
+        }
+        QCOMPARE(w.undoStack()->count(), 2);
+        // Ctrl+Z twice: back to the estimated mount and the avatar where it stood.
+        w.sceneView()->setFocus();
+        QTest::keyClick(w.sceneView(), Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(w.corrections().at(back).yawDeg, 0.0);
+        QTest::keyClick(w.sceneView(), Qt::Key_Z, Qt::ControlModifier);
+        QVERIFY(w.corrections().empty());
+        QCOMPARE(panel->spinBoxes(back)[1]->value(), 0.0);
+        while (!w.isPoseSettled()) {
+            QVERIFY(settled.wait(30000));
+        }
+        QVERIFY((w.sceneView()->avatar()->segmentOrigin(Segment::Head) - neck).norm() < 1e-9);
+        // Ctrl+Shift+Z redoes; Ctrl+S saves atomically into processing/mounting.json.
+        QTest::keyClick(w.sceneView(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        QCOMPARE(w.corrections().at(back).pitchDeg, 10.0);
+        QTest::keyClick(w.sceneView(), Qt::Key_S, Qt::ControlModifier);
+        const auto file = MountingSettings::pathIn(dir.path().toStdString());
+        QVERIFY(std::filesystem::exists(file));
+        QCOMPARE(MountingSettings::load(file).corrections.at(back).pitchDeg, 10.0);
+        QVERIFY(!w.windowTitle().endsWith(" *"));
+        while (!w.isPoseSettled()) {
+            QVERIFY(settled.wait(30000));
+        }
     }
 
     void demoSessionIsSynchronizedAndItsReportShown()

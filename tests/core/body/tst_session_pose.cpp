@@ -183,6 +183,37 @@ private slots:
         QVERIFY(best.meanJointAngleRmseDeg < optimal.meanJointAngleRmseDeg);
     }
 
+    void retrackingWithACorrectionIsRunningWithIt()
+    {
+        // The mounting panel's path: the body step again on the same node orientations with a
+        // user correction gives what a full run with that correction gives; in thesis mode
+        // (nominal straps) the corrections move the tracks' start, so it runs in full.
+        QTemporaryDir dir;
+        const auto folder = simulated(dir, 6, 34);
+        const TruthAlignedSession a = TruthAlignedSession::open(folder);
+        const SessionPose first = SessionPose::run(a.synced, a.manifest, {});
+        for (const bool thesis : {false, true}) {
+            SessionPoseOptions corrected;
+            corrected.estimateMounting = !thesis;
+            corrected.corrections[9] = MountingCorrection{2.0, -7.5, 4.0}; // the back node
+            const SessionPose full = SessionPose::run(a.synced, a.manifest, corrected);
+            const SessionPose again =
+                SessionPose::retrack(first, "smoother", a.synced, a.manifest, corrected);
+            double worst = 0;
+            for (std::size_t i = 0; i < full.pose.size(); ++i) {
+                for (Segment s : kAllSegments) {
+                    worst = std::max(worst,
+                                     full.pose.poses[i][s].angularDistance(again.pose.poses[i][s]));
+                }
+            }
+            QVERIFY2(worst < 1e-12, qPrintable(QString::number(worst)));
+            // And the correction did turn the trunk.
+            const double turned = first.pose.poses[1000][Segment::Trunk].angularDistance(
+                again.pose.poses[1000][Segment::Trunk]);
+            QVERIFY2(turned > 0.05, qPrintable(QString::number(turned)));
+        }
+    }
+
     void footContactMovesTheHipAndFixedHipDoesNot()
     {
         // The simulator's walking moves the hip by itself and lets the feet slide (its stance
