@@ -38,6 +38,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <tuple>
 
 extern "C" {
@@ -123,6 +124,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(loader_, &SessionLoader::loaded, this, &MainWindow::onLoaded);
     connect(loader_, &SessionLoader::failed, this, &MainWindow::onFailed);
     connect(timeline_, &TimelineController::cursorChanged, plot_, &SignalPlotWidget::setCursor);
+    connect(plot_, &TimeSeriesPlot::seekRequested, timeline_, &TimelineController::setCursor);
     connect(timeline_, &TimelineController::cursorChanged, this, &MainWindow::showFrame);
     connect(poseJob_, &PoseJob::progress, this, [this](int done, int total) {
         progress_->setRange(0, total);
@@ -464,10 +466,16 @@ void MainWindow::onLoaded(const std::shared_ptr<const SessionDocument>& document
         const QSignalBlocker block(nodeChoice_);
         nodeChoice_->clear();
         for (const SessionNode& node : document_->session.nodes()) {
-            nodeChoice_->addItem(tr("Node %1 - %2")
+            nodeChoice_->addItem(tr("Node %1 - %2: acc and gyro")
                                      .arg(node.entry.id)
                                      .arg(QString::fromStdString(toLabel(node.entry.location))));
+            QPixmap swatch(12, 12);
+            swatch.fill(nodeColor(nodeChoice_->count() - 1));
+            nodeChoice_->setItemIcon(nodeChoice_->count() - 1, QIcon(swatch));
         }
+        nodeChoice_->insertSeparator(nodeChoice_->count());
+        nodeChoice_->addItem(tr("Joint angles (clinical conventions)"), "joints");
+        nodeChoice_->addItem(tr("Segment inclination (the estimator's)"), "inclination");
         nodeChoice_->setEnabled(true);
     }
     showNode(0);
@@ -632,6 +640,9 @@ void MainWindow::onPoseFinished(const std::shared_ptr<const SessionPose>& pose,
     if (first) {
         scene_->setCameraPreset(VtkSceneWidget::CameraPreset::Perspective);
     }
+    if (!nodeChoice_->currentData().toString().isEmpty()) {
+        showNode(nodeChoice_->currentIndex()); // the body's plots follow the new pose
+    }
     QString message = tr("Body from %1").arg(estimatorChoice_->currentText());
     if (!pose_->warnings.empty()) {
         message += tr(" (%n warning(s); see the status tip)", nullptr,
@@ -722,11 +733,77 @@ void MainWindow::fillNodeTable()
 
 void MainWindow::showNode(int index)
 {
-    if (!document_ || index < 0 || index >= static_cast<int>(document_->nodeCount())) {
+    if (!document_ || index < 0) {
         plot_->clear();
         return;
     }
-    plot_->setStream(document_->stream(static_cast<std::size_t>(index)));
+    const QString what = nodeChoice_->itemData(index).toString();
+    if (what.isEmpty() && index < static_cast<int>(document_->nodeCount())) {
+        plot_->setStream(document_->stream(static_cast<std::size_t>(index)));
+        plot_->setCursor(timeline_->cursor());
+        return;
+    }
+    if (!pose_) {
+        plot_->clear();
+        statusBar()->showMessage(tr("The body is not computed yet; its plots follow when it is."));
+        return;
+    }
+    const PoseTrack& track = pose_->pose;
+    const auto n = static_cast<qsizetype>(track.size());
+    QVector<double> t(n);
+    for (qsizetype i = 0; i < n; ++i) {
+        t[i] = toSeconds(document_->range.begin) + static_cast<double>(i) / track.rateHz;
+    }
+    std::vector<TimeSeriesPlot::Row> rows;
+    if (what == "joints") {
+        // The same four hues in every row, named in each row's legend.
+        const QColor right(38, 110, 210);
+        const QColor left(220, 110, 30);
+        const QColor third(40, 160, 60);
+        const QColor fourth(150, 60, 170);
+        auto series = [&](JointAngle a, const QColor& c) {
+            QVector<double> y(n);
+            for (qsizetype i = 0; i < n; ++i) {
+                y[i] = track.angles[static_cast<std::size_t>(i)][a];
+            }
+            return TimeSeriesPlot::Series{QString::fromUtf8(toKey(a).data()).replace('_', ' '), c,
+                                          std::move(y)};
+        };
+        rows.push_back(
+            {tr("legs (deg)"),
+             {series(JointAngle::RightHipFlexion, right), series(JointAngle::LeftHipFlexion, left),
+              series(JointAngle::RightKneeFlexion, third),
+              series(JointAngle::LeftKneeFlexion, fourth)}});
+        rows.push_back({tr("arms (deg)"),
+                        {series(JointAngle::RightElbowFlexion, right),
+                         series(JointAngle::LeftElbowFlexion, left),
+                         series(JointAngle::RightShoulderElevation, third),
+                         series(JointAngle::LeftShoulderElevation, fourth)}});
+        rows.push_back({tr("trunk, hips (deg)"),
+                        {series(JointAngle::TrunkInclination, right),
+                         series(JointAngle::TrunkLateralBend, left),
+                         series(JointAngle::RightHipAbduction, third),
+                         series(JointAngle::LeftHipAbduction, fourth)}});
+    } else {
+        // Each segment's long axis from the vertical, in its node's colour.
+        const BodyModel model(document_->session.manifest().segmentLengths);
+        TimeSeriesPlot::Row row{tr("inclination (deg)"), {}};
+        const auto& nodes = document_->session.nodes();
+        for (std::size_t k = 0; k < nodes.size(); ++k) {
+            const Segment s = NodePlacement::segmentOf(nodes[k].entry.location);
+            const Eigen::Vector3d axis = model.axis(s).normalized();
+            const double sign = axis.z() < 0 ? -1.0 : 1.0; // limbs hang: measure from down
+            QVector<double> y(n);
+            for (qsizetype i = 0; i < n; ++i) {
+                const Eigen::Vector3d u = track.poses[static_cast<std::size_t>(i)][s] * axis;
+                y[i] = std::acos(std::clamp(sign * u.z(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+            }
+            row.series.push_back({QString::fromUtf8(toKey(s).data()).replace('_', ' '),
+                                  nodeColor(static_cast<int>(k)), std::move(y)});
+        }
+        rows.push_back(std::move(row));
+    }
+    plot_->setRows(t, rows);
     plot_->setCursor(timeline_->cursor());
 }
 

@@ -6,6 +6,7 @@
 #include "widgets/BodyAvatar.h"
 #include "widgets/MountingPanel.h"
 #include "widgets/SignalPlotWidget.h"
+#include "widgets/TimeSeriesPlot.h"
 #include "widgets/TimelineBar.h"
 #include "widgets/TimelineController.h"
 #include "widgets/VtkSceneWidget.h"
@@ -25,6 +26,7 @@
 #include <QToolButton>
 #include <QUndoStack>
 #include <QtTest>
+#include <qcustomplot.h>
 
 #include <cmath>
 #include <filesystem>
@@ -167,6 +169,32 @@ private slots:
         QCOMPARE(w.sceneView()->avatar()->nodeCount(), std::size_t(10));
         const QImage frame = w.sceneView()->grabFramebuffer();
         QVERIFY(distinctColours(frame) > 16);
+
+        // The user picks the joint angles: three stacked rows over the whole session, the
+        // cursor in them; a click on the plot seeks there.
+        auto* choice = w.findChild<QComboBox*>("nodeChoice");
+        const int joints = choice->findData("joints");
+        QVERIFY(joints > 0);
+        choice->setCurrentIndex(joints);
+        TimeSeriesPlot* plot = w.signalPlot();
+        QCOMPARE(plot->rowCount(), 3);
+        QCOMPARE(plot->graphPointCount(), 12 * static_cast<int>(pose.pose.size()));
+        QCOMPARE(plot->cursorSeconds(), toSeconds(w.timeline()->cursor()));
+        plot->plot()->replot();
+        const double target = toSeconds(w.timeline()->range().begin) + 30.0;
+        const int x = plot->pixelOf(target);
+        const QPoint at(x, plot->plot()->height() / 4);
+        QTest::mouseClick(plot->plot(), Qt::LeftButton, {}, at);
+        const double landed = toSeconds(w.timeline()->cursor());
+        const double perPixel =
+            std::abs(target - (toSeconds(w.timeline()->range().begin) + 30.0 - 1.0)) /
+            std::max(1, std::abs(x - plot->pixelOf(target - 1.0)));
+        QVERIFY2(std::abs(landed - target) <= 1.5 * perPixel,
+                 qPrintable(QString("%1 vs %2").arg(landed).arg(target)));
+        const int inclination = choice->findData("inclination");
+        choice->setCurrentIndex(inclination);
+        QCOMPARE(plot->rowCount(), 1);
+        QCOMPARE(plot->graphPointCount(), 10 * static_cast<int>(pose.pose.size()));
     }
 
     void keyboardHabitsOfVideoTools()

@@ -1,0 +1,140 @@
+#include "widgets/TimeSeriesPlot.h"
+
+#include <QVBoxLayout>
+#include <qcustomplot.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace inertialab {
+namespace {
+constexpr int kClickSlopPx = 4; ///< a press and release closer than this is a click, not a drag
+}
+
+TimeSeriesPlot::TimeSeriesPlot(QWidget* parent)
+    : QWidget(parent)
+    , plot_(new QCustomPlot(this))
+{
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(plot_);
+    plot_->setMinimumHeight(200);
+    plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    plot_->plotLayout()->clear();
+    connect(plot_, &QCustomPlot::mousePress, this,
+            [this](QMouseEvent* e) { pressedAt_ = e->pos(); });
+    connect(plot_, &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) {
+        if (rects_.empty() || (e->pos() - pressedAt_).manhattanLength() > kClickSlopPx) {
+            return;
+        }
+        const double s = rects_.front()->axis(QCPAxis::atBottom)->pixelToCoord(e->pos().x());
+        emit seekRequested(static_cast<TimeNs>(std::llround(s * 1e9)));
+    });
+}
+
+void TimeSeriesPlot::rebuild(int rows)
+{
+    plot_->clearGraphs();
+    plot_->clearItems();
+    plot_->plotLayout()->clear(); // deletes the old rects
+    rects_.clear();
+    cursors_.clear();
+    auto* margins = new QCPMarginGroup(plot_);
+    for (int r = 0; r < rows; ++r) {
+        auto* rect = new QCPAxisRect(plot_);
+        plot_->plotLayout()->addElement(r, 0, rect);
+        // Equal margins keep the time axes aligned sample for sample.
+        rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
+        rect->setRangeDrag(Qt::Horizontal);
+        rect->setRangeZoom(Qt::Horizontal);
+        for (QCPAxisRect* other : rects_) {
+            QCPAxis* a = rect->axis(QCPAxis::atBottom);
+            QCPAxis* b = other->axis(QCPAxis::atBottom);
+            connect(a, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), b,
+                    qOverload<const QCPRange&>(&QCPAxis::setRange));
+            connect(b, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), a,
+                    qOverload<const QCPRange&>(&QCPAxis::setRange));
+        }
+        auto* line = new QCPItemStraightLine(plot_);
+        line->setClipAxisRect(rect);
+        line->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        line->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        line->setPen(QPen(QColor(80, 80, 80), 1.0, Qt::DashLine));
+        line->point1->setCoords(cursorS_, 0);
+        line->point2->setCoords(cursorS_, 1);
+        rects_.push_back(rect);
+        cursors_.push_back(line);
+    }
+    if (!rects_.empty()) {
+        rects_.back()->axis(QCPAxis::atBottom)->setLabel(tr("session time (s)"));
+    }
+}
+
+void TimeSeriesPlot::setRows(const QVector<double>& t, const std::vector<Row>& rows)
+{
+    rebuild(static_cast<int>(rows.size()));
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        QCPAxisRect* rect = rects_[r];
+        rect->axis(QCPAxis::atLeft)->setLabel(rows[r].label);
+        auto* legend = new QCPLegend;
+        rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
+        legend->setLayer("legend");
+        legend->setFont(QFont(font().family(), 7));
+        legend->setBrush(QColor(255, 255, 255, 200));
+        bool first = true;
+        for (const Series& s : rows[r].series) {
+            QCPGraph* g =
+                plot_->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+            g->setPen(QPen(s.color, 1.0));
+            g->setName(s.name);
+            g->setAdaptiveSampling(true);
+            g->setData(t, s.y, true);
+            legend->addItem(new QCPPlottableLegendItem(legend, g));
+            g->rescaleAxes(!first);
+            first = false;
+        }
+        QCPAxis* y = rect->axis(QCPAxis::atLeft);
+        const double pad = 0.06 * std::max(y->range().size(), 1e-3); // keep peaks off the frame
+        y->setRange(y->range().lower - pad, y->range().upper + pad);
+    }
+    plot_->replot();
+}
+
+void TimeSeriesPlot::clear()
+{
+    rebuild(0);
+    plot_->replot();
+}
+
+void TimeSeriesPlot::setCursor(TimeNs t)
+{
+    cursorS_ = toSeconds(t);
+    for (QCPItemStraightLine* line : cursors_) {
+        line->point1->setCoords(cursorS_, 0);
+        line->point2->setCoords(cursorS_, 1);
+    }
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+double TimeSeriesPlot::cursorSeconds() const
+{
+    return cursors_.empty() ? cursorS_ : cursors_.front()->point1->coords().x();
+}
+
+int TimeSeriesPlot::graphPointCount() const
+{
+    int total = 0;
+    for (int i = 0; i < plot_->graphCount(); ++i) {
+        total += plot_->graph(i)->dataCount();
+    }
+    return total;
+}
+
+int TimeSeriesPlot::pixelOf(double seconds) const
+{
+    return rects_.empty()
+               ? 0
+               : static_cast<int>(rects_.front()->axis(QCPAxis::atBottom)->coordToPixel(seconds));
+}
+
+} // namespace inertialab

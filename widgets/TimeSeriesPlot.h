@@ -1,0 +1,65 @@
+#pragma once
+
+#include "core/Time.h"
+
+#include <QColor>
+#include <QString>
+#include <QVector>
+#include <QWidget>
+
+#include <vector>
+
+class QCustomPlot;
+class QCPAxisRect;
+class QCPItemStraightLine;
+class QMouseEvent;
+
+namespace inertialab {
+
+/// Stacked plots over session time (QCustomPlot): one row per quantity, their time axes
+/// aligned and zoomed and panned together (wheel and drag, horizontally), a dashed line at the
+/// timeline cursor in every row, and a click (without dragging) asks to seek there. Long
+/// series draw fast: QCustomPlot's adaptive sampling keeps each pixel column's minimum and
+/// maximum.
+class TimeSeriesPlot : public QWidget {
+    Q_OBJECT
+public:
+    struct Series {
+        QString name;
+        QColor color;
+        QVector<double> y;
+    };
+    struct Row {
+        QString label; ///< the y axis, with its unit
+        std::vector<Series> series;
+    };
+
+    explicit TimeSeriesPlot(QWidget* parent = nullptr);
+
+    /// Replaces every row; `t` (s of session time) is shared by all series.
+    void setRows(const QVector<double>& t, const std::vector<Row>& rows);
+    void clear();
+    void setCursor(TimeNs t);
+    /// Where the cursor line is drawn, s of session time.
+    double cursorSeconds() const;
+    QCustomPlot* plot() const { return plot_; }
+    int rowCount() const { return static_cast<int>(rects_.size()); }
+    int graphPointCount() const;
+    /// The x pixel of a session time in the first row (tests click there).
+    int pixelOf(double seconds) const;
+
+signals:
+    /// The user clicked a plot at this session time.
+    void seekRequested(inertialab::TimeNs t);
+
+private:
+    void rebuild(int rows);
+
+    QCustomPlot* plot_;
+    std::vector<QCPAxisRect*> rects_;
+    std::vector<QCPItemStraightLine*> cursors_;
+    double cursorS_ = 0.0;
+    QPoint pressedAt_;
+};
+
+} // namespace inertialab
