@@ -18,6 +18,7 @@ if(INERTIALAB_BUILD_GUI)
     MainWindow.cpp
     MountingEditCommand.cpp
     ScreenshotTaker.cpp
+    ScrubBenchmark.cpp
     SessionDocument.cpp
     SyncReportDialog.cpp
     PoseJob.cpp

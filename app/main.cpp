@@ -1,6 +1,7 @@
 // inertialab: the workbench GUI.
 #include "app/MainWindow.h"
 #include "app/ScreenshotTaker.h"
+#include "app/ScrubBenchmark.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -39,6 +40,13 @@ int main(int argc, char** argv)
                             "session's start.",
                             "SECONDS");
     parser.addOption(time);
+    QCommandLineOption benchScrub("bench-scrub",
+                                  "Open the session, scrub it and print the redraw times as "
+                                  "JSON (p95_ms), then exit.");
+    parser.addOption(benchScrub);
+    QCommandLineOption benchSteps("bench-steps", "With --bench-scrub: how many steps (300).", "N",
+                                  "300");
+    parser.addOption(benchSteps);
     parser.addPositionalArgument("SESSION", "Session folder to open.", "[SESSION]");
     parser.process(app);
 
@@ -65,11 +73,22 @@ int main(int argc, char** argv)
         }
         new inertialab::ScreenshotTaker(&window, parser.value(screenshot), !session.isEmpty(), at);
     }
-    if (!parser.isSet(screenshot)) {
-        window.restoreLayout(); // screenshots keep the default layout, so they compare
+    inertialab::ScrubBenchmark* bench = nullptr;
+    if (parser.isSet(benchScrub)) {
+        if (session.isEmpty()) {
+            std::fprintf(stderr, "inertialab: --bench-scrub needs a session to open\n");
+            return 2;
+        }
+        bench = new inertialab::ScrubBenchmark(&window, parser.value(benchSteps).toInt());
+    }
+    if (!parser.isSet(screenshot) && bench == nullptr) {
+        window.restoreLayout(); // screenshots and benchmarks keep the default layout
     }
     window.show();
     if (!session.isEmpty()) {
+        if (bench != nullptr) {
+            bench->start();
+        }
         window.openSession(session);
     }
     return QApplication::exec();

@@ -35,15 +35,15 @@ void addCapsule(vtkAppendPolyData* append, const V& a, const V& b, double radius
     auto tube = vtkSmartPointer<vtkTubeFilter>::New();
     tube->SetInputConnection(line->GetOutputPort());
     tube->SetRadius(radius);
-    tube->SetNumberOfSides(24);
+    tube->SetNumberOfSides(18);
     tube->Update();
     append->AddInputData(tube->GetOutput());
     for (const V& end : {a, b}) {
         auto sphere = vtkSmartPointer<vtkSphereSource>::New();
         sphere->SetCenter(end.x(), end.y(), end.z());
         sphere->SetRadius(radius);
-        sphere->SetThetaResolution(24);
-        sphere->SetPhiResolution(16);
+        sphere->SetThetaResolution(18);
+        sphere->SetPhiResolution(10);
         sphere->Update();
         append->AddInputData(sphere->GetOutput());
     }

@@ -20,6 +20,10 @@ TimeSeriesPlot::TimeSeriesPlot(QWidget* parent)
     layout->addWidget(plot_);
     plot_->setMinimumHeight(200);
     plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    // The cursor lines on a buffered layer of their own: moving them redraws that layer only,
+    // not the curves (what keeps scrubbing fast on long sessions).
+    plot_->addLayer("cursor", plot_->layer("main"), QCustomPlot::limAbove);
+    plot_->layer("cursor")->setMode(QCPLayer::lmBuffered);
     plot_->plotLayout()->clear();
     connect(plot_, &QCustomPlot::mousePress, this,
             [this](QMouseEvent* e) { pressedAt_ = e->pos(); });
@@ -56,6 +60,7 @@ void TimeSeriesPlot::rebuild(int rows)
                     qOverload<const QCPRange&>(&QCPAxis::setRange));
         }
         auto* line = new QCPItemStraightLine(plot_);
+        line->setLayer("cursor");
         line->setClipAxisRect(rect);
         line->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
         line->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
@@ -113,7 +118,7 @@ void TimeSeriesPlot::setCursor(TimeNs t)
         line->point1->setCoords(cursorS_, 0);
         line->point2->setCoords(cursorS_, 1);
     }
-    plot_->replot(QCustomPlot::rpQueuedReplot);
+    plot_->layer("cursor")->replot();
 }
 
 double TimeSeriesPlot::cursorSeconds() const

@@ -73,6 +73,9 @@ VtkSceneWidget::VtkSceneWidget(QWidget* parent)
     setFocusPolicy(Qt::StrongFocus);
 
     window_->AddRenderer(renderer_);
+    // No multisampling: under software rendering (Mesa llvmpipe, Xvfb) 8 samples cost most of a
+    // frame; the shaded capsules read well without.
+    window_->SetMultiSamples(0);
     interactor_->SetRenderWindow(window_);
     // Renders only happen in paintGL; the interactor asks for them through update().
     interactor_->EnableRenderOff();
@@ -100,8 +103,8 @@ void VtkSceneWidget::buildScene()
     renderer_->SetBackground(0.16, 0.17, 0.19);
     renderer_->SetBackground2(0.33, 0.35, 0.39);
     renderer_->GradientBackgroundOn();
-    // The ghost avatar is translucent: sort its fragments so it blends correctly.
-    renderer_->SetUseDepthPeeling(1);
+    // The ghost avatar is translucent: depth peeling sorts its fragments, but only while it
+    // is shown (setGhostPose), since the extra passes cost most of a software-rendered frame.
     renderer_->SetMaximumNumberOfPeels(4);
     renderer_->AddActor(gridActor(5.0, 0.25, 0.32, 1.0));
     auto major = gridActor(5.0, 1.0, 0.58, 2.0);
@@ -219,6 +222,7 @@ void VtkSceneWidget::setGhostPose(const BodyPose* pose)
         return;
     }
     ghost_->setVisible(pose != nullptr);
+    renderer_->SetUseDepthPeeling(pose != nullptr ? 1 : 0);
     if (pose != nullptr) {
         ghost_->setPose(*pose);
     }

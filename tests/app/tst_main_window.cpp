@@ -13,6 +13,8 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -450,6 +452,24 @@ private slots:
         QVERIFY(!image.isNull());
         QCOMPARE(image.size(), QSize(1600, 1000));
         QVERIFY(distinctColours(image) > 8);
+    }
+
+    void benchScrubPrintsRedrawTimes()
+    {
+        // The measurement itself is reported in the issue, not asserted (a busy machine would
+        // flake); this checks that the command runs and says what it measured.
+        QProcess p;
+        p.start(qEnvironmentVariable("INERTIALAB_GUI"),
+                {"--bench-scrub", "--bench-steps", "20", qEnvironmentVariable("INERTIALAB_DEMO")});
+        QVERIFY(p.waitForFinished(120000));
+        QCOMPARE(p.exitCode(), 0);
+        const QJsonObject out = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+        for (const char* key :
+             {"open_ms", "p50_ms", "p95_ms", "max_ms", "scene_p95_ms", "plots_p95_ms"}) {
+            QVERIFY2(out.value(key).toDouble() > 0.0, key);
+        }
+        QCOMPARE(out.value("steps").toInt(), 20);
+        QVERIFY(out.value("frames").toInt() > 4000);
     }
 
     void startsOnTheDemoSession()
