@@ -15,6 +15,7 @@ target_link_libraries(inertialab-cli PRIVATE inertialab_core CLI11::CLI11)
 if(INERTIALAB_BUILD_GUI)
   # Everything of the GUI but main(), so tests can drive the real window.
   add_library(inertialab_app STATIC
+    ComparisonJob.cpp
     MainWindow.cpp
     MountingEditCommand.cpp
     ScreenshotTaker.cpp

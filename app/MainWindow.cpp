@@ -1,5 +1,6 @@
 #include "app/MainWindow.h"
 
+#include "app/ComparisonJob.h"
 #include "app/MountingEditCommand.h"
 #include "app/PoseJob.h"
 #include "app/SessionLoader.h"
@@ -7,6 +8,7 @@
 #include "core/Error.h"
 #include "core/body/MountingSettings.h"
 #include "core/body/NodePlacement.h"
+#include "core/io/GroundTruth.h"
 #include "widgets/MountingPanel.h"
 #include "widgets/NodePalette.h"
 #include "widgets/SignalPlotWidget.h"
@@ -83,6 +85,7 @@ MainWindow::MainWindow(QWidget* parent)
     , timelineBar_(new TimelineBar(timeline_, this))
     , poseJob_(new PoseJob(this))
     , undo_(new QUndoStack(this))
+    , compareJob_(new ComparisonJob(this))
 {
     setWindowTitle(tr("InertiaLab"));
     setObjectName("mainWindow");
@@ -137,6 +140,23 @@ MainWindow::MainWindow(QWidget* parent)
     connect(poseJob_, &PoseJob::failed, this, &MainWindow::onPoseEnded);
     connect(poseJob_, &PoseJob::cancelled, this,
             [this] { onPoseEnded(tr("Cancelled: the avatar shows no pose.")); });
+    connect(compareJob_, &ComparisonJob::finished, this,
+            [this](const std::shared_ptr<const ComparisonJob::Track>& track, const QString&) {
+                comparison_ = track;
+                statusBar()->showMessage(
+                    tr("Comparing with %1 (the ghost)").arg(compareChoice_->currentText()));
+                showFrame();
+                if (nodeChoice_->currentData().toString() == "difference") {
+                    showNode(nodeChoice_->currentIndex());
+                }
+                emit comparisonSettled();
+            });
+    connect(compareJob_, &ComparisonJob::failed, this, [this](const QString& message) {
+        comparison_.reset();
+        showFrame();
+        QMessageBox::warning(this, tr("No comparison"), message);
+        emit comparisonSettled();
+    });
 }
 
 void MainWindow::restoreLayout()
@@ -272,6 +292,56 @@ void MainWindow::buildToolBar()
     follow->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_5));
     follow->setToolTip(tr("Move the camera with the hip (Ctrl+5)"));
     connect(follow, &QAction::toggled, scene_, &VtkSceneWidget::setFollow);
+    toolBar_->addSeparator();
+    toolBar_->addWidget(new QLabel(tr(" Compare: "), toolBar_));
+    compareChoice_ = new QComboBox(toolBar_);
+    compareChoice_->setObjectName("compareChoice");
+    compareChoice_->setToolTip(tr("A ghost avatar: the ground truth (simulated sessions) or a "
+                                  "second estimator; the plots can show the angle between the "
+                                  "two per segment"));
+    fillCompareChoice();
+    toolBar_->addWidget(compareChoice_);
+    connect(compareChoice_, qOverload<int>(&QComboBox::activated), this,
+            [this](int) { startComparison(); });
+    QAction* beside = toolBar_->addAction(tr("Side by side"));
+    beside->setObjectName("compareSideBySide");
+    beside->setCheckable(true);
+    beside->setToolTip(tr("The ghost 1 m to the avatar's right instead of over it"));
+    connect(beside, &QAction::toggled, this, &MainWindow::setSideBySide);
+}
+
+void MainWindow::fillCompareChoice()
+{
+    const QSignalBlocker block(compareChoice_);
+    compareChoice_->clear();
+    compareChoice_->addItem(tr("nothing"), QString());
+    if (document_ && GroundTruth::existsIn(document_->session.folder())) {
+        compareChoice_->addItem(tr("ground truth"), "truth");
+    }
+    for (const auto& [id, label] : estimatorChoices()) {
+        compareChoice_->addItem(label, id);
+    }
+}
+
+void MainWindow::setSideBySide(bool sideBySide)
+{
+    sideBySide_ = sideBySide;
+    showFrame();
+}
+
+void MainWindow::startComparison()
+{
+    comparison_.reset();
+    const QString what = compareChoice_->currentData().toString();
+    if (!document_ || what.isEmpty()) {
+        compareJob_->stop();
+        showFrame();
+        emit comparisonSettled();
+        return;
+    }
+    statusBar()->showMessage(
+        tr("Computing the comparison (%1)...").arg(compareChoice_->currentText()));
+    compareJob_->start(document_, what, poseOptions());
 }
 
 void MainWindow::buildPlaybackMenu()
@@ -476,6 +546,7 @@ void MainWindow::onLoaded(const std::shared_ptr<const SessionDocument>& document
         nodeChoice_->insertSeparator(nodeChoice_->count());
         nodeChoice_->addItem(tr("Joint angles (clinical conventions)"), "joints");
         nodeChoice_->addItem(tr("Segment inclination (the estimator's)"), "inclination");
+        nodeChoice_->addItem(tr("Angle to the comparison, per segment"), "difference");
         nodeChoice_->setEnabled(true);
     }
     showNode(0);
@@ -489,6 +560,9 @@ void MainWindow::onLoaded(const std::shared_ptr<const SessionDocument>& document
                                                : tr("This session has no annotations."));
     pose_.reset();
     scene_->clearBody();
+    compareJob_->stop();
+    comparison_.reset();
+    fillCompareChoice();
     timeline_->setFrame(static_cast<TimeNs>(
         std::llround(1e9 / std::max(1.0, document_->session.manifest().samplingRateHz))));
     timeline_->setRange(document_->range);
@@ -685,7 +759,18 @@ void MainWindow::showFrame()
     if (i < 0) {
         return;
     }
-    scene_->setPose(pose_->pose.poses[static_cast<std::size_t>(i)]);
+    const BodyPose& shown = pose_->pose.poses[static_cast<std::size_t>(i)];
+    scene_->setPose(shown);
+    if (comparison_ && static_cast<std::size_t>(i) < comparison_->size()) {
+        // The ghost stands where the avatar stands (orientations are what is compared), or 1 m
+        // to its right.
+        BodyPose ghost = (*comparison_)[static_cast<std::size_t>(i)];
+        ghost.root =
+            shown.root + (sideBySide_ ? Eigen::Vector3d(0, -1.0, 0) : Eigen::Vector3d::Zero());
+        scene_->setGhostPose(&ghost);
+    } else {
+        scene_->setGhostPose(nullptr);
+    }
 }
 
 void MainWindow::onFailed(const QString& message, const QString& folder)
@@ -784,6 +869,28 @@ void MainWindow::showNode(int index)
                          series(JointAngle::TrunkLateralBend, left),
                          series(JointAngle::RightHipAbduction, third),
                          series(JointAngle::LeftHipAbduction, fourth)}});
+    } else if (what == "difference") {
+        if (!comparison_) {
+            plot_->clear();
+            statusBar()->showMessage(tr("Choose something to compare with in the toolbar."));
+            return;
+        }
+        TimeSeriesPlot::Row row{tr("angle to the comparison (deg)"), {}};
+        const auto& nodes = document_->session.nodes();
+        const auto m = std::min(n, static_cast<qsizetype>(comparison_->size()));
+        for (std::size_t k = 0; k < nodes.size(); ++k) {
+            const Segment s = NodePlacement::segmentOf(nodes[k].entry.location);
+            QVector<double> y(m);
+            for (qsizetype i = 0; i < m; ++i) {
+                const auto f = static_cast<std::size_t>(i);
+                y[i] = track.poses[f][s].angularDistance((*comparison_)[f][s]) * 180.0 /
+                       std::numbers::pi;
+            }
+            row.series.push_back({QString::fromUtf8(toKey(s).data()).replace('_', ' '),
+                                  nodeColor(static_cast<int>(k)), std::move(y)});
+        }
+        t.resize(m);
+        rows.push_back(std::move(row));
     } else {
         // Each segment's long axis from the vertical, in its node's colour.
         const BodyModel model(document_->session.manifest().segmentLengths);

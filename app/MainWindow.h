@@ -7,6 +7,7 @@
 
 #include <map>
 #include <memory>
+#include <vector>
 
 class QComboBox;
 class QLabel;
@@ -19,6 +20,7 @@ class QUndoStack;
 
 namespace inertialab {
 
+class ComparisonJob;
 class MountingPanel;
 class PoseJob;
 class SessionLoader;
@@ -59,6 +61,11 @@ public:
     TimelineBar* timelineBar() const { return timelineBar_; }
     QComboBox* estimatorChoice() const { return estimatorChoice_; }
     MountingPanel* mountingPanel() const { return mounting_; }
+    QComboBox* compareChoice() const { return compareChoice_; }
+    /// The comparison body per frame (a second estimator or the truth); null without one.
+    const std::vector<BodyPose>* comparison() const { return comparison_.get(); }
+    /// Draws the comparison beside the avatar (1 m to its right) instead of over it.
+    void setSideBySide(bool sideBySide);
     QUndoStack* undoStack() const { return undo_; }
     const std::map<int, MountingCorrection>& corrections() const { return corrections_; }
     /// Ctrl+S: the processing settings (mounting corrections) into the session's processing
@@ -77,6 +84,8 @@ signals:
     void sessionFailed(const QString& message);
     /// A pose run ended (computed, failed or cancelled).
     void poseSettled();
+    /// A comparison was computed or failed.
+    void comparisonSettled();
 
 private:
     void buildMenus();
@@ -91,6 +100,8 @@ private:
     void editCorrection(int nodeId, const MountingCorrection& c, bool final);
     void updateTitle();
     SessionPoseOptions poseOptions() const;
+    void startComparison();
+    void fillCompareChoice();
     void chooseSession();
     void showAbout();
     void showSyncReport();
@@ -129,6 +140,10 @@ private:
     QUndoStack* undo_ = nullptr;
     std::map<int, MountingCorrection> corrections_;
     QString folder_;
+    ComparisonJob* compareJob_;
+    QComboBox* compareChoice_ = nullptr;
+    std::shared_ptr<const std::vector<BodyPose>> comparison_;
+    bool sideBySide_ = false;
 };
 
 } // namespace inertialab

@@ -30,10 +30,8 @@ PoseScores PoseEvaluation::evaluate(const std::filesystem::path& sessionFolder,
     // Each segment's heading error (about earth z), per frame, for the relative scores.
     std::vector<std::array<double, kSegmentCount>> headingError(track.size());
     for (std::size_t i = 0; i < track.size(); ++i) {
-        BodyPose truth;
-        const double t = a.timeOf(0, i); // every node's sample i was taken at the same time
+        const BodyPose truth = a.truthPoseAt(i);
         for (Segment s : kAllSegments) {
-            truth[s] = a.truth.segmentAt(s, t);
             const OrientationError e = OrientationError::between(track.poses[i][s], truth[s]);
             total[index(s)] += e.totalDeg * e.totalDeg;
             inclination[index(s)] += e.inclinationDeg * e.inclinationDeg;

@@ -67,4 +67,14 @@ TruthAlignedSession TruthAlignedSession::open(const std::filesystem::path& sessi
     return a;
 }
 
+BodyPose TruthAlignedSession::truthPoseAt(std::size_t frame) const
+{
+    BodyPose pose;
+    const double t = timeOf(0, frame);
+    for (Segment s : kAllSegments) {
+        pose[s] = truth.segmentAt(s, t);
+    }
+    return pose;
+}
+
 } // namespace inertialab

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/body/BodyPose.h"
 #include "core/io/GroundTruth.h"
 #include "core/session/SessionManifest.h"
 #include "core/sync/SessionSynchronizer.h"
@@ -39,6 +40,9 @@ struct TruthAlignedSession {
     {
         return firstSampleS[node] + static_cast<double>(sample) / rateHz();
     }
+    /// The true segment orientations at synchronized sample `frame` (every node's sample of
+    /// that index was taken at the same time); the root is left at the origin.
+    BodyPose truthPoseAt(std::size_t frame) const;
 };
 
 } // namespace inertialab

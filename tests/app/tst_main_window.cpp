@@ -292,6 +292,47 @@ private slots:
                 1e-9);
     }
 
+    void groundTruthGhostAndItsDifference()
+    {
+        // The demo is simulated: the truth is offered as the ghost; overlaid it stands where
+        // the avatar stands, side by side 1 m to its right; the difference plot shows the
+        // angle between the two per segment, small with the smoother.
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        openAndWaitForPose(w, qEnvironmentVariable("INERTIALAB_DEMO"));
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        QComboBox* compare = w.compareChoice();
+        const int truth = compare->findData("truth");
+        QVERIFY(truth > 0);
+        QSignalSpy settled(&w, &MainWindow::comparisonSettled);
+        compare->setCurrentIndex(truth);
+        emit compare->activated(truth);
+        QVERIFY(settled.wait(60000));
+        QVERIFY(w.comparison() != nullptr);
+        QCOMPARE(w.comparison()->size(), w.pose()->pose.size());
+        TimelineController* t = w.timeline();
+        t->setCursor(t->range().begin + 40 * kNanosPerSecond);
+        const BodyAvatar* ghost = w.sceneView()->ghost();
+        QVERIFY(ghost->isVisible());
+        const Eigen::Vector3d hip = w.sceneView()->avatar()->segmentOrigin(Segment::Pelvis);
+        QVERIFY((ghost->segmentOrigin(Segment::Pelvis) - hip).norm() < 1e-9);
+        w.setSideBySide(true);
+        QVERIFY((ghost->segmentOrigin(Segment::Pelvis) - hip - Eigen::Vector3d(0, -1, 0)).norm() <
+                1e-9);
+        auto* choice = w.findChild<QComboBox*>("nodeChoice");
+        choice->setCurrentIndex(choice->findData("difference"));
+        TimeSeriesPlot* plot = w.signalPlot();
+        QCOMPARE(plot->rowCount(), 1);
+        QCOMPARE(plot->graphPointCount(), 10 * static_cast<int>(w.pose()->pose.size()));
+        // "nothing" hides the ghost.
+        compare->setCurrentIndex(0);
+        emit compare->activated(0);
+        QVERIFY(!ghost->isVisible() || w.sceneView()->ghost() == nullptr);
+    }
+
     void mountingCorrectionFollowsUndoesAndSaves()
     {
         // A copy of the demo: saving writes into the session's processing folder.
