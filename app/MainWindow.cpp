@@ -20,6 +20,11 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileInfo>
+#include <QMimeData>
+#include <QUrl>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QHeaderView>
@@ -89,6 +94,7 @@ MainWindow::MainWindow(QWidget* parent)
 {
     setWindowTitle(tr("InertiaLab"));
     setObjectName("mainWindow");
+    setAcceptDrops(true); // drop a session folder or its session.json
     resize(1600, 1000);
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
@@ -461,8 +467,28 @@ void MainWindow::chooseSession()
     }
 }
 
-void MainWindow::openSession(const QString& folder)
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
 {
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.size() == 1 && urls.front().isLocalFile()) {
+        event->acceptProposedAction();
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.size() == 1 && urls.front().isLocalFile()) {
+        event->acceptProposedAction();
+        openSession(urls.front().toLocalFile());
+    }
+}
+
+void MainWindow::openSession(const QString& path)
+{
+    // A session folder, or its session.json (dropped, or given on the command line).
+    const QFileInfo info(path);
+    const QString folder = info.isFile() ? info.absolutePath() : path;
     poseJob_->cancel();
     if (loader_->isRunning()) {
         statusBar()->showMessage(tr("A session is still loading; wait for it to finish."));

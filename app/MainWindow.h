@@ -38,8 +38,9 @@ public:
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    /// Starts loading a session in the background; sessionLoaded() or sessionFailed() follow.
-    void openSession(const QString& folder);
+    /// Starts loading a session (its folder or its session.json) in the background;
+    /// sessionLoaded() or sessionFailed() follow.
+    void openSession(const QString& path);
     const SessionDocument* document() const { return document_.get(); }
     /// The moving body of the open session with the chosen estimator; null until computed.
     const SessionPose* pose() const { return pose_.get(); }
@@ -78,6 +79,8 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
 signals:
     void sessionLoaded();

@@ -16,6 +16,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QMimeData>
+#include <QUrl>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProcess>
@@ -197,6 +199,27 @@ private slots:
         choice->setCurrentIndex(inclination);
         QCOMPARE(plot->rowCount(), 1);
         QCOMPARE(plot->graphPointCount(), 10 * static_cast<int>(pose.pose.size()));
+    }
+
+    void dropsASessionJson()
+    {
+        // Dropping a session's session.json on the window opens that session.
+        QTemporaryDir dir;
+        test::TestSessionWriter::write(dir.path().toStdString(), 2, 6.0);
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QSignalSpy loaded(&w, &MainWindow::sessionLoaded);
+        QMimeData data;
+        data.setUrls({QUrl::fromLocalFile(dir.filePath("session.json"))});
+        QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &data, Qt::LeftButton, {});
+        QApplication::sendEvent(&w, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &data, Qt::LeftButton, {});
+        QApplication::sendEvent(&w, &drop);
+        QVERIFY(loaded.wait(20000));
+        QVERIFY(w.windowTitle().contains(dir.path()));
+        QCOMPARE(w.nodeTable()->rowCount(), 2);
     }
 
     void keyboardHabitsOfVideoTools()
