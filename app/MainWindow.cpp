@@ -20,17 +20,16 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
-#include <QFileInfo>
-#include <QMimeData>
-#include <QUrl>
-#include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHeaderView>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
@@ -38,6 +37,7 @@
 #include <QTableWidget>
 #include <QToolBar>
 #include <QUndoStack>
+#include <QUrl>
 #include <QVBoxLayout>
 #include <QtGlobal>
 #include <vtkVersion.h>
@@ -329,6 +329,15 @@ void MainWindow::fillCompareChoice()
     }
 }
 
+void MainWindow::setPlotChoice(const QString& what)
+{
+    preferredPlot_ = what;
+    const int i = nodeChoice_->findData(what);
+    if (i >= 0) {
+        nodeChoice_->setCurrentIndex(i);
+    }
+}
+
 void MainWindow::setSideBySide(bool sideBySide)
 {
     sideBySide_ = sideBySide;
@@ -575,7 +584,12 @@ void MainWindow::onLoaded(const std::shared_ptr<const SessionDocument>& document
         nodeChoice_->addItem(tr("Angle to the comparison, per segment"), "difference");
         nodeChoice_->setEnabled(true);
     }
-    showNode(0);
+    const int preferred = nodeChoice_->findData(preferredPlot_);
+    if (preferred >= 0) {
+        nodeChoice_->setCurrentIndex(preferred); // shown once the body is there
+    } else {
+        showNode(0);
+    }
 
     videoNote_->setText(m.videos.empty() ? tr("This session has no videos.")
                                          : tr("This session lists %1 video file(s); this version "

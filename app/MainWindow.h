@@ -65,6 +65,9 @@ public:
     QComboBox* compareChoice() const { return compareChoice_; }
     /// The comparison body per frame (a second estimator or the truth); null without one.
     const std::vector<BodyPose>* comparison() const { return comparison_.get(); }
+    /// What the plot shows, now and for the sessions opened next: "joints", "inclination",
+    /// "difference"; anything else: the first node's signals.
+    void setPlotChoice(const QString& what);
     /// Draws the comparison beside the avatar (1 m to its right) instead of over it.
     void setSideBySide(bool sideBySide);
     QUndoStack* undoStack() const { return undo_; }
@@ -147,6 +150,7 @@ private:
     QComboBox* compareChoice_ = nullptr;
     std::shared_ptr<const std::vector<BodyPose>> comparison_;
     bool sideBySide_ = false;
+    QString preferredPlot_;
 };
 
 } // namespace inertialab

@@ -40,6 +40,11 @@ int main(int argc, char** argv)
                             "session's start.",
                             "SECONDS");
     parser.addOption(time);
+    QCommandLineOption plotChoice("plot",
+                                  "What the plot shows: joints, inclination or difference "
+                                  "(default: the first node's signals).",
+                                  "WHAT");
+    parser.addOption(plotChoice);
     QCommandLineOption benchScrub("bench-scrub",
                                   "Open the session, scrub it and print the redraw times as "
                                   "JSON (p95_ms), then exit.");
@@ -51,6 +56,9 @@ int main(int argc, char** argv)
     parser.process(app);
 
     inertialab::MainWindow window;
+    if (parser.isSet(plotChoice)) {
+        window.setPlotChoice(parser.value(plotChoice));
+    }
     const QStringList positional = parser.positionalArguments();
     QString session = positional.isEmpty() ? QString() : positional.first();
     // Started without a session: open the bundled demo (made at build time), if it is there.

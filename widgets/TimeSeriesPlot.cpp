@@ -20,6 +20,8 @@ TimeSeriesPlot::TimeSeriesPlot(QWidget* parent)
     layout->addWidget(plot_);
     plot_->setMinimumHeight(200);
     plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    // Each row has a legend of its own (setRows); nothing goes into the plot-wide one.
+    plot_->setAutoAddPlottableToLegend(false);
     // The cursor lines on a buffered layer of their own: moving them redraws that layer only,
     // not the curves (what keeps scrubbing fast on long sessions).
     plot_->addLayer("cursor", plot_->layer("main"), QCustomPlot::limAbove);
@@ -81,11 +83,18 @@ void TimeSeriesPlot::setRows(const QVector<double>& t, const std::vector<Row>& r
     for (std::size_t r = 0; r < rows.size(); ++r) {
         QCPAxisRect* rect = rects_[r];
         rect->axis(QCPAxis::atLeft)->setLabel(rows[r].label);
+        // A compact legend: two entries a line, in the row's top right corner.
         auto* legend = new QCPLegend;
         rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
         legend->setLayer("legend");
         legend->setFont(QFont(font().family(), 7));
-        legend->setBrush(QColor(255, 255, 255, 200));
+        legend->setBrush(QColor(255, 255, 255, 210));
+        legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+        legend->setWrap(2);
+        legend->setRowSpacing(0);
+        legend->setColumnSpacing(6);
+        legend->setIconSize(14, 8);
+        legend->setMargins(QMargins(3, 1, 3, 1));
         bool first = true;
         for (const Series& s : rows[r].series) {
             QCPGraph* g =
