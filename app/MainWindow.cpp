@@ -6,6 +6,7 @@
 #include "app/SessionLoader.h"
 #include "app/SyncReportDialog.h"
 #include "core/Error.h"
+#include "core/analysis/RestPhases.h"
 #include "core/body/MountingSettings.h"
 #include "core/body/NodePlacement.h"
 #include "core/io/GroundTruth.h"
@@ -607,6 +608,23 @@ void MainWindow::onLoaded(const std::shared_ptr<const SessionDocument>& document
         std::llround(1e9 / std::max(1.0, document_->session.manifest().samplingRateHz))));
     timeline_->setRange(document_->range);
     timeline_->setCursor(document_->range.begin);
+    if (document_->synced) {
+        // Rest and movement of the whole body, on the timeline.
+        std::vector<const std::vector<Eigen::Vector3d>*> gyr;
+        for (const SynchronizedNode& n : document_->synced->nodes) {
+            gyr.push_back(&n.stream.gyr);
+        }
+        std::vector<PhaseStrip::Phase> phases;
+        const double rate = document_->synced->report.rateHz;
+        for (const RestPhases::Phase& p : RestPhases::of(gyr, rate)) {
+            auto at = [&](std::size_t i) {
+                return document_->range.begin +
+                       static_cast<TimeNs>(std::llround(static_cast<double>(i) * 1e9 / rate));
+            };
+            phases.push_back({{at(p.begin), at(p.end)}, p.rest});
+        }
+        timelineBar_->setPhases(std::move(phases));
+    }
     rememberRecent(folder);
     startPose();
     emit sessionLoaded();

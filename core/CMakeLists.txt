@@ -38,6 +38,7 @@ add_library(inertialab_core STATIC
   analysis/BroadEvaluation.cpp
   analysis/SessionOrientationEvaluation.cpp
   analysis/PoseEvaluation.cpp
+  analysis/RestPhases.cpp
   analysis/TruthAlignedSession.cpp
   analysis/DriftAnalysis.cpp
   analysis/OrientationError.cpp

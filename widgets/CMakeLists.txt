@@ -3,6 +3,7 @@ add_library(inertialab_widgets STATIC
   BodyAvatar.cpp
   MountingPanel.cpp
   NodePalette.cpp
+  PhaseStrip.cpp
   SignalPlotWidget.cpp
   TimeSeriesPlot.cpp
   TimelineBar.cpp

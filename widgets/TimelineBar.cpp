@@ -9,13 +9,17 @@
 #include <QSlider>
 #include <QStyle>
 #include <QToolButton>
+#include <QVBoxLayout>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <tuple>
 
 namespace inertialab {
 namespace {
 constexpr TimeNs kStepNs = 10 * kNanosPerMilli;
+constexpr TimeNs kMinViewNs = 2 * kNanosPerSecond;
 constexpr std::array<double, 7> kSpeeds = {0.1, 0.25, 0.5, 1.0, 2.0, 3.0, 4.0};
 } // namespace
 
@@ -26,13 +30,47 @@ TimelineBar::TimelineBar(TimelineController* timeline, QWidget* parent)
     , speed_(new QComboBox(this))
     , slider_(new QSlider(Qt::Horizontal, this))
     , time_(new QLabel(this))
+    , zoomIn_(new QToolButton(this))
+    , zoomOut_(new QToolButton(this))
+    , loop_(new QToolButton(this))
+    , strip_(new PhaseStrip(this))
 {
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(6, 2, 6, 2);
     layout->addWidget(play_);
     layout->addWidget(speed_);
-    layout->addWidget(slider_, 1);
+    auto* track = new QVBoxLayout;
+    track->setSpacing(0);
+    track->addWidget(strip_);
+    track->addWidget(slider_);
+    layout->addLayout(track, 1);
+    layout->addWidget(zoomOut_);
+    layout->addWidget(zoomIn_);
+    layout->addWidget(loop_);
     layout->addWidget(time_);
+    for (auto [button, name, text, tip] :
+         {std::tuple{zoomIn_, "zoomIn", "+", tr("Zoom in on the cursor (half the range)")},
+          std::tuple{zoomOut_, "zoomOut", "-", tr("Zoom out (twice the range)")},
+          std::tuple{loop_, "loopButton", "Loop", tr("Play the visible range over and over")}}) {
+        button->setObjectName(name);
+        button->setText(text);
+        button->setToolTip(tip);
+        button->setAutoRaise(true);
+        button->setFocusPolicy(Qt::NoFocus);
+    }
+    loop_->setCheckable(true);
+    connect(zoomIn_, &QToolButton::clicked, this, &TimelineBar::zoomIn);
+    connect(zoomOut_, &QToolButton::clicked, this, &TimelineBar::zoomOut);
+    connect(loop_, &QToolButton::toggled, this, [this](bool on) {
+        timeline_->setLoop(on ? std::optional<TimeRange>(view_) : std::nullopt);
+    });
+    connect(timeline_, &TimelineController::loopChanged, this,
+            [this](std::optional<TimeRange> loop) {
+                strip_->setLoop(loop);
+                const QSignalBlocker block(loop_);
+                loop_->setChecked(loop.has_value());
+            });
+    connect(strip_, &PhaseStrip::seekRequested, timeline_, &TimelineController::setCursor);
     play_->setObjectName("playButton");
     play_->setAutoRaise(true);
     play_->setFocusPolicy(Qt::NoFocus);
@@ -54,12 +92,16 @@ TimelineBar::TimelineBar(TimelineController* timeline, QWidget* parent)
         time_->fontMetrics().horizontalAdvance("0:00:00.000 / 0:00:00.000  sample 000000") + 8);
     time_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
 
-    connect(timeline_, &TimelineController::rangeChanged, this, &TimelineBar::syncFromController);
+    connect(timeline_, &TimelineController::rangeChanged, this, [this] {
+        view_ = {}; // a new session: all of it, and its phases come with it
+        strip_->setPhases({});
+        syncFromController();
+    });
     connect(timeline_, &TimelineController::cursorChanged, this, &TimelineBar::syncFromController);
     connect(timeline_, &TimelineController::playingChanged, this, &TimelineBar::syncPlayState);
     connect(timeline_, &TimelineController::speedChanged, this, &TimelineBar::syncPlayState);
     connect(slider_, &QSlider::valueChanged, this,
-            [this](int step) { timeline_->setCursor(timeline_->range().begin + step * kStepNs); });
+            [this](int step) { timeline_->setCursor(view_.begin + step * kStepNs); });
     connect(play_, &QToolButton::clicked, timeline_, &TimelineController::togglePlay);
     connect(speed_, qOverload<int>(&QComboBox::activated), this, [this](int i) {
         const double s = speed_->itemData(i).toDouble();
@@ -83,15 +125,61 @@ void TimelineBar::syncPlayState()
     }
 }
 
+void TimelineBar::setPhases(std::vector<PhaseStrip::Phase> phases)
+{
+    strip_->setPhases(std::move(phases));
+}
+
+void TimelineBar::setView(TimeRange view)
+{
+    const TimeRange range = timeline_->range();
+    const TimeNs length =
+        std::clamp(view.duration(), std::min(kMinViewNs, range.duration()), range.duration());
+    TimeNs begin = std::clamp(view.begin, range.begin, range.end - length);
+    view_ = {begin, begin + length};
+    strip_->setView(view_);
+    syncFromController();
+}
+
+void TimelineBar::zoomIn()
+{
+    const TimeNs half = view_.duration() / 4;
+    const TimeNs c = timeline_->cursor();
+    setView({c - half, c + half});
+}
+
+void TimelineBar::zoomOut()
+{
+    const TimeNs c = timeline_->cursor();
+    setView({c - view_.duration(), c + view_.duration()});
+}
+
 void TimelineBar::syncFromController()
 {
     const TimeRange range = timeline_->range();
+    // A new session shows all of it; a cursor that leaves the visible range takes the view
+    // with it (a page at a time), as playback and stepping go on.
+    if (view_.isEmpty() || view_.begin < range.begin || view_.end > range.end) {
+        view_ = range;
+        strip_->setView(view_);
+    }
+    const TimeNs c = timeline_->cursor();
+    if (!range.isEmpty() && (c < view_.begin || c > view_.end)) {
+        const TimeNs length = view_.duration();
+        const TimeNs begin =
+            std::clamp(c - (c < view_.begin ? length : 0), range.begin, range.end - length);
+        view_ = {begin, begin + length};
+        strip_->setView(view_);
+    }
     const QSignalBlocker block(slider_);
     slider_->setEnabled(!range.isEmpty());
     play_->setEnabled(!range.isEmpty());
     speed_->setEnabled(!range.isEmpty());
-    slider_->setRange(0, static_cast<int>(range.duration() / kStepNs));
-    slider_->setValue(static_cast<int>((timeline_->cursor() - range.begin) / kStepNs));
+    zoomIn_->setEnabled(!range.isEmpty());
+    zoomOut_->setEnabled(!range.isEmpty());
+    loop_->setEnabled(!range.isEmpty());
+    slider_->setRange(0, static_cast<int>(view_.duration() / kStepNs));
+    slider_->setValue(static_cast<int>((c - view_.begin) / kStepNs));
     if (range.isEmpty()) {
         time_->setText(tr("no session"));
     } else {

@@ -1,5 +1,8 @@
 #pragma once
 
+#include "core/Time.h"
+#include "widgets/PhaseStrip.h"
+
 #include <QWidget>
 
 class QComboBox;
@@ -11,9 +14,10 @@ namespace inertialab {
 
 class TimelineController;
 
-/// The strip under the 3D view: play/pause, the speed, a slider over the session's time range
-/// and the cursor as time (m:ss.mmm) and sample index. Disabled until a session is open. Slider
-/// steps are 10 ms.
+/// The strip under the 3D view: play/pause, the speed, a slider over the visible time range
+/// with the rest and movement phases above it, zoom in and out of that range (around the
+/// cursor), loop it, and the cursor as time (m:ss.mmm) and sample index. Disabled until a
+/// session is open. Slider steps are 10 ms.
 class TimelineBar : public QWidget {
     Q_OBJECT
 public:
@@ -23,16 +27,34 @@ public:
     QLabel* timeLabel() const { return time_; }
     QToolButton* playButton() const { return play_; }
     QComboBox* speedChoice() const { return speed_; }
+    QToolButton* loopButton() const { return loop_; }
+    PhaseStrip* phaseStrip() const { return strip_; }
+    /// The part of the session the slider spans.
+    TimeRange view() const { return view_; }
+
+    void setPhases(std::vector<PhaseStrip::Phase> phases);
+
+public slots:
+    /// Halves (doubles) the visible range around the cursor; never below 2 s or past the
+    /// session.
+    void zoomIn();
+    void zoomOut();
 
 private:
     void syncFromController();
     void syncPlayState();
+    void setView(TimeRange view);
 
     TimelineController* timeline_;
     QToolButton* play_;
     QComboBox* speed_;
     QSlider* slider_;
     QLabel* time_;
+    QToolButton* zoomIn_;
+    QToolButton* zoomOut_;
+    QToolButton* loop_;
+    PhaseStrip* strip_;
+    TimeRange view_;
 };
 
 } // namespace inertialab

@@ -16,10 +16,9 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
-#include <QMimeData>
-#include <QUrl>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QSlider>
@@ -29,6 +28,7 @@
 #include <QTemporaryDir>
 #include <QToolButton>
 #include <QUndoStack>
+#include <QUrl>
 #include <QtTest>
 #include <qcustomplot.h>
 
@@ -167,6 +167,8 @@ private slots:
             }
             QCOMPARE(w.signalPlot()->cursorSeconds(), toSeconds(t->cursor()));
         }
+        // The timeline shows the demo's rests and movements (ADL 10: some thirty phases).
+        QVERIFY(w.timelineBar()->phaseStrip()->phases().size() > 10);
         // Every segment of the demo has a node but the head and feet, which follow.
         QVERIFY(w.sceneView()->avatar()->tracked(Segment::Trunk));
         QVERIFY(!w.sceneView()->avatar()->tracked(Segment::Head));
@@ -279,6 +281,24 @@ private slots:
         QVERIFY(t->isPlaying());
         bar->playButton()->click();
         QVERIFY(!t->isPlaying());
+        // Zoom in around the cursor, loop the visible range: playback wraps inside it.
+        t->setCursor(begin + 6 * kNanosPerSecond);
+        bar->findChild<QToolButton*>("zoomIn")->click();
+        bar->findChild<QToolButton*>("zoomIn")->click();
+        const TimeRange view = bar->view();
+        QVERIFY2(view.duration() < 4 * kNanosPerSecond && view.contains(t->cursor()),
+                 qPrintable(QString::number(toSeconds(view.duration()))));
+        bar->loopButton()->click();
+        QVERIFY(t->loop().has_value());
+        t->setSpeed(4.0);
+        t->play();
+        QTest::qWait(1500); // 6 s of session time at 4x: more than the loop
+        t->pause();
+        QVERIFY(view.contains(t->cursor()));
+        bar->loopButton()->click();
+        QVERIFY(!t->loop().has_value());
+        bar->findChild<QToolButton*>("zoomOut")->click();
+        QVERIFY(bar->view().duration() > view.duration());
     }
 
     void switchingTheEstimatorRecomputesTheBody()
