@@ -43,6 +43,7 @@ if(INERTIALAB_BUILD_GUI)
   set_property(TEST tst_main_window APPEND PROPERTY ENVIRONMENT
     "INERTIALAB_GUI=$<TARGET_FILE:inertialab>"
     "INERTIALAB_DEMO=${INERTIALAB_DEMO_DIR}"
+    "INERTIALAB_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/data/baselines"
     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   add_dependencies(tst_main_window inertialab demo_session)
 endif()

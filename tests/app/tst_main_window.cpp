@@ -2,9 +2,11 @@
 #include "app/MainWindow.h"
 #include "app/SyncReportDialog.h"
 #include "core/body/MountingSettings.h"
+#include "core/body/NodePlacement.h"
 #include "tests/support/TestSessionWriter.h"
 #include "widgets/BodyAvatar.h"
 #include "widgets/MountingPanel.h"
+#include "widgets/NodePalette.h"
 #include "widgets/SignalPlotWidget.h"
 #include "widgets/TimeSeriesPlot.h"
 #include "widgets/TimelineBar.h"
@@ -12,6 +14,7 @@
 #include "widgets/VtkSceneWidget.h"
 
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -222,6 +225,82 @@ private slots:
         QVERIFY(loaded.wait(20000));
         QVERIFY(w.windowTitle().contains(dir.path()));
         QCOMPARE(w.nodeTable()->rowCount(), 2);
+    }
+
+    void avatarMatchesItsBaselineImage()
+    {
+        // The demo's body at 0:30 (seated), drawn alone at a fixed size from the front, against
+        // a stored image. Software rendering varies a little between Mesa builds: allowed, a
+        // mean difference of 2 levels per channel and 2 % of pixels off by more than 48; a
+        // missing limb or a wrong pose changes far more. INERTIALAB_UPDATE_BASELINES=1 writes
+        // the baseline instead (look at it before committing).
+        MainWindow w;
+        openAndWaitForPose(w, qEnvironmentVariable("INERTIALAB_DEMO"));
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        const SessionPose& pose = *w.pose();
+        const BodyModel model(w.document()->session.manifest().segmentLengths);
+        std::array<bool, kSegmentCount> tracked{};
+        for (Segment s : kAllSegments) {
+            tracked[index(s)] = pose.pose.tracked(s);
+        }
+        std::vector<BodyAvatar::NodeBox> boxes;
+        const auto& nodes = w.document()->session.nodes();
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            const BodyLocation where = nodes[i].entry.location;
+            boxes.push_back({NodePlacement::segmentOf(where),
+                             NodePlacement::mountPoint(where, model), pose.mounts[i],
+                             nodeColor(static_cast<int>(i))});
+        }
+        VtkSceneWidget view;
+        view.setFixedSize(480, 360);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.showBody(model, tracked, boxes);
+        view.setPose(pose.pose.poses[1500]);
+        view.setCameraPreset(VtkSceneWidget::CameraPreset::Front);
+        const QImage shot = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+        const QString baseline =
+            qEnvironmentVariable("INERTIALAB_BASELINES") + "/avatar-demo-30s.png";
+        if (qEnvironmentVariableIsSet("INERTIALAB_UPDATE_BASELINES")) {
+            QVERIFY(shot.save(baseline));
+            QSKIP("baseline written");
+        }
+        const QImage expected = QImage(baseline).convertToFormat(QImage::Format_RGB32);
+        QVERIFY2(!expected.isNull(), qPrintable(baseline));
+        QCOMPARE(shot.size(), expected.size());
+        double sum = 0;
+        int far = 0;
+        for (int y = 0; y < shot.height(); ++y) {
+            for (int x = 0; x < shot.width(); ++x) {
+                const QRgb a = shot.pixel(x, y);
+                const QRgb b = expected.pixel(x, y);
+                const int d =
+                    std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
+                              std::abs(qBlue(a) - qBlue(b))});
+                sum += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) +
+                       std::abs(qBlue(a) - qBlue(b));
+                far += d > 48 ? 1 : 0;
+            }
+        }
+        const double pixels = static_cast<double>(shot.width()) * shot.height();
+        const double mean = sum / (3.0 * pixels);
+        if (mean >= 2.0 || far >= 0.02 * pixels) {
+            shot.save(QDir::temp().filePath("avatar-demo-30s.actual.png"));
+        }
+        QVERIFY2(mean < 2.0, qPrintable(QString("mean difference %1").arg(mean)));
+        QVERIFY2(far < 0.02 * pixels, qPrintable(QString("%1 pixels far off").arg(far)));
+        // The test can fail: the same view one second later (standing up) is far off.
+        view.setPose(pose.pose.poses[1850]);
+        const QImage later = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+        int moved = 0;
+        for (int y = 0; y < later.height(); ++y) {
+            for (int x = 0; x < later.width(); ++x) {
+                moved += later.pixel(x, y) != expected.pixel(x, y) ? 1 : 0;
+            }
+        }
+        QVERIFY2(moved > 0.02 * pixels, qPrintable(QString::number(moved)));
     }
 
     void keyboardHabitsOfVideoTools()
