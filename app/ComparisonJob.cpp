@@ -11,6 +11,7 @@ ComparisonJob::ComparisonJob(QObject* parent)
     : QObject(parent)
 {
     connect(&watcher_, &QFutureWatcher<Outcome>::finished, this, [this] {
+        busy_ = false;
         const Outcome out = watcher_.result();
         if (pending_) {
             const Request next = *pending_;
@@ -32,6 +33,9 @@ ComparisonJob::ComparisonJob(QObject* parent)
 ComparisonJob::~ComparisonJob()
 {
     watcher_.disconnect();
+    if (cancel_) {
+        cancel_->store(true);
+    }
     watcher_.waitForFinished();
 }
 
@@ -39,15 +43,20 @@ void ComparisonJob::stop()
 {
     pending_.reset();
     ++generation_;
+    if (cancel_) {
+        cancel_->store(true); // a second estimator stops between nodes
+    }
 }
 
 void ComparisonJob::start(std::shared_ptr<const SessionDocument> document, const QString& what,
                           const SessionPoseOptions& options)
 {
-    ++generation_;
-    const Request r{std::move(document), what, options};
-    if (watcher_.isRunning()) {
+    const Request r{std::move(document), what, options, ++generation_};
+    if (busy_) {
         pending_ = r; // one at a time: the running one's result will be ignored
+        if (cancel_) {
+            cancel_->store(true);
+        }
         return;
     }
     launch(r);
@@ -55,11 +64,15 @@ void ComparisonJob::start(std::shared_ptr<const SessionDocument> document, const
 
 void ComparisonJob::launch(const Request& r)
 {
-    const int generation = generation_;
+    pending_.reset();
+    busy_ = true;
+    cancel_ = std::make_shared<std::atomic<bool>>(false);
+    const auto cancel = cancel_;
+    const int generation = r.generation;
     const auto document = r.document;
     const QString what = r.what;
     const SessionPoseOptions options = r.options;
-    watcher_.setFuture(QtConcurrent::run([document, what, options, generation]() {
+    watcher_.setFuture(QtConcurrent::run([document, what, options, generation, cancel]() {
         Outcome out;
         out.what = what;
         out.generation = generation;
@@ -78,6 +91,7 @@ void ComparisonJob::launch(const Request& r)
                 }
                 SessionPoseOptions o = options;
                 o.estimator = what.toStdString();
+                o.orientation.cancel = cancel.get();
                 SessionPose p =
                     SessionPose::run(*document->synced, document->session.manifest(), o);
                 *track = std::move(p.pose.poses);

@@ -8,6 +8,7 @@
 #include <QObject>
 #include <QString>
 
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -30,7 +31,7 @@ public:
                const SessionPoseOptions& options);
     /// Forgets any request still running.
     void stop();
-    bool isRunning() const { return watcher_.isRunning(); }
+    bool isRunning() const { return busy_; }
 
 signals:
     void finished(std::shared_ptr<const inertialab::ComparisonJob::Track> track,
@@ -48,10 +49,13 @@ private:
         std::shared_ptr<const SessionDocument> document;
         QString what;
         SessionPoseOptions options;
+        int generation = 0;
     };
     void launch(const Request& r);
 
     QFutureWatcher<Outcome> watcher_;
+    bool busy_ = false; ///< from launch to handling the end on this thread
+    std::shared_ptr<std::atomic<bool>> cancel_;
     int generation_ = 0;
     std::optional<Request> pending_; ///< asked for while another ran; started when it ends
 };

@@ -161,7 +161,10 @@ MainWindow::MainWindow(QWidget* parent)
     connect(compareJob_, &ComparisonJob::failed, this, [this](const QString& message) {
         comparison_.reset();
         showFrame();
-        QMessageBox::warning(this, tr("No comparison"), message);
+        auto* box = new QMessageBox(QMessageBox::Warning, tr("No comparison"), message,
+                                    QMessageBox::Ok, this);
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->open();
         emit comparisonSettled();
     });
 }
@@ -499,7 +502,6 @@ void MainWindow::openSession(const QString& path)
     // A session folder, or its session.json (dropped, or given on the command line).
     const QFileInfo info(path);
     const QString folder = info.isFile() ? info.absolutePath() : path;
-    poseJob_->cancel();
     if (loader_->isRunning()) {
         statusBar()->showMessage(tr("A session is still loading; wait for it to finish."));
         return;
@@ -514,6 +516,7 @@ void MainWindow::onLoaded(const std::shared_ptr<const SessionDocument>& document
                           const QString& folder)
 {
     progress_->setVisible(false);
+    poseJob_->cancel(); // the previous session's body, if it is still being computed
     document_ = document;
     lastError_.clear();
     const SessionManifest& m = document_->session.manifest();
@@ -524,9 +527,12 @@ void MainWindow::onLoaded(const std::shared_ptr<const SessionDocument>& document
         corrections_ = MountingSettings::load(MountingSettings::pathIn(document_->session.folder()))
                            .corrections;
     } catch (const Error& e) {
-        // Keep working without them; the sentence names the file.
-        QMessageBox::warning(this, tr("Mounting corrections not read"),
-                             QString::fromStdString(e.what()));
+        // Keep working without them; the sentence names the file. Not modal: batch modes
+        // (--screenshot, --bench-scrub) must not wait for a click.
+        auto* box = new QMessageBox(QMessageBox::Warning, tr("Mounting corrections not read"),
+                                    QString::fromStdString(e.what()), QMessageBox::Ok, this);
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->open();
     }
     {
         std::vector<MountingPanel::NodeRow> rows;
@@ -661,7 +667,11 @@ void MainWindow::applyCorrections(const std::map<int, MountingCorrection>& corre
                                      c != corrections_.end() ? c->second : MountingCorrection{});
         }
     }
-    if (!document_ || !pose_) {
+    if (!document_) {
+        return;
+    }
+    if (!pose_ || poseJob_->isRunning()) {
+        startPose(); // the run in flight has the old corrections: queue one with these
         return;
     }
     // Only the body step again, on the orientations already estimated.
@@ -676,6 +686,9 @@ void MainWindow::editCorrection(int nodeId, const MountingCorrection& c, bool fi
         after.erase(nodeId);
     } else {
         after[nodeId] = c;
+    }
+    if (after == corrections_) {
+        return; // a slider clicked without moving: nothing to undo
     }
     undo_->push(new MountingEditCommand(
         corrections_, after, [this](const auto& m) { applyCorrections(m); }, nodeId, !final));
@@ -881,10 +894,12 @@ void MainWindow::showNode(int index)
         return;
     }
     const QString what = nodeChoice_->itemData(index).toString();
-    if (what.isEmpty() && index < static_cast<int>(document_->nodeCount())) {
-        plot_->setStream(document_->stream(static_cast<std::size_t>(index)));
-        plot_->setCursor(timeline_->cursor());
-        return;
+    if (what.isEmpty()) {
+        if (index < static_cast<int>(document_->nodeCount())) {
+            plot_->setStream(document_->stream(static_cast<std::size_t>(index)));
+            plot_->setCursor(timeline_->cursor());
+        }
+        return; // (the separator)
     }
     if (!pose_) {
         plot_->clear();

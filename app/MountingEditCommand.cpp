@@ -34,6 +34,7 @@ bool MountingEditCommand::mergeWith(const QUndoCommand* other)
     }
     after_ = next->after_;
     open_ = next->open_;
+    setObsolete(after_ == before_); // dragged back to where it started: no step at all
     return true;
 }
 

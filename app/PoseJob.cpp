@@ -24,14 +24,14 @@ PoseJob::~PoseJob()
 
 bool PoseJob::isRunning() const
 {
-    return watcher_.isRunning() || queued_.has_value();
+    return busy_ || queued_.has_value();
 }
 
 void PoseJob::start(std::shared_ptr<const SessionDocument> document,
                     const SessionPoseOptions& options, std::shared_ptr<const SessionPose> previous,
                     const QString& previousEstimator)
 {
-    if (watcher_.isRunning()) {
+    if (busy_) {
         // One run at a time: stop this one; the newest request starts when it has.
         cancel_->store(true);
         queued_ = Request{std::move(document), options, std::move(previous), previousEstimator};
@@ -43,6 +43,8 @@ void PoseJob::start(std::shared_ptr<const SessionDocument> document,
                         .arg(document ? QString::fromStdString(document->syncError) : QString()));
         return;
     }
+    queued_.reset();
+    busy_ = true;
     cancel_ = std::make_shared<std::atomic<bool>>(false);
     const int generation = ++generation_;
     const auto cancel = cancel_;
@@ -86,6 +88,7 @@ void PoseJob::cancel()
 
 void PoseJob::onFinished()
 {
+    busy_ = false;
     const Outcome out = watcher_.result();
     if (queued_) {
         Request next = std::move(*queued_);

@@ -48,6 +48,9 @@ private:
     void onFinished();
 
     QFutureWatcher<Outcome> watcher_;
+    /// From launching a run to handling its end on this thread (the watcher stops running
+    /// earlier, when the worker returns, before its finished signal is delivered).
+    bool busy_ = false;
     std::shared_ptr<std::atomic<bool>> cancel_;
     int generation_ = 0;
     /// A run asked for while another was still stopping: started when that one ends.

@@ -2,6 +2,7 @@
 
 #include <QDoubleSpinBox>
 #include <QGridLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
@@ -75,6 +76,9 @@ void MountingPanel::setNodes(const std::vector<NodeRow>& nodes)
             spin->setObjectName(QStringLiteral("mount%1_%2").arg(n.id).arg(k));
             spin->setKeyboardTracking(false);
             auto* slider = new QSlider(Qt::Horizontal, rows_);
+            // The window owns the arrow keys (frames) and Home/End; the spin box takes typing.
+            slider->setFocusPolicy(Qt::NoFocus);
+            spin->installEventFilter(this);
             slider->setRange(static_cast<int>(-kLimitDeg * kSliderStepsPerDeg),
                              static_cast<int>(kLimitDeg * kSliderStepsPerDeg));
             slider->setObjectName(QStringLiteral("mountSlider%1_%2").arg(n.id).arg(k));
@@ -137,6 +141,21 @@ std::array<QSlider*, 3> MountingPanel::sliders(int nodeId) const
 {
     const auto it = byNode_.find(nodeId);
     return it == byNode_.end() ? std::array<QSlider*, 3>{} : it->second.slider;
+}
+
+bool MountingPanel::eventFilter(QObject* watched, QEvent* event)
+{
+    // Ctrl+Z and Ctrl+Shift+Z in a spin box are the window's undo and redo of corrections, not
+    // the text field's own (which would then commit the old text as a new edit).
+    if (event->type() == QEvent::ShortcutOverride) {
+        auto* key = static_cast<QKeyEvent*>(event);
+        if (key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo) ||
+            (key->key() == Qt::Key_Z && (key->modifiers() & Qt::ControlModifier))) {
+            event->ignore();
+            return true;
+        }
+    }
+    return QWidget::eventFilter(watched, event);
 }
 
 void MountingPanel::emitFrom(int nodeId, bool final)

@@ -44,6 +44,9 @@ signals:
     /// "Estimate from standing still": drop every correction, back to the automatic mounts.
     void resetRequested();
 
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
     struct Row {
         std::array<QDoubleSpinBox*, 3> spin{};

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace inertialab {
 namespace {
@@ -14,6 +15,7 @@ constexpr int kClickSlopPx = 4; ///< a press and release closer than this is a c
 TimeSeriesPlot::TimeSeriesPlot(QWidget* parent)
     : QWidget(parent)
     , plot_(new QCustomPlot(this))
+    , margins_(new QCPMarginGroup(plot_))
 {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -45,12 +47,11 @@ void TimeSeriesPlot::rebuild(int rows)
     plot_->plotLayout()->clear(); // deletes the old rects
     rects_.clear();
     cursors_.clear();
-    auto* margins = new QCPMarginGroup(plot_);
     for (int r = 0; r < rows; ++r) {
         auto* rect = new QCPAxisRect(plot_);
         plot_->plotLayout()->addElement(r, 0, rect);
         // Equal margins keep the time axes aligned sample for sample.
-        rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
+        rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins_);
         rect->setRangeDrag(Qt::Horizontal);
         rect->setRangeZoom(Qt::Horizontal);
         for (QCPAxisRect* other : rects_) {
@@ -79,6 +80,14 @@ void TimeSeriesPlot::rebuild(int rows)
 
 void TimeSeriesPlot::setRows(const QVector<double>& t, const std::vector<Row>& rows)
 {
+    // The zoom to keep: only when the new data span what the old did.
+    std::optional<QCPRange> zoom;
+    if (!rects_.empty() && !t.isEmpty() && plot_->graphCount() > 0 &&
+        !plot_->graph(0)->data()->isEmpty() &&
+        plot_->graph(0)->data()->constBegin()->key == t.front() &&
+        (plot_->graph(0)->data()->constEnd() - 1)->key == t.back()) {
+        zoom = rects_.front()->axis(QCPAxis::atBottom)->range();
+    }
     rebuild(static_cast<int>(rows.size()));
     for (std::size_t r = 0; r < rows.size(); ++r) {
         QCPAxisRect* rect = rects_[r];
@@ -110,6 +119,9 @@ void TimeSeriesPlot::setRows(const QVector<double>& t, const std::vector<Row>& r
         QCPAxis* y = rect->axis(QCPAxis::atLeft);
         const double pad = 0.06 * std::max(y->range().size(), 1e-3); // keep peaks off the frame
         y->setRange(y->range().lower - pad, y->range().upper + pad);
+    }
+    if (zoom && !rects_.empty()) {
+        rects_.front()->axis(QCPAxis::atBottom)->setRange(*zoom); // the others follow
     }
     plot_->replot();
 }

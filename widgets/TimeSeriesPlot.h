@@ -11,6 +11,7 @@
 
 class QCustomPlot;
 class QCPAxisRect;
+class QCPMarginGroup;
 class QCPItemStraightLine;
 class QMouseEvent;
 
@@ -36,7 +37,8 @@ public:
 
     explicit TimeSeriesPlot(QWidget* parent = nullptr);
 
-    /// Replaces every row; `t` (s of session time) is shared by all series.
+    /// Replaces every row; `t` (s of session time) is shared by all series. The time axis keeps
+    /// the user's zoom when the span is the same as before (a recomputed body).
     void setRows(const QVector<double>& t, const std::vector<Row>& rows);
     void clear();
     void setCursor(TimeNs t);
@@ -56,6 +58,7 @@ private:
     void rebuild(int rows);
 
     QCustomPlot* plot_;
+    QCPMarginGroup* margins_; ///< one for the widget's life: rows join and leave it
     std::vector<QCPAxisRect*> rects_;
     std::vector<QCPItemStraightLine*> cursors_;
     double cursorS_ = 0.0;

@@ -181,11 +181,8 @@ void TimelineController::tick()
     TimeNs next = cursor_ + step;
     if (loop_) {
         const TimeNs length = std::max<TimeNs>(1, r.duration());
-        if (next >= r.end) {
-            next = r.begin + (next - r.begin) % length;
-        } else if (next < r.begin) {
-            next = r.end - (r.begin - next) % length;
-        }
+        // Into [begin, end) either way round (a negative remainder wraps from the end).
+        next = r.begin + (((next - r.begin) % length) + length) % length;
         setCursor(next);
         return;
     }

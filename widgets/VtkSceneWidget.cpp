@@ -191,6 +191,7 @@ void VtkSceneWidget::clearBody()
 {
     avatar_.reset(); // BodyAvatar removes its actors from the renderer
     ghost_.reset();
+    renderer_->SetUseDepthPeeling(0);
     update();
 }
 

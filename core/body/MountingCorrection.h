@@ -15,6 +15,7 @@ struct MountingCorrection {
     /// Rz(yaw) Ry(pitch) Rx(roll), in the segment frame.
     Eigen::Quaterniond rotation() const;
     bool isZero() const { return rollDeg == 0.0 && pitchDeg == 0.0 && yawDeg == 0.0; }
+    bool operator==(const MountingCorrection&) const = default;
 };
 
 } // namespace inertialab

@@ -16,6 +16,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
@@ -332,13 +333,18 @@ private slots:
         QTest::keyClick(focus, Qt::Key_Home);
         QCOMPARE(t->cursor(), begin);
         // Space plays in real time and pauses.
+        QElapsedTimer wall;
         QTest::keyClick(focus, Qt::Key_Space);
+        wall.start();
         QVERIFY(t->isPlaying());
         QTest::qWait(500);
         QTest::keyClick(focus, Qt::Key_Space);
+        const double elapsed = static_cast<double>(wall.elapsed()) / 1000.0;
         QVERIFY(!t->isPlaying());
+        // Real time: what the wall clock says passed, up to a tick either side.
         const double played = toSeconds(t->cursor() - begin);
-        QVERIFY2(played > 0.3 && played < 1.5, qPrintable(QString::number(played)));
+        QVERIFY2(played > 0.5 * elapsed && played <= elapsed + 0.05,
+                 qPrintable(QString("%1 played in %2").arg(played).arg(elapsed)));
         // J K L: L plays forwards, again twice as fast; K stops; J plays backwards.
         QTest::keyClick(focus, Qt::Key_L);
         QVERIFY(t->isPlaying());
@@ -449,10 +455,21 @@ private slots:
         TimeSeriesPlot* plot = w.signalPlot();
         QCOMPARE(plot->rowCount(), 1);
         QCOMPARE(plot->graphPointCount(), 10 * static_cast<int>(w.pose()->pose.size()));
+        // Small with the smoother: a few degrees on average over the segments and frames.
+        double sum = 0;
+        int count = 0;
+        for (int g = 0; g < plot->plot()->graphCount(); ++g) {
+            for (auto it = plot->plot()->graph(g)->data()->constBegin();
+                 it != plot->plot()->graph(g)->data()->constEnd(); ++it) {
+                sum += it->value;
+                ++count;
+            }
+        }
+        QVERIFY2(sum / count < 5.0, qPrintable(QString::number(sum / count)));
         // "nothing" hides the ghost.
         compare->setCurrentIndex(0);
         emit compare->activated(0);
-        QVERIFY(!ghost->isVisible() || w.sceneView()->ghost() == nullptr);
+        QVERIFY(w.sceneView()->ghost() == nullptr || !w.sceneView()->ghost()->isVisible());
     }
 
     void mountingCorrectionFollowsUndoesAndSaves()
@@ -490,22 +507,32 @@ private slots:
         QCOMPARE(w.corrections().at(back).pitchDeg, 10.0);
         QVERIFY(w.windowTitle().endsWith(" *"));
         QCOMPARE(w.undoStack()->count(), 1);
-        // Drag the yaw slider: the avatar follows while dragging; the drag is one undo step.
-        QSlider* yaw = panel->sliders(back)[2];
-        yaw->setSliderDown(true);
+        // Drag the roll slider: the avatar follows while dragging (the trunk leans sideways
+        // before the handle is let go); the whole drag is one undo step.
+        QSlider* roll = panel->sliders(back)[0];
+        roll->setSliderDown(true);
         for (int v : {20, 60, 100, 150}) {
-            yaw->setValue(v); // tenths of a degree
+            roll->setValue(v); // tenths of a degree
             QTest::qWait(20);
         }
-        yaw->setSliderDown(false);
-        while (!w.isPoseSettled() || w.corrections().at(back).yawDeg != 15.0) {
+        while (!w.isPoseSettled() || w.pose() == nullptr) {
             QVERIFY(settled.wait(30000));
         }
+        QTest::qWait(100);
+        while (!w.isPoseSettled()) {
+            QVERIFY(settled.wait(30000));
+        }
+        QVERIFY(roll->isSliderDown());
+        const Eigen::Vector3d dragging = w.sceneView()->avatar()->segmentOrigin(Segment::Head);
+        QVERIFY2((dragging - leaned).norm() > 0.01,
+                 qPrintable(QString::number((dragging - leaned).norm())));
+        roll->setSliderDown(false);
+        QCOMPARE(w.corrections().at(back).rollDeg, 15.0);
         QCOMPARE(w.undoStack()->count(), 2);
         // Ctrl+Z twice: back to the estimated mount and the avatar where it stood.
         w.sceneView()->setFocus();
         QTest::keyClick(w.sceneView(), Qt::Key_Z, Qt::ControlModifier);
-        QCOMPARE(w.corrections().at(back).yawDeg, 0.0);
+        QCOMPARE(w.corrections().at(back).rollDeg, 0.0);
         QTest::keyClick(w.sceneView(), Qt::Key_Z, Qt::ControlModifier);
         QVERIFY(w.corrections().empty());
         QCOMPARE(panel->spinBoxes(back)[1]->value(), 0.0);
