@@ -15,6 +15,7 @@
 #include <vtkTubeFilter.h>
 
 #include <algorithm>
+#include <utility>
 
 namespace inertialab {
 namespace {
@@ -64,7 +65,7 @@ double limbRadius(Segment s)
 vtkSmartPointer<vtkPolyData> segmentShape(const BodyModel& m, Segment s)
 {
     auto append = vtkSmartPointer<vtkAppendPolyData>::New();
-    const V axis = m.axis(s);
+    const V& axis = m.axis(s);
     switch (s) {
     case Segment::Pelvis:
         addCapsule(append, m.jointInParent(Segment::RightThigh),
@@ -125,8 +126,8 @@ void place(vtkActor* actor, const Eigen::Quaterniond& q, const V& origin)
 
 } // namespace
 
-BodyAvatar::BodyAvatar(const BodyModel& model)
-    : model_(model)
+BodyAvatar::BodyAvatar(BodyModel model)
+    : model_(std::move(model))
 {
     tracked_.fill(true);
     for (Segment s : kAllSegments) {

@@ -28,7 +28,7 @@ public:
         QColor color;
     };
 
-    explicit BodyAvatar(const BodyModel& model);
+    explicit BodyAvatar(BodyModel model);
     ~BodyAvatar();
     BodyAvatar(const BodyAvatar&) = delete;
     BodyAvatar& operator=(const BodyAvatar&) = delete;

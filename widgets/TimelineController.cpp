@@ -172,7 +172,7 @@ TimeRange TimelineController::playRange() const
 
 void TimelineController::tick()
 {
-    const double elapsedNs = static_cast<double>(clock_.nsecsElapsed());
+    const auto elapsedNs = static_cast<double>(clock_.nsecsElapsed());
     clock_.restart();
     carryNs_ += elapsedNs * speed_;
     const auto step = static_cast<TimeNs>(carryNs_);
