@@ -42,15 +42,7 @@ void JointHeadingCorrection::apply(std::vector<BodyPose>& poses,
             const Eigen::Vector3d d = poses[i][link.distal] * Eigen::Vector3d::UnitY();
             offset[i] = {d.x() * p.x() + d.y() * p.y(), d.x() * p.y() - d.y() * p.x()};
         }
-        ButterworthLowPass<Eigen::Vector2d> lowPass(link.tauS, 1.0 / rateHz);
-        lowPass.reset(offset[0]);
-        for (std::size_t i = 0; i < n; ++i) {
-            offset[i] = lowPass.filter(offset[i]);
-        }
-        lowPass.reset(offset[n - 1]);
-        for (std::size_t i = n; i-- > 0;) {
-            offset[i] = lowPass.filter(offset[i]);
-        }
+        ButterworthLowPass<Eigen::Vector2d>(link.tauS, 1.0 / rateHz).filterForwardBackward(offset);
         const double at = std::atan2(offset[reference].y(), offset[reference].x());
         for (std::size_t i = 0; i < n; ++i) {
             if (offset[i].norm() < 1e-6) {

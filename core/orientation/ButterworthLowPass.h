@@ -38,6 +38,23 @@ public:
         return y;
     }
 
+    /// Zero phase over a whole recording, in place: forwards from the first value's steady
+    /// state, then backwards from the last's (so neither end rings).
+    template <typename Container> void filterForwardBackward(Container& values)
+    {
+        if (values.empty()) {
+            return;
+        }
+        reset(values.front());
+        for (auto& v : values) {
+            v = filter(v);
+        }
+        reset(values.back());
+        for (auto it = values.rbegin(); it != values.rend(); ++it) {
+            *it = filter(*it);
+        }
+    }
+
 private:
     double b0_ = 0, b1_ = 0, b2_ = 0, a1_ = 0, a2_ = 0;
     Value z1_{};

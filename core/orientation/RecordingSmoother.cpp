@@ -133,22 +133,13 @@ void RecordingSmoother::integrateAndCorrect(const std::vector<Eigen::Vector3d>& 
         strapdown = (strapdown * ExactIntegrator::exp(increment)).normalized();
         q[i] = strapdown;
     }
-    // 2. Zero-phase low-pass of the accelerometer in that frame: forwards into `filtered`, then
-    // backwards in place. Each sample is the mean over its period, so it is turned with the
-    // orientation half a period back.
+    // 2. Zero-phase low-pass of the accelerometer in that frame. Each sample is the mean over its
+    // period, so it is turned with the orientation half a period back.
     std::vector<Eigen::Vector3d> filtered(n);
-    const auto inertial = [&](std::size_t i) -> Eigen::Vector3d {
-        return q[i] * (ExactIntegrator::exp(-0.5 * (gyr[i] - bias[i]) * periodS_) * acc[i]);
-    };
-    ButterworthLowPass<Eigen::Vector3d> lowPass(params_.tauAccS, periodS_);
-    lowPass.reset(inertial(0));
     for (std::size_t i = 0; i < n; ++i) {
-        filtered[i] = lowPass.filter(inertial(i));
+        filtered[i] = q[i] * (ExactIntegrator::exp(-0.5 * (gyr[i] - bias[i]) * periodS_) * acc[i]);
     }
-    lowPass.reset(filtered[n - 1]);
-    for (std::size_t i = n; i-- > 0;) {
-        filtered[i] = lowPass.filter(filtered[i]);
-    }
+    ButterworthLowPass<Eigen::Vector3d>(params_.tauAccS, periodS_).filterForwardBackward(filtered);
     // 3. Turn each sample so that the filtered vector points up: the smallest turn, which
     // leaves the heading alone.
     Eigen::Quaterniond correction = Eigen::Quaterniond::Identity();
