@@ -118,7 +118,14 @@ MainWindow::MainWindow(QWidget* parent)
     cancelButton_ = new QPushButton(tr("Cancel"), this);
     cancelButton_->setObjectName("cancelButton");
     cancelButton_->setVisible(false);
-    connect(cancelButton_, &QPushButton::clicked, poseJob_, &PoseJob::cancel);
+    connect(cancelButton_, &QPushButton::clicked, this, [this] {
+        // Whichever step runs: reading the session, or its body.
+        if (loader_->isRunning()) {
+            loader_->cancel();
+        } else {
+            poseJob_->cancel();
+        }
+    });
     sessionLabel_ = new QLabel(tr("No session open"), this);
     statusBar()->addPermanentWidget(sessionLabel_);
     statusBar()->addPermanentWidget(progress_);
@@ -132,6 +139,12 @@ MainWindow::MainWindow(QWidget* parent)
             tr("Reading node %1 of %2...").arg(done + 1 > total ? total : done + 1).arg(total));
     });
     connect(loader_, &SessionLoader::loaded, this, &MainWindow::onLoaded);
+    connect(loader_, &SessionLoader::cancelled, this, [this](const QString& folder) {
+        progress_->setVisible(false);
+        cancelButton_->setVisible(false);
+        statusBar()->showMessage(tr("Opening %1 was cancelled").arg(folder));
+        emit sessionFailed(tr("cancelled"));
+    });
     connect(loader_, &SessionLoader::failed, this, &MainWindow::onFailed);
     connect(timeline_, &TimelineController::cursorChanged, plot_, &SignalPlotWidget::setCursor);
     connect(plot_, &TimeSeriesPlot::seekRequested, timeline_, &TimelineController::setCursor);
@@ -508,6 +521,7 @@ void MainWindow::openSession(const QString& path)
     }
     progress_->setRange(0, 0);
     progress_->setVisible(true);
+    cancelButton_->setVisible(true);
     statusBar()->showMessage(tr("Opening %1...").arg(folder));
     loader_->load(folder);
 }
@@ -847,6 +861,7 @@ void MainWindow::showFrame()
 void MainWindow::onFailed(const QString& message, const QString& folder)
 {
     progress_->setVisible(false);
+    cancelButton_->setVisible(false);
     lastError_ = message;
     statusBar()->showMessage(tr("Could not open %1").arg(folder));
     auto* box = new QMessageBox(QMessageBox::Warning, tr("Could not open session"),

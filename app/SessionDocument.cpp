@@ -9,10 +9,23 @@
 namespace inertialab {
 
 std::shared_ptr<const SessionDocument> SessionDocument::load(const std::filesystem::path& folder,
-                                                             const Session::Progress& progress)
+                                                             const Session::Progress& progress,
+                                                             const std::atomic<bool>* cancel)
 {
+    const auto check = [cancel] {
+        if (cancel != nullptr && cancel->load()) {
+            throw Cancelled{};
+        }
+    };
+    const Session::Progress reading = [&](std::size_t done, std::size_t total) {
+        check();
+        if (progress) {
+            progress(done, total);
+        }
+    };
     auto doc = std::make_shared<SessionDocument>(
-        SessionDocument{Session::open(folder, progress), {}, {}, {}, {}, {}, {}, {}});
+        SessionDocument{Session::open(folder, reading), {}, {}, {}, {}, {}, {}, {}});
+    check();
     doc->warnings = doc->session.warnings();
     for (const SessionNode& node : doc->session.nodes()) {
         doc->calibrated.push_back(StreamCalibrator::apply(node.recording, node.calibration));
@@ -21,6 +34,7 @@ std::shared_ptr<const SessionDocument> SessionDocument::load(const std::filesyst
             doc->range.end = std::max(doc->range.end, doc->calibrated.back().time.back());
         }
     }
+    check();
     try {
         SynchronizedSession synced = SessionSynchronizer({}, doc->session.manifest().samplingRateHz)
                                          .run(SessionSynchronizer::inputsOf(doc->session));

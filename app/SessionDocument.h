@@ -6,6 +6,7 @@
 #include "core/sync/SessionSynchronizer.h"
 #include "core/sync/SyncReport.h"
 
+#include <atomic>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -38,9 +39,14 @@ struct SessionDocument {
     }
     std::size_t nodeCount() const { return session.nodes().size(); }
 
-    /// Opens and prepares a session (blocking; run it off the GUI thread).
+    /// Thrown by load() when `cancel` was set.
+    struct Cancelled {};
+
+    /// Opens and prepares a session (blocking; run it off the GUI thread). `cancel`, when set,
+    /// stops it after the node being read or between the steps (throws Cancelled).
     static std::shared_ptr<const SessionDocument> load(const std::filesystem::path& folder,
-                                                       const Session::Progress& progress = {});
+                                                       const Session::Progress& progress = {},
+                                                       const std::atomic<bool>* cancel = nullptr);
 };
 
 } // namespace inertialab

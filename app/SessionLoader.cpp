@@ -11,7 +11,9 @@ SessionLoader::SessionLoader(QObject* parent)
 {
     connect(&watcher_, &QFutureWatcher<Outcome>::finished, this, [this] {
         const Outcome outcome = watcher_.result();
-        if (outcome.document) {
+        if (outcome.cancelled) {
+            emit cancelled(folder_);
+        } else if (outcome.document) {
             emit loaded(outcome.document, folder_);
         } else {
             emit failed(outcome.error, folder_);
@@ -25,7 +27,15 @@ SessionLoader::~SessionLoader()
     // not started yet right here, on this thread, while the window is being destroyed.
     disconnect(this, nullptr, nullptr, nullptr);
     watcher_.disconnect();
+    cancel();
     watcher_.waitForFinished();
+}
+
+void SessionLoader::cancel()
+{
+    if (cancel_) {
+        cancel_->store(true);
+    }
 }
 
 bool SessionLoader::isRunning() const
@@ -40,7 +50,9 @@ void SessionLoader::load(const QString& folder)
     }
     folder_ = folder;
     const std::filesystem::path path = folder.toStdString();
-    watcher_.setFuture(QtConcurrent::run([this, path]() -> Outcome {
+    cancel_ = std::make_shared<std::atomic<bool>>(false);
+    const auto cancel = cancel_;
+    watcher_.setFuture(QtConcurrent::run([this, path, cancel]() -> Outcome {
         try {
             auto onProgress = [this](std::size_t done, std::size_t total) {
                 QMetaObject::invokeMethod(
@@ -50,7 +62,9 @@ void SessionLoader::load(const QString& folder)
                     },
                     Qt::QueuedConnection);
             };
-            return {SessionDocument::load(path, onProgress), {}};
+            return {SessionDocument::load(path, onProgress, cancel.get()), {}};
+        } catch (const SessionDocument::Cancelled&) {
+            return {nullptr, {}, true};
         } catch (const std::exception& e) {
             return {nullptr, QString::fromStdString(e.what())};
         }

@@ -6,6 +6,7 @@
 #include <QObject>
 #include <QString>
 
+#include <atomic>
 #include <memory>
 
 namespace inertialab {
@@ -22,9 +23,12 @@ public:
 
 public slots:
     void load(const QString& folder);
+    /// Stops the load after the node being read; cancelled() follows.
+    void cancel();
 
 signals:
     void progress(int done, int total);
+    void cancelled(const QString& folder);
     void loaded(std::shared_ptr<const inertialab::SessionDocument> document, const QString& folder);
     void failed(const QString& message, const QString& folder);
 
@@ -32,8 +36,10 @@ private:
     struct Outcome {
         std::shared_ptr<const SessionDocument> document;
         QString error;
+        bool cancelled = false;
     };
     QFutureWatcher<Outcome> watcher_;
+    std::shared_ptr<std::atomic<bool>> cancel_;
     QString folder_;
 };
 

@@ -99,6 +99,33 @@ vtkSmartPointer<vtkPolyData> segmentShape(const BodyModel& m, Segment s)
     return out;
 }
 
+/// The joint sphere at a segment's proximal end, segment frame: a little wider than the end of
+/// the capsule it joins (the parent's, the wider one), so it shows. None where the joint sits
+/// inside the trunk or the pelvis (lower back, neck, hips).
+vtkSmartPointer<vtkPolyData> jointShape(Segment s)
+{
+    double radius = 0.0;
+    switch (s) {
+    case Segment::RightUpperArm:
+    case Segment::LeftUpperArm: radius = 1.1 * 0.055; break; // the shoulder bar
+    case Segment::RightLowerArm: radius = 1.1 * limbRadius(Segment::RightUpperArm); break;
+    case Segment::LeftLowerArm: radius = 1.1 * limbRadius(Segment::LeftUpperArm); break;
+    case Segment::RightCalf: radius = 1.1 * limbRadius(Segment::RightThigh); break;
+    case Segment::LeftCalf: radius = 1.1 * limbRadius(Segment::LeftThigh); break;
+    case Segment::RightFoot: radius = 1.1 * limbRadius(Segment::RightCalf); break;
+    case Segment::LeftFoot: radius = 1.1 * limbRadius(Segment::LeftCalf); break;
+    default: return nullptr;
+    }
+    auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+    sphere->SetRadius(radius);
+    sphere->SetThetaResolution(18);
+    sphere->SetPhiResolution(10);
+    sphere->Update();
+    auto out = vtkSmartPointer<vtkPolyData>::New();
+    out->ShallowCopy(sphere->GetOutput());
+    return out;
+}
+
 vtkSmartPointer<vtkActor> actorFor(vtkPolyData* shape)
 {
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -132,6 +159,9 @@ BodyAvatar::BodyAvatar(BodyModel model)
     tracked_.fill(true);
     for (Segment s : kAllSegments) {
         segments_[index(s)] = actorFor(segmentShape(model_, s));
+        if (const auto joint = jointShape(s)) {
+            joints_[index(s)] = actorFor(joint);
+        }
     }
     applyColours();
     setPose(BodyPose{});
@@ -153,6 +183,11 @@ void BodyAvatar::addTo(vtkRenderer* renderer)
     for (const auto& a : segments_) {
         renderer->AddActor(a);
     }
+    for (const auto& a : joints_) {
+        if (a) {
+            renderer->AddActor(a);
+        }
+    }
     for (const auto& a : nodeActors_) {
         renderer->AddActor(a);
     }
@@ -168,6 +203,11 @@ void BodyAvatar::removeFrom(vtkRenderer* renderer)
     for (const auto& a : segments_) {
         renderer->RemoveActor(a);
     }
+    for (const auto& a : joints_) {
+        if (a) {
+            renderer->RemoveActor(a);
+        }
+    }
     for (const auto& a : nodeActors_) {
         renderer->RemoveActor(a);
     }
@@ -178,6 +218,11 @@ void BodyAvatar::setVisible(bool visible)
     visible_ = visible;
     for (const auto& a : segments_) {
         a->SetVisibility(visible ? 1 : 0);
+    }
+    for (const auto& a : joints_) {
+        if (a) {
+            a->SetVisibility(visible ? 1 : 0);
+        }
     }
     for (const auto& a : nodeActors_) {
         a->SetVisibility(visible ? 1 : 0);
@@ -240,6 +285,12 @@ void BodyAvatar::applyColours()
             set(a, QColor(140, 150, 166), 1.0); // untracked: follows its parent
         }
     }
+    for (const auto& a : joints_) {
+        if (a) {
+            set(a, ghost_.isValid() ? ghost_ : QColor(120, 104, 92),
+                ghost_.isValid() ? ghostOpacity_ : 1.0);
+        }
+    }
     for (std::size_t i = 0; i < nodeActors_.size(); ++i) {
         set(nodeActors_[i], ghost_.isValid() ? ghost_ : nodes_[i].color,
             ghost_.isValid() ? ghostOpacity_ : 1.0);
@@ -252,6 +303,9 @@ void BodyAvatar::setPose(const BodyPose& pose)
     const auto joints = model_.jointPositions(pose);
     for (Segment s : kAllSegments) {
         place(segments_[index(s)], pose[s], joints[index(s)]);
+        if (joints_[index(s)]) {
+            place(joints_[index(s)], pose[s], joints[index(s)]);
+        }
     }
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
         const NodeBox& n = nodes_[i];
@@ -264,6 +318,15 @@ Eigen::Vector3d BodyAvatar::segmentOrigin(Segment s) const
 {
     vtkMatrix4x4* m = segments_[index(s)]->GetUserMatrix();
     return {m->GetElement(0, 3), m->GetElement(1, 3), m->GetElement(2, 3)};
+}
+
+std::optional<Eigen::Vector3d> BodyAvatar::jointSphere(Segment s) const
+{
+    if (!joints_[index(s)]) {
+        return std::nullopt;
+    }
+    vtkMatrix4x4* m = joints_[index(s)]->GetUserMatrix();
+    return Eigen::Vector3d(m->GetElement(0, 3), m->GetElement(1, 3), m->GetElement(2, 3));
 }
 
 Eigen::Vector3d BodyAvatar::nodePosition(std::size_t node) const

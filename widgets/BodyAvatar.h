@@ -7,6 +7,7 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <optional>
 #include <vector>
 
 class vtkActor;
@@ -14,8 +15,9 @@ class vtkRenderer;
 
 namespace inertialab {
 
-/// The IMU avatar in a VTK scene: each segment a shaded capsule proportional to the subject
-/// (joints are the capsules' round ends), the nodes as small boxes at their straps in their
+/// The IMU avatar in a VTK scene: each segment a shaded capsule proportional to the subject,
+/// each joint a darker sphere a little wider than the limb, the nodes as small boxes at their
+/// straps in their
 /// plot colours. Segments without a node of their own are drawn grey-blue ("untracked": they
 /// follow their parent). A ghost avatar (a second estimator, or the truth) is the same class drawn
 /// in one translucent colour.
@@ -50,6 +52,8 @@ public:
     /// Where the avatar's segment frame is now (proximal joint, earth frame, m): what tests
     /// compare with the PoseTrack.
     Eigen::Vector3d segmentOrigin(Segment s) const;
+    /// Where the joint sphere at the segment's proximal joint is drawn, if it has one.
+    std::optional<Eigen::Vector3d> jointSphere(Segment s) const;
     Eigen::Vector3d nodePosition(std::size_t node) const;
     std::size_t nodeCount() const { return nodes_.size(); }
     bool tracked(Segment s) const { return tracked_[index(s)]; }
@@ -59,6 +63,8 @@ private:
 
     BodyModel model_;
     std::array<vtkSmartPointer<vtkActor>, kSegmentCount> segments_;
+    /// The sphere at a segment's proximal joint (shoulders, elbows, knees, ankles).
+    std::array<vtkSmartPointer<vtkActor>, kSegmentCount> joints_;
     std::vector<vtkSmartPointer<vtkActor>> nodeActors_;
     std::vector<NodeBox> nodes_;
     std::vector<vtkRenderer*> renderers_;

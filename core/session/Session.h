@@ -23,7 +23,8 @@ struct SessionNode {
 /// A recording session opened read-only from its folder (docs/session-format.md).
 class Session {
 public:
-    /// Called after each node is read: (nodes done, nodes in all).
+    /// Called after each node is read: (nodes done, nodes in all). What it throws ends the
+    /// opening and is rethrown (how a caller cancels).
     using Progress = std::function<void(std::size_t, std::size_t)>;
 
     static constexpr const char* kManifestName = "session.json";

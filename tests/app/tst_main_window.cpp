@@ -15,6 +15,7 @@
 
 #include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QJsonDocument>
@@ -24,6 +25,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProcess>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStatusBar>
@@ -168,6 +170,10 @@ private slots:
                 const Eigen::Vector3d drawn = avatar->segmentOrigin(s);
                 QVERIFY2((drawn - pose.pose.joints[frame][index(s)]).norm() < 1e-9,
                          qPrintable(QString("%1 at %2 s").arg(toKey(s).data()).arg(seconds)));
+                // The joint spheres sit on the joints.
+                if (const auto joint = avatar->jointSphere(s)) {
+                    QVERIFY((*joint - pose.pose.joints[frame][index(s)]).norm() < 1e-9);
+                }
             }
             QCOMPARE(w.signalPlot()->cursorSeconds(), toSeconds(t->cursor()));
         }
@@ -205,6 +211,46 @@ private slots:
         choice->setCurrentIndex(inclination);
         QCOMPARE(plot->rowCount(), 1);
         QCOMPARE(plot->graphPointCount(), 10 * static_cast<int>(pose.pose.size()));
+    }
+
+    void dockLayoutIsKeptBetweenRuns()
+    {
+        // Hide a dock and close the window: the next window, restoring the layout as the
+        // application does at start, has it hidden too.
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            auto* nodes = w.findChild<QDockWidget*>("nodesDock");
+            QVERIFY(nodes && nodes->isVisible());
+            nodes->hide();
+            QVERIFY(w.close());
+        }
+        MainWindow again;
+        again.restoreLayout();
+        again.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&again));
+        QVERIFY(!again.findChild<QDockWidget*>("nodesDock")->isVisible());
+        again.findChild<QDockWidget*>("nodesDock")->show();
+        QVERIFY(again.close()); // and leave it as it was for the other tests
+    }
+
+    void openingCanBeCancelled()
+    {
+        // Cancel while the nodes are being read: no session, the window keeps working.
+        MainWindow w;
+        w.show();
+        QSignalSpy failed(&w, &MainWindow::sessionFailed);
+        QSignalSpy loaded(&w, &MainWindow::sessionLoaded);
+        w.openSession(qEnvironmentVariable("INERTIALAB_DEMO"));
+        auto* cancel = w.findChild<QPushButton*>("cancelButton");
+        QVERIFY(cancel->isVisible());
+        cancel->click();
+        QVERIFY(failed.wait(30000));
+        QCOMPARE(loaded.count(), 0);
+        QVERIFY(w.document() == nullptr);
+        QVERIFY(!cancel->isVisible());
+        QVERIFY(w.statusBar()->currentMessage().contains("cancelled"));
     }
 
     void dropsASessionJson()
