@@ -174,23 +174,28 @@ BodyAvatar::~BodyAvatar()
     }
 }
 
+void BodyAvatar::forEachActor(const std::function<void(vtkActor*)>& f) const
+{
+    for (const auto& a : segments_) {
+        f(a);
+    }
+    for (const auto& a : joints_) {
+        if (a) {
+            f(a);
+        }
+    }
+    for (const auto& a : nodeActors_) {
+        f(a);
+    }
+}
+
 void BodyAvatar::addTo(vtkRenderer* renderer)
 {
     if (std::find(renderers_.begin(), renderers_.end(), renderer) != renderers_.end()) {
         return;
     }
     renderers_.push_back(renderer);
-    for (const auto& a : segments_) {
-        renderer->AddActor(a);
-    }
-    for (const auto& a : joints_) {
-        if (a) {
-            renderer->AddActor(a);
-        }
-    }
-    for (const auto& a : nodeActors_) {
-        renderer->AddActor(a);
-    }
+    forEachActor([renderer](vtkActor* a) { renderer->AddActor(a); });
 }
 
 void BodyAvatar::removeFrom(vtkRenderer* renderer)
@@ -200,33 +205,13 @@ void BodyAvatar::removeFrom(vtkRenderer* renderer)
         return;
     }
     renderers_.erase(it);
-    for (const auto& a : segments_) {
-        renderer->RemoveActor(a);
-    }
-    for (const auto& a : joints_) {
-        if (a) {
-            renderer->RemoveActor(a);
-        }
-    }
-    for (const auto& a : nodeActors_) {
-        renderer->RemoveActor(a);
-    }
+    forEachActor([renderer](vtkActor* a) { renderer->RemoveActor(a); });
 }
 
 void BodyAvatar::setVisible(bool visible)
 {
     visible_ = visible;
-    for (const auto& a : segments_) {
-        a->SetVisibility(visible ? 1 : 0);
-    }
-    for (const auto& a : joints_) {
-        if (a) {
-            a->SetVisibility(visible ? 1 : 0);
-        }
-    }
-    for (const auto& a : nodeActors_) {
-        a->SetVisibility(visible ? 1 : 0);
-    }
+    forEachActor([visible](vtkActor* a) { a->SetVisibility(visible ? 1 : 0); });
 }
 
 void BodyAvatar::setTracked(const std::array<bool, kSegmentCount>& tracked)

@@ -7,6 +7,7 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -60,6 +61,8 @@ public:
 
 private:
     void applyColours();
+    /// Segments, joints and node boxes: every actor the avatar puts in a scene.
+    void forEachActor(const std::function<void(vtkActor*)>& f) const;
 
     BodyModel model_;
     std::array<vtkSmartPointer<vtkActor>, kSegmentCount> segments_;
