@@ -1,4 +1,4 @@
-# inertialab_core: the science. C++20, Eigen, nlohmann-json and the standard library only;
+# inertialab_core: the science. C++20, Eigen, nlohmann-json, HDF5, FFmpeg and the standard library;
 # tests/core/check_core_includes.cmake fails the suite if anything here includes Qt or VTK.
 add_library(inertialab_core STATIC
   Error.cpp
@@ -68,6 +68,12 @@ add_library(inertialab_core STATIC
   sync/SlotGrid.cpp
   sync/SyncReport.cpp
   sync/ZeroErrorCompensation.cpp
+  video/FFmpegText.cpp
+  video/FrameCounterStamp.cpp
+  video/VideoFrameCache.cpp
+  video/VideoReader.cpp
+  video/VideoSyncSettings.cpp
+  video/VideoWriter.cpp
 )
 # Headers are included as "core/...", so the include root is the source root.
 target_include_directories(inertialab_core PUBLIC ${PROJECT_SOURCE_DIR})
@@ -76,5 +82,5 @@ find_package(Threads REQUIRED)
 target_link_libraries(inertialab_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                                              Threads::Threads)
 # BROAD trials are HDF5; Debian's serial flavour (not the MPI one VTK pulls in).
-target_link_libraries(inertialab_core PRIVATE PkgConfig::HDF5)
+target_link_libraries(inertialab_core PRIVATE PkgConfig::HDF5 PkgConfig::FFMPEG)
 set_target_properties(inertialab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

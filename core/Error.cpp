@@ -6,16 +6,18 @@ namespace {
 std::string compose(const std::string& sentence, const std::filesystem::path& file,
                     std::int64_t position, Error::Where where)
 {
-    std::string text;
-    if (!file.empty()) {
-        text = file.string();
-        if (where == Error::Where::Line) {
-            text += ", line " + std::to_string(position);
-        } else if (where == Error::Where::Sample) {
-            text += ", sample " + std::to_string(position);
-        }
-        text += ": ";
+    if (file.empty()) {
+        return sentence;
     }
+    const char* label = where == Error::Where::Line     ? ", line "
+                        : where == Error::Where::Sample ? ", sample "
+                        : where == Error::Where::Frame  ? ", frame "
+                                                        : nullptr;
+    std::string text = file.string();
+    if (label != nullptr) {
+        text.append(label).append(std::to_string(position));
+    }
+    text.append(": ");
     return text + sentence;
 }
 

@@ -12,14 +12,15 @@ namespace inertialab {
 /// them: "nodes/n1.csv, line 12: expected 7 values but found 6."
 class Error : public std::runtime_error {
 public:
-    enum class Where { None, Line, Sample };
+    enum class Where { None, Line, Sample, Frame };
 
     explicit Error(const std::string& sentence, std::filesystem::path file = {},
                    std::int64_t position = 0, Where where = Where::None);
 
     const std::string& sentence() const { return sentence_; }
     const std::filesystem::path& file() const { return file_; }
-    /// 1-based line or 0-based sample index, as given by where(); 0 with Where::None.
+    /// 1-based line, or 0-based sample or video frame index, as given by where(); 0 with
+    /// Where::None.
     std::int64_t position() const { return position_; }
     Where where() const { return where_; }
 
@@ -50,6 +51,12 @@ public:
 
 /// A recording from which no valid calibration can be derived.
 class CalibrationError : public Error {
+public:
+    using Error::Error;
+};
+
+/// A video that cannot be opened or decoded (missing, empty, truncated, an unknown codec).
+class VideoError : public Error {
 public:
     using Error::Error;
 };

@@ -3,6 +3,7 @@
 add_library(inertialab_test_support STATIC
   support/SyntheticRecording.cpp
   support/TestSessionWriter.cpp
+  support/CountedVideo.cpp
 )
 target_link_libraries(inertialab_test_support PUBLIC inertialab_core)
 
@@ -30,6 +31,7 @@ inertialab_add_test(tst_session core/session/tst_session.cpp LABELS core)
 inertialab_add_test(tst_calibration core/calibration/tst_calibration.cpp LABELS core)
 inertialab_add_test(tst_drift core/analysis/tst_drift.cpp LABELS core)
 inertialab_add_test(tst_inspection core/analysis/tst_inspection.cpp LABELS core)
+inertialab_add_test(tst_video core/video/tst_video.cpp LABELS core)
 inertialab_add_test(tst_cli app/tst_cli.cpp LABELS cli)
 add_dependencies(tst_cli inertialab-cli demo_session)
 target_compile_definitions(tst_cli PRIVATE INERTIALAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

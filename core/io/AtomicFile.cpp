@@ -18,14 +18,17 @@ namespace {
 
 } // namespace
 
-void AtomicFile::write(const std::filesystem::path& target, std::string_view content)
+std::filesystem::path AtomicFile::temporaryFor(const std::filesystem::path& target)
 {
     const std::filesystem::path folder =
         target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
     std::random_device entropy;
-    const std::filesystem::path temp =
-        folder / ("." + target.filename().string() + ".tmp-" + std::to_string(entropy()));
+    return folder / ("." + target.filename().string() + ".tmp-" + std::to_string(entropy()));
+}
 
+void AtomicFile::write(const std::filesystem::path& target, std::string_view content)
+{
+    const std::filesystem::path temp = temporaryFor(target);
     const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0) {
         fail("cannot create a file in the folder to save into", target, errno);
@@ -46,16 +49,33 @@ void AtomicFile::write(const std::filesystem::path& target, std::string_view con
         p += n;
         left -= static_cast<std::size_t>(n);
     }
-    if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    if (::close(fd) != 0) {
         const int err = errno;
         ::unlink(temp.c_str());
+        fail("cannot write the file", target, err);
+    }
+    commit(temp, target);
+}
+
+void AtomicFile::commit(const std::filesystem::path& temporary, const std::filesystem::path& target)
+{
+    const int fd = ::open(temporary.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0 || ::fsync(fd) != 0) {
+        const int err = errno;
+        if (fd >= 0) {
+            ::close(fd);
+        }
+        ::unlink(temporary.c_str());
         fail("cannot flush the file to disk", target, err);
     }
-    if (::rename(temp.c_str(), target.c_str()) != 0) {
+    ::close(fd);
+    if (::rename(temporary.c_str(), target.c_str()) != 0) {
         const int err = errno;
-        ::unlink(temp.c_str());
+        ::unlink(temporary.c_str());
         fail("cannot replace the file", target, err);
     }
+    const std::filesystem::path folder =
+        target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
     const int dirFd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (dirFd >= 0) {
         ::fsync(dirFd); // makes the rename durable; failure here leaves a complete file anyway

@@ -10,6 +10,11 @@ namespace inertialab {
 class AtomicFile {
 public:
     static void write(const std::filesystem::path& target, std::string_view content);
+
+    /// For writers that stream into a file themselves (videos): a fresh hidden name beside
+    /// `target`, then commit() to make it the target (fsync, rename, fsync the folder).
+    static std::filesystem::path temporaryFor(const std::filesystem::path& target);
+    static void commit(const std::filesystem::path& temporary, const std::filesystem::path& target);
 };
 
 } // namespace inertialab

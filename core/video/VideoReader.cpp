@@ -1,0 +1,418 @@
+#include "core/video/VideoReader.h"
+
+#include "core/Error.h"
+#include "core/video/FFmpegText.h"
+#include "core/video/VideoFrameCache.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/imgutils.h>
+#include <libswscale/swscale.h>
+}
+
+#include <algorithm>
+#include <numeric>
+
+namespace inertialab {
+namespace {
+
+// Frames converted to RGB and cached when decoding forward to a target: the target and the few
+// before it, which stepping back by frames asks for next.
+constexpr std::size_t kCacheBehind = 4;
+
+struct FormatCloser {
+    void operator()(AVFormatContext* c) const { avformat_close_input(&c); }
+};
+struct CodecCloser {
+    void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
+};
+struct PacketFree {
+    void operator()(AVPacket* p) const { av_packet_free(&p); }
+};
+struct FrameFree {
+    void operator()(AVFrame* f) const { av_frame_free(&f); }
+};
+
+std::string fourcc(unsigned tag)
+{
+    std::string s;
+    for (int i = 0; i < 4; ++i) {
+        const char c = static_cast<char>((tag >> (8 * i)) & 0xFF);
+        s += (c >= 32 && c < 127) ? c : '?';
+    }
+    return s;
+}
+
+} // namespace
+
+struct VideoReader::Impl {
+    std::filesystem::path file;
+    Options options;
+    VideoInfo info;
+    std::vector<TimeNs> times;
+    std::vector<std::int64_t> pts; ///< stream time base, presentation order
+    std::vector<bool> key;
+    TimeNs frameInterval = 0;
+    std::vector<std::string> warnings;
+    Statistics stats;
+
+    std::unique_ptr<AVFormatContext, FormatCloser> format;
+    std::unique_ptr<AVCodecContext, CodecCloser> codec;
+    std::unique_ptr<AVPacket, PacketFree> packet{av_packet_alloc()};
+    std::unique_ptr<AVFrame, FrameFree> decoded{av_frame_alloc()};
+    SwsContext* sws = nullptr;
+    int stream = -1;
+    AVRational timeBase{1, 1};
+    VideoFrameCache cache{24};
+    /// Index of the last frame the decoder returned since the last seek; none after a seek.
+    std::optional<std::size_t> lastDecoded;
+    /// The keyframe the last seek went to (the decoder starts there).
+    std::optional<std::size_t> seekedTo;
+    bool draining = false;
+
+    ~Impl() { sws_freeContext(sws); }
+
+    [[noreturn]] void fail(const std::string& sentence) const { throw VideoError(sentence, file); }
+    [[noreturn]] void failAt(std::size_t index, const std::string& sentence) const
+    {
+        throw VideoError(sentence, file, static_cast<std::int64_t>(index), Error::Where::Frame);
+    }
+
+    void open();
+    void buildIndex();
+    void seekToKeyframeBefore(std::size_t index);
+    std::size_t keyframeBefore(std::size_t index) const;
+    std::optional<std::size_t> indexOfPts(std::int64_t p) const;
+    /// Next picture out of the decoder; false at the end of the stream.
+    bool decodeNext(std::size_t target);
+    std::shared_ptr<VideoFrame> toRgb(const AVFrame* f);
+    std::shared_ptr<const VideoFrame> frame(std::size_t index);
+};
+
+void VideoReader::Impl::open()
+{
+    quietFFmpegLog();
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) {
+        fail("the video file does not exist.");
+    }
+    if (std::filesystem::file_size(file, ec) == 0 && !ec) {
+        fail("the video file is empty (0 bytes).");
+    }
+    AVFormatContext* raw = nullptr;
+    if (const int err = avformat_open_input(&raw, file.c_str(), nullptr, nullptr); err < 0) {
+        fail("this is not a video FFmpeg can read (" + ffmpegErrorText(err) +
+             "); the file may be truncated or of another kind.");
+    }
+    format.reset(raw);
+    if (const int err = avformat_find_stream_info(format.get(), nullptr); err < 0) {
+        fail("the video's streams cannot be read (" + ffmpegErrorText(err) + ").");
+    }
+    for (unsigned i = 0; i < format->nb_streams; ++i) {
+        if (format->streams[i]->codecpar->codec_type == AVMEDIA_TYPE_VIDEO &&
+            (format->streams[i]->disposition & AV_DISPOSITION_ATTACHED_PIC) == 0) {
+            stream = static_cast<int>(i);
+            break;
+        }
+    }
+    if (stream < 0) {
+        fail("the file has no video stream.");
+    }
+    AVStream* st = format->streams[stream];
+    timeBase = st->time_base;
+    const AVCodec* decoder = avcodec_find_decoder(st->codecpar->codec_id);
+    if (decoder == nullptr) {
+        const char* name = avcodec_get_name(st->codecpar->codec_id);
+        fail(std::string("the video's codec (") +
+             (st->codecpar->codec_id == AV_CODEC_ID_NONE
+                  ? "fourcc '" + fourcc(st->codecpar->codec_tag) + "'"
+                  : std::string(name)) +
+             ") is not one this FFmpeg can decode; convert it to H.264 or MJPEG.");
+    }
+    codec.reset(avcodec_alloc_context3(decoder));
+    avcodec_parameters_to_context(codec.get(), st->codecpar);
+    codec->thread_count = options.decoderThreads;
+    if (const int err = avcodec_open2(codec.get(), decoder, nullptr); err < 0) {
+        fail(std::string("the ") + decoder->name + " decoder does not accept this video (" +
+             ffmpegErrorText(err) + ").");
+    }
+    info.width = st->codecpar->width;
+    info.height = st->codecpar->height;
+    info.codec = decoder->name;
+    info.container = format->iformat->name;
+    const AVRational rate = st->avg_frame_rate.num > 0 ? st->avg_frame_rate : st->r_frame_rate;
+    info.frameRate = rate.den > 0 ? av_q2d(rate) : 0.0;
+    if (st->duration != AV_NOPTS_VALUE && st->duration > 0) {
+        info.duration = av_rescale_q(st->duration, timeBase, AVRational{1, 1000000000});
+    } else if (format->duration != AV_NOPTS_VALUE && format->duration > 0) {
+        info.duration = format->duration * 1000; // AV_TIME_BASE is microseconds
+    }
+    if (info.width <= 0 || info.height <= 0) {
+        fail("the video stream has no picture size.");
+    }
+    buildIndex();
+}
+
+void VideoReader::Impl::buildIndex()
+{
+    struct Entry {
+        std::int64_t pts;
+        bool key;
+    };
+    std::vector<Entry> entries;
+    std::size_t damaged = 0;
+    int err = 0;
+    while ((err = av_read_frame(format.get(), packet.get())) >= 0) {
+        if (packet->stream_index == stream) {
+            const std::int64_t p = packet->pts != AV_NOPTS_VALUE ? packet->pts : packet->dts;
+            if ((packet->flags & AV_PKT_FLAG_CORRUPT) != 0) {
+                ++damaged;
+            } else if (p != AV_NOPTS_VALUE && (packet->flags & AV_PKT_FLAG_DISCARD) == 0) {
+                entries.push_back({p, (packet->flags & AV_PKT_FLAG_KEY) != 0});
+            }
+        }
+        av_packet_unref(packet.get());
+    }
+    if (err != AVERROR_EOF) {
+        warnings.push_back("reading stopped early (" + ffmpegErrorText(err) + ") after " +
+                           std::to_string(entries.size()) + " frames; the file may be damaged.");
+    }
+    if (damaged > 0) {
+        warnings.push_back(std::to_string(damaged) +
+                           " frames are damaged or cut short and are left out.");
+    }
+    std::sort(entries.begin(), entries.end(),
+              [](const Entry& a, const Entry& b) { return a.pts < b.pts; });
+    entries.erase(std::unique(entries.begin(), entries.end(),
+                              [](const Entry& a, const Entry& b) { return a.pts == b.pts; }),
+                  entries.end());
+    if (entries.empty()) {
+        fail("the video has no frames; the file is empty or cut short.");
+    }
+    if (!entries.front().key) {
+        entries.front().key = true; // a stream must start decodable; trust the first frame
+    }
+    const std::int64_t first = entries.front().pts;
+    for (const Entry& e : entries) {
+        pts.push_back(e.pts);
+        key.push_back(e.key);
+        times.push_back(av_rescale_q(e.pts - first, timeBase, AVRational{1, 1000000000}));
+        info.keyframes += e.key ? 1 : 0;
+    }
+    info.frames = pts.size();
+    if (times.size() >= 2) {
+        std::vector<TimeNs> steps(times.size() - 1);
+        std::adjacent_difference(times.begin() + 1, times.end(), steps.begin());
+        steps.front() = times[1] - times[0];
+        std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2),
+                         steps.end());
+        frameInterval = steps[steps.size() / 2];
+    } else {
+        frameInterval =
+            info.frameRate > 0 ? static_cast<TimeNs>(1e9 / info.frameRate) : kNanosPerSecond / 30;
+    }
+    const AVStream* st = format->streams[stream];
+    if (st->nb_frames > 0 && static_cast<std::size_t>(st->nb_frames) > info.frames + damaged) {
+        warnings.push_back("the file is cut short: the container lists " +
+                           std::to_string(st->nb_frames) + " frames but only " +
+                           std::to_string(info.frames) + " are there.");
+    } else if (info.duration > 0 && times.back() + 2 * frameInterval < info.duration) {
+        warnings.push_back("the video's frames end at " + formatTime(times.back()) +
+                           " but the container says it lasts " + formatTime(info.duration) +
+                           "; the file may be cut short.");
+    }
+    seekToKeyframeBefore(0);
+    stats.seeks = 0; // going back to the start after indexing is not a user's seek
+}
+
+std::size_t VideoReader::Impl::keyframeBefore(std::size_t index) const
+{
+    std::size_t k = index;
+    while (k > 0 && !key[k]) {
+        --k;
+    }
+    return k;
+}
+
+std::optional<std::size_t> VideoReader::Impl::indexOfPts(std::int64_t p) const
+{
+    const auto it = std::lower_bound(pts.begin(), pts.end(), p);
+    if (it != pts.end() && *it == p) {
+        return static_cast<std::size_t>(it - pts.begin());
+    }
+    return std::nullopt;
+}
+
+void VideoReader::Impl::seekToKeyframeBefore(std::size_t index)
+{
+    const std::size_t k = keyframeBefore(index);
+    if (av_seek_frame(format.get(), stream, pts[k], AVSEEK_FLAG_BACKWARD) < 0) {
+        // Some containers cannot seek by timestamp; start again from the beginning.
+        av_seek_frame(format.get(), stream, pts.front(), AVSEEK_FLAG_BACKWARD | AVSEEK_FLAG_ANY);
+    }
+    avcodec_flush_buffers(codec.get());
+    lastDecoded.reset();
+    seekedTo = k;
+    draining = false;
+    ++stats.seeks;
+}
+
+bool VideoReader::Impl::decodeNext(std::size_t target)
+{
+    for (;;) {
+        const int got = avcodec_receive_frame(codec.get(), decoded.get());
+        if (got == 0) {
+            ++stats.decodedFrames;
+            return true;
+        }
+        if (got == AVERROR_EOF) {
+            return false;
+        }
+        if (got != AVERROR(EAGAIN)) {
+            failAt(target, "the frame cannot be decoded (" + ffmpegErrorText(got) + ").");
+        }
+        if (draining) {
+            return false;
+        }
+        // The decoder wants input: the next packet of our stream, or the end.
+        for (;;) {
+            const int err = av_read_frame(format.get(), packet.get());
+            if (err < 0) {
+                draining = true;
+                avcodec_send_packet(codec.get(), nullptr);
+                break;
+            }
+            if (packet->stream_index != stream) {
+                av_packet_unref(packet.get());
+                continue;
+            }
+            const int sent = avcodec_send_packet(codec.get(), packet.get());
+            av_packet_unref(packet.get());
+            if (sent < 0 && sent != AVERROR(EAGAIN) && sent != AVERROR_INVALIDDATA) {
+                failAt(target, "the video cannot be decoded here (" + ffmpegErrorText(sent) + ").");
+            }
+            break;
+        }
+    }
+}
+
+std::shared_ptr<VideoFrame> VideoReader::Impl::toRgb(const AVFrame* f)
+{
+    sws = sws_getCachedContext(sws, f->width, f->height, static_cast<AVPixelFormat>(f->format),
+                               info.width, info.height, AV_PIX_FMT_RGB24, SWS_BILINEAR, nullptr,
+                               nullptr, nullptr);
+    if (sws == nullptr) {
+        fail("the video's pixel format cannot be converted for display.");
+    }
+    auto out = std::make_shared<VideoFrame>(info.width, info.height);
+    std::uint8_t* planes[4] = {out->rgb.data(), nullptr, nullptr, nullptr};
+    int strides[4] = {3 * info.width, 0, 0, 0};
+    sws_scale(sws, f->data, f->linesize, 0, f->height, planes, strides);
+    return out;
+}
+
+std::shared_ptr<const VideoFrame> VideoReader::Impl::frame(std::size_t index)
+{
+    if (index >= pts.size()) {
+        failAt(index, "the video has only " + std::to_string(pts.size()) + " frames.");
+    }
+    if (auto hit = cache.find(index)) {
+        ++stats.cacheHits;
+        return hit;
+    }
+    // Go on from where the decoder is when the target lies ahead and no keyframe comes between
+    // (decoding on costs no more than starting from that keyframe), else jump back to the
+    // keyframe before the target.
+    const std::size_t k = keyframeBefore(index);
+    const bool ahead = lastDecoded ? (*lastDecoded + 1 >= k && *lastDecoded < index)
+                                   : (seekedTo && *seekedTo == k && !draining);
+    if (!ahead) {
+        seekToKeyframeBefore(index);
+    }
+    bool retried = false;
+    for (;;) {
+        if (!decodeNext(index)) {
+            failAt(index, "the video ends before this frame; the file may be cut short.");
+        }
+        const std::int64_t p = decoded->best_effort_timestamp != AV_NOPTS_VALUE
+                                   ? decoded->best_effort_timestamp
+                                   : decoded->pts;
+        const std::optional<std::size_t> at = indexOfPts(p);
+        if (!at) {
+            continue; // a picture the index left out (damaged, or outside an edit list)
+        }
+        if (!lastDecoded && *at > index && !retried) {
+            // The container seeked past the target: go back one more keyframe.
+            retried = true;
+            seekToKeyframeBefore(keyframeBefore(index) > 0 ? keyframeBefore(index) - 1 : 0);
+            continue;
+        }
+        lastDecoded = *at;
+        if (*at + kCacheBehind >= index || *at >= index) {
+            std::shared_ptr<VideoFrame> rgb = toRgb(decoded.get());
+            cache.insert(*at, rgb);
+            if (*at >= index) {
+                return rgb;
+            }
+        }
+    }
+}
+
+VideoReader::VideoReader(const std::filesystem::path& file)
+    : VideoReader(file, Options{})
+{
+}
+
+VideoReader::VideoReader(const std::filesystem::path& file, const Options& options)
+    : impl_(std::make_unique<Impl>())
+{
+    impl_->file = file;
+    impl_->options = options;
+    impl_->cache = VideoFrameCache(options.cacheFrames);
+    impl_->open();
+}
+
+VideoReader::~VideoReader() = default;
+
+const std::filesystem::path& VideoReader::file() const
+{
+    return impl_->file;
+}
+const VideoInfo& VideoReader::info() const
+{
+    return impl_->info;
+}
+const std::vector<TimeNs>& VideoReader::frameTimes() const
+{
+    return impl_->times;
+}
+TimeNs VideoReader::endTime() const
+{
+    return impl_->times.back() + impl_->frameInterval;
+}
+
+std::optional<std::size_t> VideoReader::frameAt(TimeNs videoTime) const
+{
+    const std::vector<TimeNs>& t = impl_->times;
+    if (videoTime < 0 || videoTime >= endTime()) {
+        return std::nullopt;
+    }
+    const auto it = std::upper_bound(t.begin(), t.end(), videoTime);
+    return static_cast<std::size_t>(it - t.begin()) - 1;
+}
+
+std::shared_ptr<const VideoFrame> VideoReader::frame(std::size_t index)
+{
+    return impl_->frame(index);
+}
+const std::vector<std::string>& VideoReader::warnings() const
+{
+    return impl_->warnings;
+}
+const VideoReader::Statistics& VideoReader::statistics() const
+{
+    return impl_->stats;
+}
+
+} // namespace inertialab

@@ -1,0 +1,24 @@
+#pragma once
+
+#include "core/Time.h"
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace inertialab {
+
+/// The user's video offsets for a session, by the video's file as session.json names it
+/// (e.g. "videos/front.mp4"): processing/video-sync.json (docs/session-format.md). They replace
+/// the manifest's offsets, which are what the recording set-up wrote and are never changed.
+struct VideoSyncSettings {
+    std::map<std::string, TimeNs> offsets;
+
+    static std::filesystem::path pathIn(const std::filesystem::path& sessionFolder);
+    /// Atomic (write, fsync, rename); creates the folder.
+    void save(const std::filesystem::path& file) const;
+    /// No file: no offsets. Throws FormatError naming the file when it is not a video-sync file.
+    static VideoSyncSettings load(const std::filesystem::path& file);
+};
+
+} // namespace inertialab
