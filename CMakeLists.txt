@@ -35,7 +35,8 @@ if(INERTIALAB_BUILD_GUI)
   # VTK's config refers to VTK::mpi; it resolves only after MPI's C component is found.
   find_package(MPI COMPONENTS C)
   find_package(VTK 9.1 REQUIRED COMPONENTS
-    CommonCore CommonDataModel FiltersSources RenderingCore RenderingOpenGL2
+    CommonCore CommonDataModel CommonTransforms FiltersCore FiltersGeneral FiltersSources
+    RenderingCore RenderingOpenGL2
     RenderingAnnotation InteractionStyle RenderingFreeType)
   find_package(QCustomPlotQt6 REQUIRED)
 endif()

@@ -55,6 +55,7 @@ add_library(inertialab_core STATIC
   orientation/SingleOrderEstimator.cpp
   simulate/AdlLibrary.cpp
   simulate/BvhMotion.cpp
+  simulate/LabCameraRig.cpp
   simulate/NodeClock.cpp
   simulate/NodeErrorModel.cpp
   simulate/NodeMount.cpp
@@ -71,6 +72,7 @@ add_library(inertialab_core STATIC
   video/FFmpegText.cpp
   video/FrameCounterStamp.cpp
   video/VideoFrameCache.cpp
+  video/VideoMotionOnset.cpp
   video/VideoReader.cpp
   video/VideoSyncSettings.cpp
   video/VideoWriter.cpp

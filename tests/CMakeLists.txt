@@ -38,6 +38,9 @@ target_compile_definitions(tst_cli PRIVATE INERTIALAB_TEST_DATA="${CMAKE_CURRENT
 set_property(TEST tst_cli APPEND PROPERTY ENVIRONMENT "INERTIALAB_DEMO=${INERTIALAB_DEMO_DIR}")
 
 if(INERTIALAB_BUILD_GUI)
+  # render-video needs the X server xvfb-run provides.
+  inertialab_add_test(tst_lab_video app/tst_lab_video.cpp LABELS cli)
+  add_dependencies(tst_lab_video inertialab-cli)
   inertialab_add_test(tst_main_window app/tst_main_window.cpp LIBS inertialab_app LABELS gui)
   # Mesa's llvmpipe driver is unloaded at exit, so LeakSanitizer sees its allocations under an
   # "<unknown module>" that no suppression can name: leak checking is off for GUI processes only

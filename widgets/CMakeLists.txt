@@ -18,3 +18,16 @@ target_link_libraries(inertialab_widgets
          VTK::RenderingFreeType)
 vtk_module_autoinit(TARGETS inertialab_widgets MODULES
   VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+
+# The synthetic lab cameras' scene: VTK without Qt, so inertialab-cli can render videos.
+add_library(inertialab_lab_scene STATIC
+  lab/LabMannequin.cpp
+  lab/LabSceneRenderer.cpp
+)
+target_link_libraries(inertialab_lab_scene
+  PUBLIC inertialab_core
+         VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersCore
+         VTK::FiltersGeneral VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2
+         VTK::RenderingFreeType)
+vtk_module_autoinit(TARGETS inertialab_lab_scene MODULES VTK::RenderingOpenGL2
+  VTK::RenderingFreeType)

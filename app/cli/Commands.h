@@ -78,6 +78,21 @@ struct SimulateDriftOptions {
     std::filesystem::path output;
 };
 
+struct RenderVideoOptions {
+    std::filesystem::path session;
+    bool front = true;
+    bool side = true;
+    int width = 1280;
+    int height = 720;
+    int framesPerSecond = 30;
+    double frontOffsetS = -1.5; ///< session time of the front video's first frame, s
+    double sideOffsetS = -0.9;  ///< the side camera starts a little later
+    double tailS = 1.0;         ///< filmed after the recording ends, s
+    double keyframeIntervalS = 2.0;
+    int quality = 23; ///< x264 CRF
+    bool json = false;
+};
+
 /// Each returns the process exit code; errors propagate as inertialab::Error.
 int runInspect(const InspectOptions& options);
 int runCalibrate(const CalibrateOptions& options);
@@ -88,5 +103,7 @@ int runBenchmarkBroad(const BenchmarkBroadOptions& options);
 int runBenchmarkSessions(const BenchmarkSessionsOptions& options);
 int runEvaluate(const EvaluateOptions& options);
 int runSimulateDrift(const SimulateDriftOptions& options);
+/// Only in builds with the GUI (it renders with VTK).
+int runRenderVideo(const RenderVideoOptions& options);
 
 } // namespace inertialab::cli

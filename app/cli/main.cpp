@@ -137,6 +137,42 @@ int run(int argc, char** argv)
                           "Do not hold the headings together across knees and elbows");
     evaluateCmd->add_flag("--json", evaluate.json, "Print a JSON object (docs/cli.md)");
 
+#ifdef INERTIALAB_HAVE_LAB_SCENE
+    RenderVideoOptions render;
+    auto* renderCmd = app.add_subcommand(
+        "render-video", "Film a simulated session's ground truth with the lab's front and side "
+                        "cameras: H.264 videos with a burned-in frame counter (docs/video.md)");
+    renderCmd->add_option("SESSION", render.session, "Session folder with ground_truth/")
+        ->required();
+    renderCmd->add_option("--width", render.width, "Picture width, pixels (even)")
+        ->capture_default_str()
+        ->check(CLI::Range(64, 3840));
+    renderCmd->add_option("--height", render.height, "Picture height, pixels (even)")
+        ->capture_default_str()
+        ->check(CLI::Range(64, 2160));
+    renderCmd->add_option("--fps", render.framesPerSecond, "Frames per second")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 240));
+    renderCmd
+        ->add_option("--front-offset", render.frontOffsetS,
+                     "Session time of the front video's first frame, s (negative: before the "
+                     "sensors)")
+        ->capture_default_str();
+    renderCmd->add_option("--side-offset", render.sideOffsetS, "The same for the side video, s")
+        ->capture_default_str();
+    renderCmd->add_option("--keyframe", render.keyframeIntervalS, "Keyframe interval, s")
+        ->capture_default_str()
+        ->check(CLI::Range(0.04, 60.0));
+    renderCmd->add_option("--crf", render.quality, "x264 quality (lower is better)")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 51));
+    bool onlyFront = false;
+    bool onlySide = false;
+    renderCmd->add_flag("--front-only", onlyFront, "Render the front camera only");
+    renderCmd->add_flag("--side-only", onlySide, "Render the side camera only");
+    renderCmd->add_flag("--json", render.json, "Print a JSON object");
+#endif
+
     CLI11_PARSE(app, argc, argv);
     try {
         if (*inspectCmd) {
@@ -166,6 +202,16 @@ int run(int argc, char** argv)
         if (*driftSimCmd) {
             return runSimulateDrift(simulateDrift);
         }
+#ifdef INERTIALAB_HAVE_LAB_SCENE
+        if (*renderCmd) {
+            if ((render.width % 2) != 0 || (render.height % 2) != 0) {
+                throw inertialab::Error("--width and --height must be even (H.264's 4:2:0).");
+            }
+            render.front = !onlySide;
+            render.side = !onlyFront;
+            return runRenderVideo(render);
+        }
+#endif
     } catch (const inertialab::Error& e) {
         std::cerr << "error: " << e.what() << '\n';
         return 1;

@@ -14,6 +14,34 @@ namespace inertialab {
 
 namespace {
 
+// One CSV line of exactly `count` finite numbers into `values`; FormatError naming the line
+// otherwise.
+void readNumbers(std::string_view line, double* values, std::size_t count,
+                 const std::filesystem::path& file, std::int64_t lineNumber)
+{
+    std::size_t column = 0;
+    const char* p = line.data();
+    const char* end = line.data() + line.size();
+    while (column < count) {
+        const auto [next, ec] = std::from_chars(p, end, values[column]);
+        if (ec != std::errc() || (next != end && *next != ',')) {
+            throw FormatError("value " + std::to_string(column + 1) +
+                                  " is not a number; expected " + std::to_string(count) +
+                                  " numbers.",
+                              file, lineNumber, Error::Where::Line);
+        }
+        ++column;
+        p = next == end ? end : next + 1;
+        if (next == end) {
+            break;
+        }
+    }
+    if (column != count || p != end) {
+        throw FormatError("expected " + std::to_string(count) + " values.", file, lineNumber,
+                          Error::Where::Line);
+    }
+}
+
 std::filesystem::path truthFolder(const std::filesystem::path& session)
 {
     return session / "ground_truth";
@@ -117,27 +145,7 @@ GroundTruth GroundTruth::load(const std::filesystem::path& sessionFolder)
         if (line.empty()) {
             continue;
         }
-        std::size_t column = 0;
-        const char* p = line.data();
-        const char* end = line.data() + line.size();
-        while (column < kColumns) {
-            const auto [next, ec] = std::from_chars(p, end, values[column]);
-            if (ec != std::errc() || (next != end && *next != ',')) {
-                throw FormatError("value " + std::to_string(column + 1) +
-                                      " is not a number; expected " + std::to_string(kColumns) +
-                                      " numbers.",
-                                  csvFile, lines.lineNumber(), Error::Where::Line);
-            }
-            ++column;
-            p = next == end ? end : next + 1;
-            if (next == end) {
-                break;
-            }
-        }
-        if (column != kColumns || p != end) {
-            throw FormatError("expected " + std::to_string(kColumns) + " values.", csvFile,
-                              lines.lineNumber(), Error::Where::Line);
-        }
+        readNumbers(line, values, kColumns, csvFile, lines.lineNumber());
         for (const double v : values) {
             if (!std::isfinite(v)) {
                 throw FormatError("every value should be a finite number.", csvFile,
@@ -166,7 +174,52 @@ GroundTruth GroundTruth::load(const std::filesystem::path& sessionFolder)
                               "; it was cut short or does not belong to this session.",
                           csvFile);
     }
+    truth.loadRoots(truthFolder(sessionFolder) / "joints.csv");
     return truth;
+}
+
+void GroundTruth::loadRoots(const std::filesystem::path& csvFile)
+{
+    // joints.csv: frame, time_ns, then x y z per point; the hip centre comes first.
+    if (!std::filesystem::exists(csvFile)) {
+        return;
+    }
+    const std::string text = TextFile::readAll(csvFile);
+    TextFile::LineCursor lines(text);
+    constexpr std::string_view kHead = "frame,time_ns,hip_centre_x,hip_centre_y,hip_centre_z";
+    if (!lines.next() || lines.line().substr(0, kHead.size()) != kHead) {
+        throw FormatError("the header should start \"" + std::string(kHead) + "\".", csvFile, 1,
+                          Error::Where::Line);
+    }
+    const auto columns =
+        static_cast<std::size_t>(std::count(lines.line().begin(), lines.line().end(), ',')) + 1;
+    std::vector<double> values(columns);
+    std::vector<Eigen::Vector3d> roots;
+    while (lines.next()) {
+        if (lines.line().empty()) {
+            continue;
+        }
+        readNumbers(lines.line(), values.data(), columns, csvFile, lines.lineNumber());
+        roots.emplace_back(values[2], values[3], values[4]);
+    }
+    if (roots.size() != frames()) {
+        throw FormatError("the file has " + std::to_string(roots.size()) +
+                              " frames but segments.csv has " + std::to_string(frames()) + ".",
+                          csvFile);
+    }
+    roots_ = std::move(roots);
+}
+
+Eigen::Vector3d GroundTruth::rootAt(double timeS) const
+{
+    if (roots_.empty()) {
+        return Eigen::Vector3d::Zero();
+    }
+    const double f = std::clamp(timeS * rateHz_, 0.0, static_cast<double>(roots_.size() - 1));
+    const auto i = static_cast<std::size_t>(f);
+    const std::size_t j = std::min(i + 1, roots_.size() - 1);
+    const double w = f - static_cast<double>(i);
+    return (1.0 - w) * roots_[i] + w * roots_[j];
 }
 
 } // namespace inertialab

@@ -51,11 +51,17 @@ public:
     }
     /// Segment to earth at a session time between frames (s, held at the ends), by slerp.
     Eigen::Quaterniond segmentAt(Segment s, double timeS) const;
+    /// The hip centre (joints.csv, earth frame, m) at a session time, linear between frames and
+    /// held at the ends; the origin when the folder has no joints.csv.
+    Eigen::Vector3d rootAt(double timeS) const;
 
 private:
+    void loadRoots(const std::filesystem::path& csvFile);
+
     double rateHz_ = 50.0;
     std::vector<GroundTruthNode> nodes_;
     std::vector<Eigen::Quaterniond> segments_; ///< frame-major, kAllSegments order
+    std::vector<Eigen::Vector3d> roots_;       ///< hip centre per frame, m
 };
 
 } // namespace inertialab

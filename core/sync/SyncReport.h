@@ -1,9 +1,11 @@
 #pragma once
 
+#include "core/Time.h"
 #include "core/io/BodyLocation.h"
 #include "core/io/CounterClock.h"
 #include "core/sync/ZeroErrorCompensation.h"
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json_fwd.hpp>
@@ -50,6 +52,15 @@ struct SyncReport {
     std::int64_t commonEndSample = 0;   ///< exclusive
     std::vector<NodeSyncReport> nodes;
 
+    /// Session time (from the first sample of the node that started first, the origin videos'
+    /// offsets and the simulator's truth use) of a node's first motion start, ns.
+    TimeNs motionStartTime(const NodeSyncReport& node) const
+    {
+        return sampleTime(node.delaySamples + static_cast<std::int64_t>(node.motionStartSample));
+    }
+    /// Session time of the synchronized streams' sample 0 (the workbench timeline's 0), ns.
+    TimeNs commonBeginTime() const { return sampleTime(commonBeginSample); }
+
     nlohmann::json toJson() const;
     static SyncReport fromJson(const nlohmann::json& json);
 
@@ -60,6 +71,12 @@ struct SyncReport {
     void save(const std::filesystem::path& file) const;
     /// Throws Error naming the file when it cannot be read or is not a report.
     static SyncReport load(const std::filesystem::path& file);
+
+private:
+    TimeNs sampleTime(std::int64_t sample) const
+    {
+        return static_cast<TimeNs>(std::llround(static_cast<double>(sample) * 1e9 / rateHz));
+    }
 };
 
 } // namespace inertialab

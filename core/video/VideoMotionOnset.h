@@ -1,0 +1,31 @@
+#pragma once
+
+#include "core/video/VideoReader.h"
+
+#include <cstddef>
+#include <optional>
+
+namespace inertialab {
+
+/// The first frame where something in the picture moves after a still start: what a person
+/// marks as "the first foot lift" when aligning a video on an event. A pixel counts as changed
+/// when its luma differs from the first frame's by more than `lumaStep`; the picture moves when
+/// more than `changedFraction` of the pixels examined have changed. The burned-in counter's box
+/// at the top and a caption strip at the bottom (both change every frame) are left out.
+class VideoMotionOnset {
+public:
+    struct Params {
+        int lumaStep = 24;             ///< of 255
+        double changedFraction = 2e-4; ///< of the pixels examined (180 of 921,600 at 720p)
+        double captionFraction = 0.08; ///< bottom strip left out, of the height
+    };
+
+    /// Scans from frame `from` (the still reference) for at most `maxFrames`; empty when
+    /// nothing moves.
+    static std::optional<std::size_t> find(VideoReader& reader, std::size_t from = 0,
+                                           std::size_t maxFrames = 30 * 120);
+    static std::optional<std::size_t> find(VideoReader& reader, const Params& params,
+                                           std::size_t from, std::size_t maxFrames);
+};
+
+} // namespace inertialab
