@@ -28,6 +28,9 @@ if(INERTIALAB_BUILD_GUI)
     ScrubBenchmark.cpp
     SessionDocument.cpp
     SyncReportDialog.cpp
+    VideoDecodeJob.cpp
+    VideoOffsetCommand.cpp
+    VideoPanel.cpp
     PoseJob.cpp
     SessionLoader.cpp
   )

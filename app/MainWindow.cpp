@@ -5,11 +5,14 @@
 #include "app/PoseJob.h"
 #include "app/SessionLoader.h"
 #include "app/SyncReportDialog.h"
+#include "app/VideoOffsetCommand.h"
+#include "app/VideoPanel.h"
 #include "core/Error.h"
 #include "core/analysis/RestPhases.h"
 #include "core/body/MountingSettings.h"
 #include "core/body/NodePlacement.h"
 #include "core/io/GroundTruth.h"
+#include "core/video/VideoSyncSettings.h"
 #include "widgets/MountingPanel.h"
 #include "widgets/NodePalette.h"
 #include "widgets/SignalPlotWidget.h"
@@ -149,6 +152,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(timeline_, &TimelineController::cursorChanged, plot_, &SignalPlotWidget::setCursor);
     connect(plot_, &TimeSeriesPlot::seekRequested, timeline_, &TimelineController::setCursor);
     connect(timeline_, &TimelineController::cursorChanged, this, &MainWindow::showFrame);
+    connect(timeline_, &TimelineController::cursorChanged, video_, &VideoPanel::showTime);
     connect(poseJob_, &PoseJob::progress, this, [this](int done, int total) {
         progress_->setRange(0, total);
         progress_->setValue(done);
@@ -222,11 +226,13 @@ void MainWindow::buildDocks()
         }
     });
 
-    videoNote_ = new QLabel(tr("No session open."), this);
-    videoNote_->setObjectName("videoNote");
-    videoNote_->setAlignment(Qt::AlignCenter);
-    videoNote_->setWordWrap(true);
-    videoNote_->setStyleSheet(noteStyle());
+    video_ = new VideoPanel(this);
+    video_->setObjectName("videoPanel");
+    connect(video_, &VideoPanel::offsetEdited, this, [this](int camera, qint64 before, qint64 after) {
+        undo_->push(new VideoOffsetCommand(camera, before, after, [this](int c, TimeNs offset) {
+            video_->setOffset(c, offset);
+        }));
+    });
     annotationNote_ = new QLabel(tr("No session open."), this);
     annotationNote_->setObjectName("annotationNote");
     annotationNote_->setAlignment(Qt::AlignCenter);
@@ -245,7 +251,7 @@ void MainWindow::buildDocks()
         addDock(tr("Signals"), "signalsDock", signalsPanel, Qt::RightDockWidgetArea);
     QDockWidget* nodesDock =
         addDock(tr("Nodes"), "nodesDock", nodeTable_, Qt::BottomDockWidgetArea);
-    QDockWidget* videoDock = addDock(tr("Video"), "videoDock", videoNote_, Qt::RightDockWidgetArea);
+    QDockWidget* videoDock = addDock(tr("Video"), "videoDock", video_, Qt::RightDockWidgetArea);
     QDockWidget* annotationsDock =
         addDock(tr("Annotations"), "annotationsDock", annotationNote_, Qt::BottomDockWidgetArea);
     mounting_ = new MountingPanel(this);
@@ -266,7 +272,7 @@ void MainWindow::buildDocks()
     tabifyDockWidget(nodesDock, annotationsDock);
     nodesDock->raise();
     resizeDocks({signalsDock}, {620}, Qt::Horizontal);
-    resizeDocks({signalsDock, videoDock}, {640, 220}, Qt::Vertical);
+    resizeDocks({signalsDock, videoDock}, {520, 340}, Qt::Vertical);
     resizeDocks({nodesDock}, {230}, Qt::Vertical);
 }
 
@@ -612,10 +618,7 @@ void MainWindow::onLoaded(const std::shared_ptr<const SessionDocument>& document
         showNode(0);
     }
 
-    videoNote_->setText(m.videos.empty() ? tr("This session has no videos.")
-                                         : tr("This session lists %1 video file(s); this version "
-                                              "of InertiaLab does not play them yet.")
-                                               .arg(m.videos.size()));
+    showVideos();
     annotationNote_->setText(m.annotationsFile ? tr("This session has an annotations file; this "
                                                     "version of InertiaLab does not show it yet.")
                                                : tr("This session has no annotations."));
@@ -648,6 +651,50 @@ void MainWindow::onLoaded(const std::shared_ptr<const SessionDocument>& document
     rememberRecent(folder);
     startPose();
     emit sessionLoaded();
+}
+
+void MainWindow::showVideos()
+{
+    const SessionManifest& m = document_->session.manifest();
+    std::map<std::string, TimeNs> saved;
+    const auto file = VideoSyncSettings::pathIn(document_->session.folder());
+    try {
+        saved = VideoSyncSettings::load(file).offsets;
+    } catch (const Error& e) {
+        statusBar()->showMessage(tr("Video offsets not read: %1").arg(e.what()));
+    }
+    std::vector<VideoPanel::Source> sources;
+    for (const ManifestVideo& v : m.videos) {
+        VideoPanel::Source s;
+        s.view = QString::fromStdString(v.view);
+        s.file = v.file.generic_string();
+        s.path = QString::fromStdString((document_->session.folder() / v.file).string());
+        const auto it = saved.find(s.file);
+        s.offset = it != saved.end() ? it->second : v.offset;
+        sources.push_back(std::move(s));
+    }
+    // The data's events to align a video on: each node's first motion start (eq 6.1).
+    std::vector<VideoPanel::Event> events;
+    TimeNs origin = 0;
+    if (document_->sync) {
+        const SyncReport& r = *document_->sync;
+        origin = r.commonBeginTime();
+        for (const NodeSyncReport& n : r.nodes) {
+            const TimeNs t = r.motionStartTime(n);
+            events.push_back({tr("%1 (node %2) starts moving, %3")
+                                  .arg(QString::fromStdString(toLabel(n.location)))
+                                  .arg(n.id)
+                                  .arg(QString::fromStdString(formatTime(t - origin))),
+                              t});
+        }
+        std::sort(events.begin(), events.end(),
+                  [](const auto& a, const auto& b) { return a.sessionTime < b.sessionTime; });
+        if (!events.empty()) {
+            events.front().label += tr(" (the first)");
+        }
+    }
+    video_->setSession(sources, origin, std::move(events));
+    video_->showTime(timeline_->cursor());
 }
 
 void MainWindow::setEstimator(const QString& id)
@@ -716,6 +763,10 @@ bool MainWindow::saveSettings()
     const auto file = MountingSettings::pathIn(document_->session.folder());
     try {
         MountingSettings{corrections_}.save(file);
+        if (video_->cameraCount() > 0) {
+            VideoSyncSettings{video_->offsets()}.save(
+                VideoSyncSettings::pathIn(document_->session.folder()));
+        }
     } catch (const Error& e) {
         QMessageBox::warning(this, tr("Settings not saved"), QString::fromStdString(e.what()));
         return false;
@@ -738,9 +789,9 @@ void MainWindow::closeEvent(QCloseEvent* event)
 {
     if (!undo_->isClean()) {
         const auto answer = QMessageBox::question(
-            this, tr("Unsaved mounting corrections"),
-            tr("The mounting corrections have changed. Save them with the session's processing "
-               "settings?"),
+            this, tr("Unsaved processing settings"),
+            tr("The mounting corrections or video offsets have changed. Save them with the "
+               "session's processing settings?"),
             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
         if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !saveSettings())) {
             event->ignore();

@@ -28,6 +28,7 @@ class SyncReportDialog;
 class SignalPlotWidget;
 class TimelineBar;
 class TimelineController;
+class VideoPanel;
 class VtkSceneWidget;
 
 /// The workbench frame: the 3D view with the timeline under it, docks for signals, nodes, video
@@ -62,6 +63,7 @@ public:
     TimelineBar* timelineBar() const { return timelineBar_; }
     QComboBox* estimatorChoice() const { return estimatorChoice_; }
     MountingPanel* mountingPanel() const { return mounting_; }
+    VideoPanel* videoPanel() const { return video_; }
     QComboBox* compareChoice() const { return compareChoice_; }
     /// The comparison body per frame (a second estimator or the truth); null without one.
     const std::vector<BodyPose>* comparison() const { return comparison_.get(); }
@@ -72,8 +74,8 @@ public:
     void setSideBySide(bool sideBySide);
     QUndoStack* undoStack() const { return undo_; }
     const std::map<int, MountingCorrection>& corrections() const { return corrections_; }
-    /// Ctrl+S: the processing settings (mounting corrections) into the session's processing
-    /// folder, atomically. False (and a message) when it cannot be written.
+    /// Ctrl+S: the processing settings (mounting corrections, video offsets) into the session's
+    /// processing folder, atomically. False (and a message) when it cannot be written.
     bool saveSettings();
     /// The window's size and dock layout as the user left them (kept when the window closes).
     void restoreLayout();
@@ -117,6 +119,7 @@ private:
     void fillNodeTable();
     void rememberRecent(const QString& folder);
     void rebuildRecentMenu();
+    void showVideos();
 
     std::shared_ptr<const SessionDocument> document_;
     TimelineController* timeline_;
@@ -126,7 +129,7 @@ private:
     SignalPlotWidget* plot_ = nullptr;
     QComboBox* nodeChoice_ = nullptr;
     QTableWidget* nodeTable_ = nullptr;
-    QLabel* videoNote_ = nullptr;
+    VideoPanel* video_ = nullptr;
     QLabel* annotationNote_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QMenu* recentMenu_ = nullptr;

@@ -8,6 +8,7 @@ add_library(inertialab_widgets STATIC
   TimeSeriesPlot.cpp
   TimelineBar.cpp
   TimelineController.cpp
+  VideoView.cpp
   VtkSceneWidget.cpp
 )
 target_link_libraries(inertialab_widgets

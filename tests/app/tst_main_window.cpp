@@ -1,8 +1,13 @@
 // Drives the real workbench window under Xvfb as a user would.
 #include "app/MainWindow.h"
 #include "app/SyncReportDialog.h"
+#include "app/VideoPanel.h"
 #include "core/body/MountingSettings.h"
 #include "core/body/NodePlacement.h"
+#include "core/video/FrameCounterStamp.h"
+#include "core/video/VideoMotionOnset.h"
+#include "core/video/VideoReader.h"
+#include "core/video/VideoSyncSettings.h"
 #include "tests/support/TestSessionWriter.h"
 #include "widgets/BodyAvatar.h"
 #include "widgets/MountingPanel.h"
@@ -11,6 +16,7 @@
 #include "widgets/TimeSeriesPlot.h"
 #include "widgets/TimelineBar.h"
 #include "widgets/TimelineController.h"
+#include "widgets/VideoView.h"
 #include "widgets/VtkSceneWidget.h"
 
 #include <QComboBox>
@@ -39,7 +45,11 @@
 #include <qcustomplot.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
 #include <set>
 
 using namespace inertialab;
@@ -59,6 +69,32 @@ int distinctColours(const QImage& image, int cap = 64)
         }
     }
     return static_cast<int>(colours.size());
+}
+
+/// The burned-in counter of the picture a video view paints; -1 when it cannot be read.
+int counterShown(const VideoView* view)
+{
+    const QImage image = view->image().convertToFormat(QImage::Format_RGB888);
+    if (image.isNull()) {
+        return -1;
+    }
+    VideoFrame frame(image.width(), image.height());
+    for (int y = 0; y < image.height(); ++y) {
+        std::memcpy(frame.pixel(0, y), image.constScanLine(y),
+                    static_cast<std::size_t>(image.width()) * 3);
+    }
+    return FrameCounterStamp::read(frame).value_or(-1);
+}
+
+/// Waits until every camera paints the frame the cursor asks for.
+bool videosSettle(const VideoPanel* panel)
+{
+    QElapsedTimer clock;
+    clock.start();
+    while (!panel->isSettled() && clock.elapsed() < 20000) {
+        QTest::qWait(5);
+    }
+    return panel->isSettled();
 }
 
 /// Opens a session and waits until its body has been computed (or failed).
@@ -597,6 +633,161 @@ private slots:
         while (!w.isPoseSettled()) {
             QVERIFY(settled.wait(30000));
         }
+    }
+
+    void demoVideosShowTheFrameForTheCursor()
+    {
+        MainWindow w;
+        w.resize(1600, 1000);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        openAndWaitForPose(w, qEnvironmentVariable("INERTIALAB_DEMO"));
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        VideoPanel* panel = w.videoPanel();
+        QCOMPARE(panel->cameraCount(), 2);
+        QVERIFY(videosSettle(panel));
+        const TimeNs origin = w.document()->sync->commonBeginTime();
+        // Scrub to random times, forwards and back: each camera paints the frame whose interval
+        // holds the cursor's session time, and its burned-in counter says so.
+        std::mt19937 random(3);
+        TimelineController* t = w.timeline();
+        std::uniform_int_distribution<TimeNs> anyTime(t->range().begin, t->range().end - 1);
+        for (int k = 0; k < 12; ++k) {
+            const TimeNs at = anyTime(random);
+            t->setCursor(at);
+            QVERIFY(videosSettle(panel));
+            for (int c = 0; c < 2; ++c) {
+                const TimeNs videoTime = t->cursor() + origin - panel->offset(c);
+                const auto expected = static_cast<int>(std::floor(toSeconds(videoTime) * 30.0 + 1e-9));
+                QCOMPARE(counterShown(panel->view(c)), expected);
+                QVERIFY(panel->view(c)->caption().contains(QString("frame %1").arg(expected)));
+            }
+        }
+        // Side by side by default; stacked puts the side camera under the front one.
+        QVERIFY(panel->view(1)->mapTo(panel, QPoint()).x() > panel->view(0)->mapTo(panel, QPoint()).x());
+        panel->findChild<QComboBox*>("videoLayout")->setCurrentIndex(1);
+        QTest::qWait(50);
+        QVERIFY(panel->view(1)->mapTo(panel, QPoint()).y() > panel->view(0)->mapTo(panel, QPoint()).y());
+        // Playing moves the pictures on with the cursor.
+        t->setCursor(t->range().begin + 60 * kNanosPerSecond);
+        QVERIFY(videosSettle(panel));
+        const int before = counterShown(panel->view(0));
+        t->play();
+        QTest::qWait(700);
+        t->pause();
+        QVERIFY(videosSettle(panel));
+        QVERIFY2(counterShown(panel->view(0)) > before + 5,
+                 qPrintable(QString::number(counterShown(panel->view(0)) - before)));
+        if (!qEnvironmentVariable("INERTIALAB_TEST_SHOTS").isEmpty()) {
+            w.grab().save(qEnvironmentVariable("INERTIALAB_TEST_SHOTS") + "/videos.png");
+        }
+    }
+
+    void videoOffsetIsNudgedAlignedUndoneAndSaved()
+    {
+        QTemporaryDir dir;
+        std::filesystem::copy(qEnvironmentVariable("INERTIALAB_DEMO").toStdString(),
+                              dir.path().toStdString(), std::filesystem::copy_options::recursive);
+        std::filesystem::remove_all(dir.path().toStdString() + "/processing");
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        openAndWaitForPose(w, dir.path());
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        VideoPanel* panel = w.videoPanel();
+        QCOMPARE(panel->cameraCount(), 2);
+        QVERIFY(videosSettle(panel));
+        const TimeNs trueOffset = panel->offset(0);
+        TimelineController* t = w.timeline();
+        t->setCursor(t->range().begin + 40 * kNanosPerSecond);
+        QVERIFY(videosSettle(panel));
+        const int shown = counterShown(panel->view(0));
+        // +1 frame: the video moves a frame later against the data, so the cursor shows the
+        // frame before.
+        QTest::mouseClick(panel->findChild<QToolButton*>("videoNudgeAhead_front"), Qt::LeftButton);
+        QVERIFY(videosSettle(panel));
+        QCOMPARE(counterShown(panel->view(0)), shown - 1);
+        QVERIFY(w.windowTitle().endsWith(" *"));
+        w.undoStack()->undo();
+        QVERIFY(videosSettle(panel));
+        QCOMPARE(panel->offset(0), trueOffset);
+        QCOMPARE(counterShown(panel->view(0)), shown);
+
+        // A camera whose offset nobody knew: typed as 0.
+        auto* box = panel->findChild<QDoubleSpinBox*>("videoOffset_front");
+        box->setValue(0.0);
+        QCOMPARE(panel->offset(0), TimeNs{0});
+        // Scrub until the video shows the first movement (found here by looking at the
+        // pictures, as a person would), then align it on the data's first motion start.
+        VideoReader reader(dir.filePath("videos/front.mp4").toStdString());
+        const auto moved = VideoMotionOnset::find(reader);
+        QVERIFY(moved);
+        const TimeNs origin = w.document()->sync->commonBeginTime();
+        t->setCursor(reader.frameTimes()[*moved] + panel->offset(0) - origin + kNanosPerMilli);
+        QVERIFY(videosSettle(panel));
+        QCOMPARE(panel->shownFrame(0), std::optional<std::size_t>(*moved));
+        auto* align = panel->findChild<QToolButton*>("videoAlign_front");
+        QVERIFY(align && align->menu() && !align->menu()->actions().isEmpty());
+        QAction* first = align->menu()->actions().front();
+        QVERIFY(first->text().contains("the first"));
+        first->trigger();
+        const double errorFrames = toSeconds(panel->offset(0) - trueOffset) * 30.0;
+        QVERIFY2(std::abs(errorFrames) <= 1.0, qPrintable(QString::number(errorFrames)));
+        QVERIFY(std::abs(box->value() - toSeconds(panel->offset(0))) <= 0.0005); // ms shown
+        // Ctrl+S keeps it in processing/video-sync.json; opening the session again restores it.
+        const TimeNs aligned = panel->offset(0);
+        QVERIFY(w.saveSettings());
+        const auto file = VideoSyncSettings::pathIn(dir.path().toStdString());
+        QCOMPARE(VideoSyncSettings::load(file).offsets.at("videos/front.mp4"), aligned);
+        MainWindow again;
+        openAndWaitForPose(again, dir.path());
+        QCOMPARE(again.videoPanel()->offset(0), aligned);
+        QCOMPARE(again.videoPanel()->offset(1), panel->offset(1));
+    }
+
+    void badVideosSayWhyAndTheRestWorks()
+    {
+        QTemporaryDir dir;
+        const std::filesystem::path folder = dir.path().toStdString();
+        nlohmann::json manifest = test::TestSessionWriter::write(folder, 3, 12.0);
+        std::filesystem::create_directories(folder / "videos");
+        std::ofstream(folder / "videos" / "empty.mp4").close();
+        {
+            // An MP4 cut in half: its index (written last) is gone.
+            const std::string demo =
+                qEnvironmentVariable("INERTIALAB_DEMO").toStdString() + "/videos/side.mp4";
+            std::ifstream in(demo, std::ios::binary);
+            std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+            std::ofstream(folder / "videos" / "half.mp4", std::ios::binary)
+                .write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
+        }
+        manifest["videos"] = nlohmann::json::array(
+            {{{"view", "front"}, {"file", "videos/missing.mp4"}, {"offset_ns", 0}},
+             {{"view", "side"}, {"file", "videos/empty.mp4"}, {"offset_ns", 0}},
+             {{"view", "top"}, {"file", "videos/half.mp4"}, {"offset_ns", 0}}});
+        test::TestSessionWriter::writeManifest(folder, manifest);
+        MainWindow w;
+        w.show();
+        openAndWaitForPose(w, dir.path());
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        VideoPanel* panel = w.videoPanel();
+        QCOMPARE(panel->cameraCount(), 3);
+        QVERIFY(videosSettle(panel));
+        QVERIFY2(panel->view(0)->message().contains("missing.mp4") &&
+                     panel->view(0)->message().contains("does not exist"),
+                 qPrintable(panel->view(0)->message()));
+        QVERIFY(panel->view(1)->message().contains("empty (0 bytes)"));
+        QVERIFY2(panel->view(2)->message().contains("half.mp4"), qPrintable(panel->view(2)->message()));
+        // The rest of the window works: the nodes are listed and the timeline scrubs.
+        QCOMPARE(w.nodeTable()->rowCount(), 3);
+        w.timeline()->setCursor(w.timeline()->range().begin + 5 * kNanosPerSecond);
+        QCOMPARE(w.timeline()->cursor(), w.timeline()->range().begin + 5 * kNanosPerSecond);
     }
 
     void demoSessionIsSynchronizedAndItsReportShown()

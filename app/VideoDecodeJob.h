@@ -1,0 +1,54 @@
+#pragma once
+
+#include "core/Time.h"
+#include "core/video/VideoReader.h"
+
+#include <QImage>
+#include <QObject>
+#include <QStringList>
+#include <QThread>
+
+#include <atomic>
+#include <memory>
+#include <vector>
+
+namespace inertialab {
+
+/// What opening a video found, handed from the decoding thread to the GUI.
+struct OpenedVideo {
+    VideoInfo info;
+    std::vector<TimeNs> frameTimes; ///< ns from the first frame
+    TimeNs endTime = 0;
+    QStringList warnings;
+};
+
+/// One video decoded on a thread of its own, so the GUI never waits for FFmpeg. request()
+/// asks for a frame; while one is being decoded, only the newest request is kept (scrubbing
+/// shows where the cursor is, not everywhere it has been).
+class VideoDecodeJob : public QObject {
+    Q_OBJECT
+public:
+    explicit VideoDecodeJob(QObject* parent = nullptr);
+    ~VideoDecodeJob() override;
+
+    /// Opens the file on the decoding thread: opened() or failed() follows.
+    void open(const QString& file);
+    void request(std::size_t index);
+
+signals:
+    void opened(std::shared_ptr<const OpenedVideo> video);
+    void failed(const QString& message);
+    /// `decodeMs`: how long the decoding took on its thread.
+    void frameReady(qint64 index, const QImage& image, double decodeMs);
+
+private:
+    class Worker;
+    QThread thread_;
+    Worker* worker_;
+    std::atomic<qint64> pending_{-1};
+    std::atomic<bool> scheduled_{false};
+};
+
+} // namespace inertialab
+
+Q_DECLARE_METATYPE(std::shared_ptr<const inertialab::OpenedVideo>)
