@@ -31,6 +31,7 @@ if(INERTIALAB_BUILD_GUI)
     VideoDecodeJob.cpp
     VideoOffsetCommand.cpp
     VideoPanel.cpp
+    PlaybackBenchmark.cpp
     PoseJob.cpp
     SessionLoader.cpp
   )

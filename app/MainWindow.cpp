@@ -228,11 +228,12 @@ void MainWindow::buildDocks()
 
     video_ = new VideoPanel(this);
     video_->setObjectName("videoPanel");
-    connect(video_, &VideoPanel::offsetEdited, this, [this](int camera, qint64 before, qint64 after) {
-        undo_->push(new VideoOffsetCommand(camera, before, after, [this](int c, TimeNs offset) {
-            video_->setOffset(c, offset);
-        }));
-    });
+    connect(
+        video_, &VideoPanel::offsetEdited, this, [this](int camera, qint64 before, qint64 after) {
+            undo_->push(new VideoOffsetCommand(camera, before, after, [this](int c, TimeNs offset) {
+                video_->setOffset(c, offset);
+            }));
+        });
     annotationNote_ = new QLabel(tr("No session open."), this);
     annotationNote_->setObjectName("annotationNote");
     annotationNote_->setAlignment(Qt::AlignCenter);

@@ -1,6 +1,7 @@
 #include "app/ScreenshotTaker.h"
 
 #include "app/MainWindow.h"
+#include "app/VideoPanel.h"
 #include "widgets/TimelineController.h"
 
 #include <QApplication>
@@ -52,6 +53,12 @@ void ScreenshotTaker::settle()
 
 void ScreenshotTaker::capture()
 {
+    // The videos decode on their own threads: give them up to 5 s to show the cursor's frame.
+    if (!window_->videoPanel()->isSettled() && videoWaitMs_ < 5000) {
+        videoWaitMs_ += 20;
+        QTimer::singleShot(20, this, &ScreenshotTaker::capture);
+        return;
+    }
     const QPixmap pixmap = window_->grab();
     const bool saved = pixmap.save(file_, "PNG");
     // Says what was captured, for scripts and tests: the title names the open session.

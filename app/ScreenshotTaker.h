@@ -28,6 +28,7 @@ private:
     QString file_;
     std::optional<double> timeS_;
     bool sessionFailed_ = false;
+    int videoWaitMs_ = 0;
 };
 
 } // namespace inertialab

@@ -1,6 +1,7 @@
 #include "app/VideoDecodeJob.h"
 
 #include "core/Error.h"
+#include "core/video/VideoScaler.h"
 
 #include <QElapsedTimer>
 
@@ -42,21 +43,38 @@ public:
         clock.start();
         try {
             auto frame = reader_->frame(static_cast<std::size_t>(index));
-            // The QImage shares the decoded buffer; the last QImage copy frees the holder.
-            auto* holder = new std::shared_ptr<const VideoFrame>(frame);
-            const QImage image(
-                frame->rgb.data(), frame->width, frame->height, frame->width * 3,
-                QImage::Format_RGB888,
-                [](void* h) { delete static_cast<std::shared_ptr<const VideoFrame>*>(h); },
-                holder);
-            emit job_->frameReady(index, image, static_cast<double>(clock.nsecsElapsed()) / 1e6);
+            const QImage image = wrap(frame);
+            QImage fitted = image;
+            const QSize fit = image.size().scaled(
+                QSize(job_->fitWidth_.load(), job_->fitHeight_.load()), Qt::KeepAspectRatio);
+            if (!fit.isEmpty() && fit != image.size()) {
+                auto small = std::make_shared<const VideoFrame>(
+                    scaler_.scaled(*frame, fit.width(), fit.height()));
+                fitted = wrap(small);
+            }
+            emit job_->frameReady(index, image, fitted,
+                                  static_cast<double>(clock.nsecsElapsed()) / 1e6);
         } catch (const Error& e) {
             emit job_->failed(QString::fromStdString(e.what()));
         }
     }
 
 private:
+    /// A QImage over the frame's pixels, no copy; the last QImage copy releases the frame.
+    static QImage wrap(const std::shared_ptr<const VideoFrame>& frame)
+    {
+        auto* holder = new std::shared_ptr<const VideoFrame>(frame);
+        return {frame->rgb.data(),
+                frame->width,
+                frame->height,
+                frame->width * 3,
+                QImage::Format_RGB888,
+                [](void* h) { delete static_cast<std::shared_ptr<const VideoFrame>*>(h); },
+                holder};
+    }
+
     VideoDecodeJob* job_;
+    VideoScaler scaler_;
     std::unique_ptr<VideoReader> reader_;
 };
 
@@ -80,15 +98,18 @@ VideoDecodeJob::~VideoDecodeJob()
 void VideoDecodeJob::open(const QString& file)
 {
     pending_ = -1;
-    QMetaObject::invokeMethod(worker_, [w = worker_, file] { w->open(file); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, file] { w->open(file); }, Qt::QueuedConnection);
 }
 
-void VideoDecodeJob::request(std::size_t index)
+void VideoDecodeJob::request(std::size_t index, QSize fit)
 {
+    fitWidth_ = fit.width();
+    fitHeight_ = fit.height();
     pending_ = static_cast<qint64>(index);
     if (!scheduled_.exchange(true)) {
-        QMetaObject::invokeMethod(worker_, [w = worker_] { w->decodePending(); },
-                                  Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            worker_, [w = worker_] { w->decodePending(); }, Qt::QueuedConnection);
     }
 }
 

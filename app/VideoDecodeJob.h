@@ -5,6 +5,7 @@
 
 #include <QImage>
 #include <QObject>
+#include <QSize>
 #include <QStringList>
 #include <QThread>
 
@@ -33,19 +34,24 @@ public:
 
     /// Opens the file on the decoding thread: opened() or failed() follows.
     void open(const QString& file);
-    void request(std::size_t index);
+    /// `fit`: the size the picture is shown at; the frame also comes scaled to it (on the
+    /// decoding thread, so the GUI only copies pixels).
+    void request(std::size_t index, QSize fit);
 
 signals:
     void opened(std::shared_ptr<const OpenedVideo> video);
     void failed(const QString& message);
-    /// `decodeMs`: how long the decoding took on its thread.
-    void frameReady(qint64 index, const QImage& image, double decodeMs);
+    /// `image`: the frame at full size; `fitted`: scaled to the size asked for. `decodeMs`: how
+    /// long decoding (and scaling) took on its thread.
+    void frameReady(qint64 index, const QImage& image, const QImage& fitted, double decodeMs);
 
 private:
     class Worker;
     QThread thread_;
     Worker* worker_;
     std::atomic<qint64> pending_{-1};
+    std::atomic<int> fitWidth_{0};
+    std::atomic<int> fitHeight_{0};
     std::atomic<bool> scheduled_{false};
 };
 

@@ -28,6 +28,7 @@ struct VideoPanel::Camera {
     std::optional<std::size_t> wanted;
     std::optional<std::size_t> requested;
     std::optional<std::size_t> shown;
+    std::optional<DecodedFrame> ahead; ///< the frame after the one shown, decoded in advance
     bool broken = false;
     Statistics stats;
 };
@@ -124,7 +125,8 @@ void VideoPanel::setSession(const std::vector<Source>& sources, TimeNs timelineO
         row->addWidget(c->offsetBox);
         for (int step : {-1, 1}) {
             auto* nudge = new QToolButton(c->box);
-            nudge->setObjectName(QString("videoNudge%1_%2").arg(step < 0 ? "Back" : "Ahead", s.view));
+            nudge->setObjectName(
+                QString("videoNudge%1_%2").arg(step < 0 ? "Back" : "Ahead", s.view));
             nudge->setText(step < 0 ? tr("-1 frame") : tr("+1 frame"));
             nudge->setToolTip(step < 0 ? tr("Move the video one frame earlier against the data")
                                        : tr("Move the video one frame later against the data"));
@@ -173,24 +175,25 @@ void VideoPanel::setSession(const std::vector<Source>& sources, TimeNs timelineO
             cam->broken = true;
             cam->view->setMessage(message);
         });
-        connect(c->job, &VideoDecodeJob::frameReady, c->box,
-                [this, cam, index](qint64 frame, const QImage& image, double ms) {
-                    cam->requested.reset();
-                    cam->stats.decodeMs.push_back(ms);
-                    ++cam->stats.painted;
-                    const auto f = static_cast<std::size_t>(frame);
-                    cam->shown = f;
-                    QString caption = tr("frame %1  %2").arg(frame).arg(QString::fromStdString(
-                        formatTime(cam->video->frameTimes[f])));
-                    if (!cam->video->warnings.isEmpty()) {
-                        caption += tr("  (%1)").arg(cam->video->warnings.front());
-                    }
-                    cam->view->setImage(image, caption);
-                    emit frameShown(index, frame);
-                    if (cam->wanted && *cam->wanted != f) {
-                        request(*cam); // the cursor moved on while this one was decoded
-                    }
-                });
+        connect(
+            c->job, &VideoDecodeJob::frameReady, c->box,
+            [this, cam, index](qint64 frame, const QImage& image, const QImage& fitted, double ms) {
+                cam->requested.reset();
+                cam->stats.decodeMs.push_back(ms);
+                const auto f = static_cast<std::size_t>(frame);
+                if (cam->wanted && f == *cam->wanted + 1) {
+                    // Decoded ahead: painted by the tick that asks for it, together with
+                    // the avatar and plots (one window update, not one per camera).
+                    cam->ahead = DecodedFrame{f, image, fitted};
+                    return;
+                }
+                paint(*cam, index, {f, image, fitted});
+                if (cam->wanted && *cam->wanted != f) {
+                    request(*cam); // the cursor moved on while this one was decoded
+                } else {
+                    prefetch(*cam);
+                }
+            });
         c->job->open(s.path);
         cameras_.push_back(std::move(c));
     }
@@ -230,29 +233,59 @@ void VideoPanel::showTime(TimeNs timelineTime)
         if (t < 0 || t >= c->video->endTime) {
             c->wanted.reset();
             c->shown.reset();
-            c->view->setMessage(
-                t < 0 ? tr("The %1 video starts %2 s later.").arg(c->source.view).arg(
-                            toSeconds(-t), 0, 'f', 3)
-                      : tr("The %1 video ended %2 s earlier.")
-                            .arg(c->source.view)
-                            .arg(toSeconds(t - c->video->endTime), 0, 'f', 3));
+            c->view->setMessage(t < 0 ? tr("The %1 video starts %2 s later.")
+                                            .arg(c->source.view)
+                                            .arg(toSeconds(-t), 0, 'f', 3)
+                                      : tr("The %1 video ended %2 s earlier.")
+                                            .arg(c->source.view)
+                                            .arg(toSeconds(t - c->video->endTime), 0, 'f', 3));
             continue;
         }
         const auto at = std::upper_bound(times.begin(), times.end(), t);
         c->wanted = static_cast<std::size_t>(at - times.begin()) - 1;
-        if (c->wanted != c->shown && c->wanted != c->requested) {
+        if (c->wanted == c->shown) {
+            continue;
+        }
+        if (c->ahead && c->ahead->index == *c->wanted) {
+            const DecodedFrame ready = std::move(*c->ahead);
+            paint(*c, static_cast<int>(&c - cameras_.data()), ready);
+            prefetch(*c);
+        } else if (c->wanted != c->requested) {
             request(*c);
         }
     }
 }
 
+void VideoPanel::paint(Camera& c, int camera, const DecodedFrame& d)
+{
+    ++c.stats.painted;
+    c.shown = d.index;
+    c.ahead.reset();
+    QString caption = tr("frame %1  %2")
+                          .arg(d.index)
+                          .arg(QString::fromStdString(formatTime(c.video->frameTimes[d.index])));
+    if (!c.video->warnings.isEmpty()) {
+        caption += tr("  (%1)").arg(c.video->warnings.front());
+    }
+    c.view->setImage(d.image, caption, d.fitted);
+    emit frameShown(camera, static_cast<qint64>(d.index));
+}
+
+void VideoPanel::prefetch(Camera& c)
+{
+    if (c.shown && !c.requested && *c.shown + 1 < c.video->frameTimes.size()) {
+        c.requested = *c.shown + 1;
+        c.job->request(*c.requested, c.view->pictureSize());
+    }
+}
+
 void VideoPanel::request(Camera& c)
 {
-    if (c.requested) {
+    if (c.requested && (!c.shown || *c.requested != *c.shown + 1)) {
         ++c.stats.skipped; // replaced before it was painted
     }
     c.requested = c.wanted;
-    c.job->request(*c.wanted);
+    c.job->request(*c.wanted, c.view->pictureSize());
 }
 
 VideoView* VideoPanel::view(int camera) const

@@ -3,6 +3,7 @@
 #include "app/VideoDecodeJob.h"
 #include "core/Time.h"
 
+#include <QImage>
 #include <QWidget>
 
 #include <map>
@@ -31,10 +32,10 @@ class VideoPanel : public QWidget {
     Q_OBJECT
 public:
     struct Source {
-        QString view;       ///< "front", "side"
-        std::string file;   ///< as session.json names it (the key of the saved offsets)
-        QString path;       ///< absolute
-        TimeNs offset = 0;  ///< session time of the first frame, ns
+        QString view;      ///< "front", "side"
+        std::string file;  ///< as session.json names it (the key of the saved offsets)
+        QString path;      ///< absolute
+        TimeNs offset = 0; ///< session time of the first frame, ns
     };
     struct Event {
         QString label;
@@ -83,8 +84,16 @@ signals:
 
 private:
     struct Camera;
+    struct DecodedFrame {
+        std::size_t index = 0;
+        QImage image;
+        QImage fitted; ///< scaled to the view on the decoding thread
+    };
     void layoutCameras();
     void request(Camera& c);
+    /// Asks for the frame after the one shown, so that playing finds it ready.
+    void prefetch(Camera& c);
+    void paint(Camera& c, int camera, const DecodedFrame& d);
     void edit(int camera, TimeNs after);
 
     std::vector<std::unique_ptr<Camera>> cameras_;

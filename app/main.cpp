@@ -1,5 +1,6 @@
 // inertialab: the workbench GUI.
 #include "app/MainWindow.h"
+#include "app/PlaybackBenchmark.h"
 #include "app/ScreenshotTaker.h"
 #include "app/ScrubBenchmark.h"
 
@@ -52,6 +53,13 @@ int main(int argc, char** argv)
     QCommandLineOption benchSteps("bench-steps", "With --bench-scrub: how many steps (300).", "N",
                                   "300");
     parser.addOption(benchSteps);
+    QCommandLineOption benchPlay("bench-play",
+                                 "Open the session, play it at 1x with its videos and print the "
+                                 "frames painted and dropped per camera as JSON, then exit.");
+    parser.addOption(benchPlay);
+    QCommandLineOption benchSeconds("bench-seconds", "With --bench-play: how long to play (20).",
+                                    "S", "20");
+    parser.addOption(benchSeconds);
     parser.addPositionalArgument("SESSION", "Session folder to open.", "[SESSION]");
     parser.process(app);
 
@@ -89,7 +97,16 @@ int main(int argc, char** argv)
         }
         bench = new inertialab::ScrubBenchmark(&window, parser.value(benchSteps).toInt());
     }
-    if (!parser.isSet(screenshot) && bench == nullptr) {
+    bool benchmarking = bench != nullptr;
+    if (parser.isSet(benchPlay)) {
+        if (session.isEmpty()) {
+            std::fprintf(stderr, "inertialab: --bench-play needs a session to open\n");
+            return 2;
+        }
+        new inertialab::PlaybackBenchmark(&window, parser.value(benchSeconds).toDouble());
+        benchmarking = true;
+    }
+    if (!parser.isSet(screenshot) && !benchmarking) {
         window.restoreLayout(); // screenshots and benchmarks keep the default layout
     }
     window.show();

@@ -74,6 +74,7 @@ add_library(inertialab_core STATIC
   video/VideoFrameCache.cpp
   video/VideoMotionOnset.cpp
   video/VideoReader.cpp
+  video/VideoScaler.cpp
   video/VideoSyncSettings.cpp
   video/VideoWriter.cpp
 )

@@ -13,9 +13,24 @@ VideoView::VideoView(const QString& title, QWidget* parent)
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
 }
 
-void VideoView::setImage(const QImage& image, const QString& caption)
+namespace {
+
+int stripHeight(const QWidget* w)
+{
+    return w->fontMetrics().height() + 6;
+}
+
+} // namespace
+
+QSize VideoView::pictureSize() const
+{
+    return QSize(width(), height() - stripHeight(this)) * devicePixelRatioF();
+}
+
+void VideoView::setImage(const QImage& image, const QString& caption, const QImage& fitted)
 {
     image_ = image;
+    fitted_ = fitted;
     caption_ = caption;
     message_.clear();
     update();
@@ -24,6 +39,7 @@ void VideoView::setImage(const QImage& image, const QString& caption)
 void VideoView::setMessage(const QString& message)
 {
     image_ = {};
+    fitted_ = {};
     caption_.clear();
     message_ = message;
     update();
@@ -33,15 +49,19 @@ void VideoView::paintEvent(QPaintEvent* /*event*/)
 {
     QPainter p(this);
     p.fillRect(rect(), Qt::black);
-    const int strip = fontMetrics().height() + 6;
+    const int strip = stripHeight(this);
     const QRect area = rect().adjusted(0, strip, 0, 0);
     if (!image_.isNull()) {
-        QSize fitted = image_.size().scaled(area.size(), Qt::KeepAspectRatio);
-        const QRect target(area.center() - QPoint(fitted.width() / 2, fitted.height() / 2),
-                           fitted);
-        // Bilinear when shrinking a 720p frame costs about 2 ms here; nearest looks jagged.
-        p.setRenderHint(QPainter::SmoothPixmapTransform, true);
-        p.drawImage(target, image_);
+        const QSize size = image_.size().scaled(area.size(), Qt::KeepAspectRatio);
+        const QRect target(area.center() - QPoint(size.width() / 2, size.height() / 2), size);
+        const qreal dpr = devicePixelRatioF();
+        if (!fitted_.isNull() && fitted_.size() == size * dpr) {
+            p.drawImage(target, fitted_); // already scaled on the decoding thread
+        } else {
+            // Resized since it was decoded: scale here until the next frame arrives.
+            p.setRenderHint(QPainter::SmoothPixmapTransform, true);
+            p.drawImage(target, image_);
+        }
     } else if (!message_.isEmpty()) {
         p.setPen(QColor(220, 220, 220));
         p.drawText(area.adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap, message_);

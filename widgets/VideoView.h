@@ -15,7 +15,11 @@ public:
     explicit VideoView(const QString& title, QWidget* parent = nullptr);
 
     /// Shows a decoded frame; `caption` goes beside the title (frame number, video time).
-    void setImage(const QImage& image, const QString& caption);
+    /// `fitted`, when given, is the same frame already scaled to pictureSize() (painted as it
+    /// is, which keeps scaling off the GUI thread).
+    void setImage(const QImage& image, const QString& caption, const QImage& fitted = {});
+    /// The device pixels a picture is painted into.
+    QSize pictureSize() const;
     /// Shows a sentence instead of a picture (the last picture is dropped).
     void setMessage(const QString& message);
     const QImage& image() const { return image_; }
@@ -31,6 +35,7 @@ private:
     QString caption_;
     QString message_;
     QImage image_;
+    QImage fitted_;
 };
 
 } // namespace inertialab

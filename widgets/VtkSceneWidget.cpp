@@ -77,6 +77,8 @@ VtkSceneWidget::VtkSceneWidget(QWidget* parent)
     // frame; the shaded capsules read well without.
     window_->SetMultiSamples(0);
     interactor_->SetRenderWindow(window_);
+    throttle_.setSingleShot(true);
+    connect(&throttle_, &QTimer::timeout, this, [this] { update(); });
     // Renders only happen in paintGL; the interactor asks for them through update().
     interactor_->EnableRenderOff();
     auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
@@ -214,7 +216,7 @@ void VtkSceneWidget::setPose(const BodyPose& pose)
         followed_ = now;
         renderer_->ResetCameraClippingRange();
     }
-    update();
+    requestRender();
 }
 
 void VtkSceneWidget::setGhostPose(const BodyPose* pose)
@@ -227,7 +229,7 @@ void VtkSceneWidget::setGhostPose(const BodyPose* pose)
     if (pose != nullptr) {
         ghost_->setPose(*pose);
     }
-    update();
+    requestRender();
 }
 
 void VtkSceneWidget::initializeGL()
@@ -249,9 +251,31 @@ void VtkSceneWidget::resizeGL(int width, int height)
 
 void VtkSceneWidget::paintGL()
 {
+    QElapsedTimer clock;
+    clock.start();
     window_->SetIsCurrent(true);
     window_->GetState()->Reset();
     window_->Render();
+    renderMs_ = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+    sinceRender_.start();
+    ++renders_;
+}
+
+void VtkSceneWidget::requestRender()
+{
+    // While playing, a new pose at most every 2x the last render's time, so that the 3D view
+    // takes at most half of the GUI thread. A pose that comes too soon is drawn by the next one
+    // that is not (within the same window update as the plots and videos of that tick), or by
+    // the fallback timer when no other comes. With a GPU (about 1 ms a frame) nothing is held
+    // back; with Mesa's software renderer (12-25 ms) this leaves time for the videos.
+    const auto spacingMs = static_cast<qint64>(std::ceil(2.0 * renderMs_));
+    const qint64 sinceMs = sinceRender_.isValid() ? sinceRender_.elapsed() : spacingMs;
+    if (sinceMs >= spacingMs) {
+        throttle_.stop();
+        update();
+    } else {
+        throttle_.start(static_cast<int>(spacingMs - sinceMs) + 40);
+    }
 }
 
 void VtkSceneWidget::forwardMouse(QMouseEvent* event, unsigned long vtkEvent)

@@ -4,7 +4,9 @@
 #include "core/body/BodyPose.h"
 #include "widgets/BodyAvatar.h"
 
+#include <QElapsedTimer>
 #include <QOpenGLWidget>
+#include <QTimer>
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
@@ -47,6 +49,11 @@ public:
     BodyAvatar* avatar() const { return avatar_.get(); }
     BodyAvatar* ghost() const { return ghost_.get(); }
 
+public:
+    /// Renders so far, and how long the last took (the playback benchmark reports them).
+    std::size_t renderCount() const { return renders_; }
+    double lastRenderMs() const { return renderMs_; }
+
 protected:
     void initializeGL() override;
     void paintGL() override;
@@ -58,6 +65,8 @@ protected:
 
 private:
     void buildScene();
+    /// update(), spaced so that rendering takes at most half of the GUI thread.
+    void requestRender();
     void forwardMouse(QMouseEvent* event, unsigned long vtkEvent);
 
     Eigen::Vector3d lookAt() const;
@@ -69,6 +78,10 @@ private:
     std::unique_ptr<BodyAvatar> ghost_;
     bool follow_ = false;
     Eigen::Vector3d followed_ = Eigen::Vector3d::Zero(); ///< the hip the camera last moved with
+    double renderMs_ = 0.0;                              ///< the last render's time
+    std::size_t renders_ = 0;
+    QElapsedTimer sinceRender_; ///< since the last render
+    QTimer throttle_;           ///< a render held back by requestRender()
 };
 
 } // namespace inertialab

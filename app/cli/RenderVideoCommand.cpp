@@ -76,8 +76,8 @@ int runRenderVideo(const RenderVideoOptions& options)
             for (Segment s : kAllSegments) {
                 pose[s] = truth.segmentAt(s, ts);
             }
-            VideoFrame frame = renderer.render(
-                pose, camera.view + "  " + manifest.subjectId + "  session " + formatTime(t));
+            VideoFrame frame = renderer.render(pose, camera.view + "  " + manifest.subjectId +
+                                                         "  session " + formatTime(t));
             FrameCounterStamp::draw(frame, k);
             writer.write(frame);
             const int percent = 100 * (k + 1) / frames;
@@ -93,16 +93,16 @@ int runRenderVideo(const RenderVideoOptions& options)
         std::erase_if(manifest.videos,
                       [&](const ManifestVideo& v) { return v.view == camera.view; });
         manifest.videos.push_back({camera.view, relative, offset});
-        written.push_back({{"view", camera.view},
-                           {"file", relative},
-                           {"offset_ns", offset},
-                           {"frames", frames},
-                           {"frames_per_second", options.framesPerSecond},
-                           {"width", options.width},
-                           {"height", options.height},
-                           {"camera_position_m", {camera.position.x(), camera.position.y(),
-                                                  camera.position.z()}},
-                           {"render_s", seconds}});
+        written.push_back(
+            {{"view", camera.view},
+             {"file", relative},
+             {"offset_ns", offset},
+             {"frames", frames},
+             {"frames_per_second", options.framesPerSecond},
+             {"width", options.width},
+             {"height", options.height},
+             {"camera_position_m", {camera.position.x(), camera.position.y(), camera.position.z()}},
+             {"render_s", seconds}});
     }
     // The manifest names the videos with their true offsets; ground_truth keeps them too, for
     // tests that set a wrong offset and align again.

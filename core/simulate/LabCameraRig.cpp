@@ -27,14 +27,14 @@ std::vector<LabCamera> LabCameraRig::frontAndSide(const Eigen::Vector3d& hipMin,
     front.viewAngleDeg = kViewAngleDeg;
     front.focalPoint = Eigen::Vector3d(centre.x(), centre.y(), 0.9);
     // Ahead of the farthest point the subject reaches, and far enough to see them all.
-    front.position = Eigen::Vector3d(hipMax.x() + kReach + distanceFor(across), centre.y(), kHeight);
+    front.position =
+        Eigen::Vector3d(hipMax.x() + kReach + distanceFor(across), centre.y(), kHeight);
 
     LabCamera side;
     side.view = "side";
     side.viewAngleDeg = kViewAngleDeg;
     side.focalPoint = Eigen::Vector3d(centre.x(), centre.y(), 0.9);
-    side.position =
-        Eigen::Vector3d(centre.x(), hipMin.y() - kReach - distanceFor(depth), kHeight);
+    side.position = Eigen::Vector3d(centre.x(), hipMin.y() - kReach - distanceFor(depth), kHeight);
     return {front, side};
 }
 

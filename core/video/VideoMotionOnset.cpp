@@ -41,8 +41,8 @@ std::optional<std::size_t> VideoMotionOnset::find(VideoReader& reader, const Par
             still.push_back(static_cast<std::uint8_t>(luma(reference->pixel(x, y))));
         }
     }
-    const auto limit = static_cast<std::size_t>(params.changedFraction *
-                                                static_cast<double>(still.size()));
+    const auto limit =
+        static_cast<std::size_t>(params.changedFraction * static_cast<double>(still.size()));
     for (std::size_t i = from + 1; i < frames && i <= from + maxFrames; ++i) {
         const auto frame = reader.frame(i);
         std::size_t changed = 0;

@@ -46,9 +46,9 @@ private slots:
     {
         QVERIFY2(!qEnvironmentVariable("INERTIALAB_CLI").isEmpty(), "set INERTIALAB_CLI");
         session_ = dir_.filePath("s");
-        QCOMPARE(cli({"simulate", "--adl", "5", "--repetitions", "1", "--seed", "4", "-o",
-                      session_}),
-                 0);
+        QCOMPARE(
+            cli({"simulate", "--adl", "5", "--repetitions", "1", "--seed", "4", "-o", session_}),
+            0);
         QCOMPARE(cli({"render-video", session_, "--width", "480", "--height", "270",
                       "--front-offset", "-1.25", "--side-offset", "-0.61"}),
                  0);
@@ -88,18 +88,15 @@ private slots:
             const TimeNs t = anyTime(random);
             const auto index = reader.frameAt(clock.videoTime(t));
             QVERIFY(index);
-            const auto expected = static_cast<std::size_t>(
-                std::floor(toSeconds(clock.videoTime(t)) * 30.0 + 1e-9));
+            const auto expected =
+                static_cast<std::size_t>(std::floor(toSeconds(clock.videoTime(t)) * 30.0 + 1e-9));
             QCOMPARE(*index, expected);
             QCOMPARE(FrameCounterStamp::read(*reader.frame(*index)),
                      std::optional<int>(static_cast<int>(expected)));
         }
     }
 
-    void alignOnEventRecoversTheOffset_data()
-    {
-        randomSessionTimesShowTheirFrame_data();
-    }
+    void alignOnEventRecoversTheOffset_data() { randomSessionTimesShowTheirFrame_data(); }
     void alignOnEventRecoversTheOffset()
     {
         QFETCH(QString, file);

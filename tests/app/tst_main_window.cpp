@@ -660,16 +660,19 @@ private slots:
             QVERIFY(videosSettle(panel));
             for (int c = 0; c < 2; ++c) {
                 const TimeNs videoTime = t->cursor() + origin - panel->offset(c);
-                const auto expected = static_cast<int>(std::floor(toSeconds(videoTime) * 30.0 + 1e-9));
+                const auto expected =
+                    static_cast<int>(std::floor(toSeconds(videoTime) * 30.0 + 1e-9));
                 QCOMPARE(counterShown(panel->view(c)), expected);
                 QVERIFY(panel->view(c)->caption().contains(QString("frame %1").arg(expected)));
             }
         }
         // Side by side by default; stacked puts the side camera under the front one.
-        QVERIFY(panel->view(1)->mapTo(panel, QPoint()).x() > panel->view(0)->mapTo(panel, QPoint()).x());
+        QVERIFY(panel->view(1)->mapTo(panel, QPoint()).x() >
+                panel->view(0)->mapTo(panel, QPoint()).x());
         panel->findChild<QComboBox*>("videoLayout")->setCurrentIndex(1);
         QTest::qWait(50);
-        QVERIFY(panel->view(1)->mapTo(panel, QPoint()).y() > panel->view(0)->mapTo(panel, QPoint()).y());
+        QVERIFY(panel->view(1)->mapTo(panel, QPoint()).y() >
+                panel->view(0)->mapTo(panel, QPoint()).y());
         // Playing moves the pictures on with the cursor.
         t->setCursor(t->range().begin + 60 * kNanosPerSecond);
         QVERIFY(videosSettle(panel));
@@ -761,7 +764,8 @@ private slots:
             const std::string demo =
                 qEnvironmentVariable("INERTIALAB_DEMO").toStdString() + "/videos/side.mp4";
             std::ifstream in(demo, std::ios::binary);
-            std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+            std::string bytes((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
             std::ofstream(folder / "videos" / "half.mp4", std::ios::binary)
                 .write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
         }
@@ -783,7 +787,8 @@ private slots:
                      panel->view(0)->message().contains("does not exist"),
                  qPrintable(panel->view(0)->message()));
         QVERIFY(panel->view(1)->message().contains("empty (0 bytes)"));
-        QVERIFY2(panel->view(2)->message().contains("half.mp4"), qPrintable(panel->view(2)->message()));
+        QVERIFY2(panel->view(2)->message().contains("half.mp4"),
+                 qPrintable(panel->view(2)->message()));
         // The rest of the window works: the nodes are listed and the timeline scrubs.
         QCOMPARE(w.nodeTable()->rowCount(), 3);
         w.timeline()->setCursor(w.timeline()->range().begin + 5 * kNanosPerSecond);

@@ -6,9 +6,8 @@
 #include "core/video/VideoReader.h"
 #include "tests/support/CountedVideo.h"
 
-#include <benchmark/benchmark.h>
-
 #include <algorithm>
+#include <benchmark/benchmark.h>
 #include <chrono>
 #include <cstdlib>
 #include <random>
@@ -74,8 +73,8 @@ void playForward(benchmark::State& state)
         benchmark::DoNotOptimize(reader.frame(i));
         i = (i + 1) % reader.info().frames;
     }
-    state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                               benchmark::Counter::kIsRate);
+    state.counters["fps"] =
+        benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(playForward)->Iterations(900)->Unit(benchmark::kMillisecond);
 

@@ -122,9 +122,9 @@ void LabSceneRenderer::setRoom(const Eigen::Vector3d& hipMin, const Eigen::Vecto
     }
     d.room.clear();
     using V = Eigen::Vector3d;
-    const double back = std::floor((hipMin.x() - 2.5) / kTile) * kTile;  // wall behind, x
-    const double left = std::ceil((hipMax.y() + 2.5) / kTile) * kTile;   // wall on the left, y
-    constexpr double kSize = 30.0;                                       // floor, m
+    const double back = std::floor((hipMin.x() - 2.5) / kTile) * kTile; // wall behind, x
+    const double left = std::ceil((hipMax.y() + 2.5) / kTile) * kTile;  // wall on the left, y
+    constexpr double kSize = 30.0;                                      // floor, m
     const unsigned char floorLight[3] = {205, 203, 196};
     const unsigned char floorDark[3] = {170, 168, 160};
     const unsigned char wallLight[3] = {196, 208, 222};
@@ -135,8 +135,7 @@ void LabSceneRenderer::setRoom(const Eigen::Vector3d& hipMin, const Eigen::Vecto
         tiled(V(back, left - kSize, 0.0), V(kSize, 0, 0), V(0, kSize, 0), floorLight, floorDark));
     d.room.push_back(
         tiled(V(back, left - kSize, 0.0), V(0, kSize, 0), V(0, 0, 3.0), wallLight, wallDark));
-    d.room.push_back(
-        tiled(V(back, left, 0.0), V(kSize, 0, 0), V(0, 0, 3.0), sideLight, sideDark));
+    d.room.push_back(tiled(V(back, left, 0.0), V(kSize, 0, 0), V(0, 0, 3.0), sideLight, sideDark));
     for (const auto& a : d.room) {
         d.renderer->AddActor(a);
     }
