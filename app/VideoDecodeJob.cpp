@@ -18,7 +18,12 @@ public:
     {
         reader_.reset();
         try {
-            reader_ = std::make_unique<VideoReader>(file.toStdString());
+            // Two frame threads: a seek (up to 2 s of pictures from the keyframe) is 15-20 %
+            // quicker at p95 (bench_video); playing costs the same.
+            VideoReader::Options options;
+            options.decoderThreads = 2;
+            options.abort = &job_->abort_;
+            reader_ = std::make_unique<VideoReader>(file.toStdString(), options);
             auto video = std::make_shared<OpenedVideo>();
             video->info = reader_->info();
             video->frameTimes = reader_->frameTimes();
@@ -28,14 +33,21 @@ public:
             }
             emit job_->opened(video);
         } catch (const Error& e) {
-            emit job_->failed(QString::fromStdString(e.what()));
+            emit job_->failed(QString::fromStdString(e.what()), true);
+        } catch (const std::exception& e) {
+            emit job_->failed(file + ": " + QString::fromLocal8Bit(e.what()), true);
         }
     }
 
     void decodePending()
     {
         job_->scheduled_ = false;
-        const qint64 index = job_->pending_.exchange(-1);
+        Request r;
+        {
+            const std::lock_guard lock(job_->mutex_);
+            std::swap(r, job_->pending_);
+        }
+        const qint64 index = r.index;
         if (index < 0 || !reader_) {
             return;
         }
@@ -45,8 +57,7 @@ public:
             auto frame = reader_->frame(static_cast<std::size_t>(index));
             const QImage image = wrap(frame);
             QImage fitted = image;
-            const QSize fit = image.size().scaled(
-                QSize(job_->fitWidth_.load(), job_->fitHeight_.load()), Qt::KeepAspectRatio);
+            const QSize fit = image.size().scaled(r.fit, Qt::KeepAspectRatio);
             if (!fit.isEmpty() && fit != image.size()) {
                 auto small = std::make_shared<const VideoFrame>(
                     scaler_.scaled(*frame, fit.width(), fit.height()));
@@ -55,7 +66,11 @@ public:
             emit job_->frameReady(index, image, fitted,
                                   static_cast<double>(clock.nsecsElapsed()) / 1e6);
         } catch (const Error& e) {
-            emit job_->failed(QString::fromStdString(e.what()));
+            emit job_->failed(QString::fromStdString(e.what()), false);
+        } catch (const std::exception& e) {
+            emit job_->failed(QString::fromStdString(reader_->file().string()) + ": " +
+                                  QString::fromLocal8Bit(e.what()),
+                              false);
         }
     }
 
@@ -67,7 +82,7 @@ private:
         return {frame->rgb.data(),
                 frame->width,
                 frame->height,
-                frame->width * 3,
+                static_cast<qsizetype>(frame->width) * 3,
                 QImage::Format_RGB888,
                 [](void* h) { delete static_cast<std::shared_ptr<const VideoFrame>*>(h); },
                 holder};
@@ -91,22 +106,27 @@ VideoDecodeJob::VideoDecodeJob(QObject* parent)
 
 VideoDecodeJob::~VideoDecodeJob()
 {
+    abort_ = true;
     thread_.quit();
     thread_.wait();
 }
 
 void VideoDecodeJob::open(const QString& file)
 {
-    pending_ = -1;
+    {
+        const std::lock_guard lock(mutex_);
+        pending_ = {};
+    }
     QMetaObject::invokeMethod(
         worker_, [w = worker_, file] { w->open(file); }, Qt::QueuedConnection);
 }
 
 void VideoDecodeJob::request(std::size_t index, QSize fit)
 {
-    fitWidth_ = fit.width();
-    fitHeight_ = fit.height();
-    pending_ = static_cast<qint64>(index);
+    {
+        const std::lock_guard lock(mutex_);
+        pending_ = {static_cast<qint64>(index), fit};
+    }
     if (!scheduled_.exchange(true)) {
         QMetaObject::invokeMethod(
             worker_, [w = worker_] { w->decodePending(); }, Qt::QueuedConnection);

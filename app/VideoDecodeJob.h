@@ -10,6 +10,7 @@
 #include <QThread>
 
 #include <atomic>
+#include <mutex>
 #include <memory>
 #include <vector>
 
@@ -40,7 +41,8 @@ public:
 
 signals:
     void opened(std::shared_ptr<const OpenedVideo> video);
-    void failed(const QString& message);
+    /// `opening`: the file could not be opened (else one frame could not be decoded).
+    void failed(const QString& message, bool opening);
     /// `image`: the frame at full size; `fitted`: scaled to the size asked for. `decodeMs`: how
     /// long decoding (and scaling) took on its thread.
     void frameReady(qint64 index, const QImage& image, const QImage& fitted, double decodeMs);
@@ -49,10 +51,15 @@ private:
     class Worker;
     QThread thread_;
     Worker* worker_;
-    std::atomic<qint64> pending_{-1};
-    std::atomic<int> fitWidth_{0};
-    std::atomic<int> fitHeight_{0};
+    struct Request {
+        qint64 index = -1;
+        QSize fit;
+    };
+    std::mutex mutex_;
+    Request pending_; ///< guarded by mutex_; index -1: none
     std::atomic<bool> scheduled_{false};
+    /// Set when the job goes: FFmpeg's reading stops at its next check (interrupt callback).
+    std::atomic<bool> abort_{false};
 };
 
 } // namespace inertialab

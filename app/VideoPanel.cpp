@@ -71,7 +71,10 @@ VideoPanel::VideoPanel(QWidget* parent)
     clear(tr("No session open."));
 }
 
-VideoPanel::~VideoPanel() = default;
+VideoPanel::~VideoPanel()
+{
+    clear({}); // the decoding threads stop before the cameras they report to go
+}
 
 void VideoPanel::clear(const QString& message)
 {
@@ -171,28 +174,43 @@ void VideoPanel::setSession(const std::vector<Source>& sources, TimeNs timelineO
                     }
                     showTime(cursor_);
                 });
-        connect(c->job, &VideoDecodeJob::failed, c->box, [cam](const QString& message) {
-            cam->broken = true;
-            cam->view->setMessage(message);
-        });
+        connect(c->job, &VideoDecodeJob::failed, c->box,
+                [cam](const QString& message, bool opening) {
+                    // A file that cannot be opened stays dark; a frame that cannot be decoded
+                    // (the end of a cut file) says so, and other frames still show.
+                    cam->broken = cam->broken || opening;
+                    cam->requested.reset();
+                    cam->ahead.reset();
+                    cam->shown.reset();
+                    cam->view->setMessage(message);
+                });
         connect(
             c->job, &VideoDecodeJob::frameReady, c->box,
             [this, cam, index](qint64 frame, const QImage& image, const QImage& fitted, double ms) {
-                cam->requested.reset();
-                cam->stats.decodeMs.push_back(ms);
                 const auto f = static_cast<std::size_t>(frame);
-                if (cam->wanted && f == *cam->wanted + 1) {
+                if (cam->requested == f) {
+                    cam->requested.reset();
+                }
+                cam->stats.decodeMs.push_back(ms);
+                if (!cam->wanted || cam->broken) {
+                    return; // the cursor left the video while this was decoded
+                }
+                if (f == *cam->wanted + 1) {
                     // Decoded ahead: painted by the tick that asks for it, together with
                     // the avatar and plots (one window update, not one per camera).
                     cam->ahead = DecodedFrame{f, image, fitted};
                     return;
                 }
-                paint(*cam, index, {f, image, fitted});
-                if (cam->wanted && *cam->wanted != f) {
-                    request(*cam); // the cursor moved on while this one was decoded
-                } else {
-                    prefetch(*cam);
+                if (f != *cam->wanted) {
+                    // The cursor moved on while this one was decoded: not painted (the picture
+                    // would jump back); the frame it wants is asked for.
+                    if (!cam->requested) {
+                        request(*cam);
+                    }
+                    return;
                 }
+                paint(*cam, index, {f, image, fitted});
+                prefetch(*cam);
             });
         c->job->open(s.path);
         cameras_.push_back(std::move(c));
@@ -233,6 +251,7 @@ void VideoPanel::showTime(TimeNs timelineTime)
         if (t < 0 || t >= c->video->endTime) {
             c->wanted.reset();
             c->shown.reset();
+            c->ahead.reset();
             c->view->setMessage(t < 0 ? tr("The %1 video starts %2 s later.")
                                             .arg(c->source.view)
                                             .arg(toSeconds(-t), 0, 'f', 3)
@@ -243,14 +262,14 @@ void VideoPanel::showTime(TimeNs timelineTime)
         }
         const auto at = std::upper_bound(times.begin(), times.end(), t);
         c->wanted = static_cast<std::size_t>(at - times.begin()) - 1;
-        if (c->wanted == c->shown) {
+        if (c->wanted == c->shown || c->wanted == c->requested) {
             continue;
         }
         if (c->ahead && c->ahead->index == *c->wanted) {
             const DecodedFrame ready = std::move(*c->ahead);
             paint(*c, static_cast<int>(&c - cameras_.data()), ready);
             prefetch(*c);
-        } else if (c->wanted != c->requested) {
+        } else {
             request(*c);
         }
     }

@@ -5,6 +5,9 @@
 set -euo pipefail
 cli=$1
 shift
+# Mesa's llvmpipe is unloaded at exit, so LeakSanitizer (asan preset) would report its
+# allocations under a module no suppression can name; address and UB checks stay on.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 if [[ -n "${DISPLAY:-}" ]]; then
   exec "$cli" render-video "$@"
 fi

@@ -2,11 +2,13 @@
 
 #include <QPainter>
 
+#include <cstdlib>
+
 namespace inertialab {
 
-VideoView::VideoView(const QString& title, QWidget* parent)
+VideoView::VideoView(QString title, QWidget* parent)
     : QWidget(parent)
-    , title_(title)
+    , title_(std::move(title))
 {
     setAttribute(Qt::WA_OpaquePaintEvent);
     setMinimumSize(160, 90);
@@ -55,7 +57,9 @@ void VideoView::paintEvent(QPaintEvent* /*event*/)
         const QSize size = image_.size().scaled(area.size(), Qt::KeepAspectRatio);
         const QRect target(area.center() - QPoint(size.width() / 2, size.height() / 2), size);
         const qreal dpr = devicePixelRatioF();
-        if (!fitted_.isNull() && fitted_.size() == size * dpr) {
+        const QSize device = size * dpr;
+        if (!fitted_.isNull() && std::abs(fitted_.width() - device.width()) <= 1 &&
+            std::abs(fitted_.height() - device.height()) <= 1) {
             p.drawImage(target, fitted_); // already scaled on the decoding thread
         } else {
             // Resized since it was decoded: scale here until the next frame arrives.

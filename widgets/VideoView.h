@@ -12,7 +12,7 @@ namespace inertialab {
 class VideoView : public QWidget {
     Q_OBJECT
 public:
-    explicit VideoView(const QString& title, QWidget* parent = nullptr);
+    explicit VideoView(QString title, QWidget* parent = nullptr);
 
     /// Shows a decoded frame; `caption` goes beside the title (frame number, video time).
     /// `fitted`, when given, is the same frame already scaled to pictureSize() (painted as it

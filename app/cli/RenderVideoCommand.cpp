@@ -52,7 +52,7 @@ int runRenderVideo(const RenderVideoOptions& options)
             continue;
         }
         const double offsetS = front ? options.frontOffsetS : options.sideOffsetS;
-        const TimeNs offset = static_cast<TimeNs>(std::llround(offsetS * 1e9));
+        const auto offset = static_cast<TimeNs>(std::llround(offsetS * 1e9));
         // From the camera's start to a moment after the truth ends.
         const auto frames = static_cast<int>(
             std::ceil((truthEndS + options.tailS - offsetS) * options.framesPerSecond));

@@ -16,6 +16,23 @@ namespace {
     throw Error(what + " (" + std::strerror(err) + ").", file);
 }
 
+/// Renames the complete, flushed temporary over the target and makes the rename durable.
+void replace(const std::filesystem::path& temporary, const std::filesystem::path& target)
+{
+    if (::rename(temporary.c_str(), target.c_str()) != 0) {
+        const int err = errno;
+        ::unlink(temporary.c_str());
+        fail("cannot replace the file", target, err);
+    }
+    const std::filesystem::path folder =
+        target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+    const int dirFd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dirFd >= 0) {
+        ::fsync(dirFd); // makes the rename durable; failure here leaves a complete file anyway
+        ::close(dirFd);
+    }
+}
+
 } // namespace
 
 std::filesystem::path AtomicFile::temporaryFor(const std::filesystem::path& target)
@@ -23,7 +40,10 @@ std::filesystem::path AtomicFile::temporaryFor(const std::filesystem::path& targ
     const std::filesystem::path folder =
         target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
     std::random_device entropy;
-    return folder / ("." + target.filename().string() + ".tmp-" + std::to_string(entropy()));
+    // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "." + name + ...
+    std::string name(".");
+    name.append(target.filename().string()).append(".tmp-").append(std::to_string(entropy()));
+    return folder / name;
 }
 
 void AtomicFile::write(const std::filesystem::path& target, std::string_view content)
@@ -49,12 +69,12 @@ void AtomicFile::write(const std::filesystem::path& target, std::string_view con
         p += n;
         left -= static_cast<std::size_t>(n);
     }
-    if (::close(fd) != 0) {
+    if (::fsync(fd) != 0 || ::close(fd) != 0) {
         const int err = errno;
         ::unlink(temp.c_str());
-        fail("cannot write the file", target, err);
+        fail("cannot flush the file to disk", target, err);
     }
-    commit(temp, target);
+    replace(temp, target);
 }
 
 void AtomicFile::commit(const std::filesystem::path& temporary, const std::filesystem::path& target)
@@ -69,18 +89,7 @@ void AtomicFile::commit(const std::filesystem::path& temporary, const std::files
         fail("cannot flush the file to disk", target, err);
     }
     ::close(fd);
-    if (::rename(temporary.c_str(), target.c_str()) != 0) {
-        const int err = errno;
-        ::unlink(temporary.c_str());
-        fail("cannot replace the file", target, err);
-    }
-    const std::filesystem::path folder =
-        target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-    const int dirFd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (dirFd >= 0) {
-        ::fsync(dirFd); // makes the rename durable; failure here leaves a complete file anyway
-        ::close(dirFd);
-    }
+    replace(temporary, target);
 }
 
 } // namespace inertialab

@@ -54,9 +54,17 @@ struct SyncReport {
 
     /// Session time (from the first sample of the node that started first, the origin videos'
     /// offsets and the simulator's truth use) of a node's first motion start, ns.
+    /// motionStartSample counts the file's samples; the grid the delays are on also holds the
+    /// slots bridged over dropped runs before it, which are added back.
     TimeNs motionStartTime(const NodeSyncReport& node) const
     {
-        return sampleTime(node.delaySamples + static_cast<std::int64_t>(node.motionStartSample));
+        std::int64_t slot = static_cast<std::int64_t>(node.motionStartSample);
+        for (const CounterGap& g : node.gaps) {
+            if (g.afterSample < node.motionStartSample) {
+                slot += g.missingSamples;
+            }
+        }
+        return sampleTime(node.delaySamples + slot);
     }
     /// Session time of the synchronized streams' sample 0 (the workbench timeline's 0), ns.
     TimeNs commonBeginTime() const { return sampleTime(commonBeginSample); }

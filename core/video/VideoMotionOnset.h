@@ -23,7 +23,7 @@ public:
     /// Scans from frame `from` (the still reference) for at most `maxFrames`; empty when
     /// nothing moves.
     static std::optional<std::size_t> find(VideoReader& reader, std::size_t from = 0,
-                                           std::size_t maxFrames = 30 * 120);
+                                           std::size_t maxFrames = 3600);
     static std::optional<std::size_t> find(VideoReader& reader, const Params& params,
                                            std::size_t from, std::size_t maxFrames);
 };

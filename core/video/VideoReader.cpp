@@ -100,7 +100,16 @@ void VideoReader::Impl::open()
     if (std::filesystem::file_size(file, ec) == 0 && !ec) {
         fail("the video file is empty (0 bytes).");
     }
-    AVFormatContext* raw = nullptr;
+    AVFormatContext* raw = avformat_alloc_context();
+    if (raw == nullptr) {
+        fail("out of memory opening the video.");
+    }
+    if (options.abort != nullptr) {
+        raw->interrupt_callback.callback = [](void* flag) {
+            return static_cast<const std::atomic<bool>*>(flag)->load() ? 1 : 0;
+        };
+        raw->interrupt_callback.opaque = const_cast<std::atomic<bool>*>(options.abort);
+    }
     if (const int err = avformat_open_input(&raw, file.c_str(), nullptr, nullptr); err < 0) {
         fail("this is not a video FFmpeg can read (" + ffmpegErrorText(err) +
              "); the file may be truncated or of another kind.");
@@ -131,7 +140,9 @@ void VideoReader::Impl::open()
              ") is not one this FFmpeg can decode; convert it to H.264 or MJPEG.");
     }
     codec.reset(avcodec_alloc_context3(decoder));
-    avcodec_parameters_to_context(codec.get(), st->codecpar);
+    if (!codec || avcodec_parameters_to_context(codec.get(), st->codecpar) < 0) {
+        fail("out of memory setting up the decoder.");
+    }
     codec->thread_count = options.decoderThreads;
     if (const int err = avcodec_open2(codec.get(), decoder, nullptr); err < 0) {
         fail(std::string("the ") + decoder->name + " decoder does not accept this video (" +
@@ -162,17 +173,23 @@ void VideoReader::Impl::buildIndex()
     };
     std::vector<Entry> entries;
     std::size_t damaged = 0;
+    std::size_t discarded = 0; // outside an MP4/MOV edit list: never shown
     int err = 0;
     while ((err = av_read_frame(format.get(), packet.get())) >= 0) {
         if (packet->stream_index == stream) {
             const std::int64_t p = packet->pts != AV_NOPTS_VALUE ? packet->pts : packet->dts;
             if ((packet->flags & AV_PKT_FLAG_CORRUPT) != 0) {
                 ++damaged;
-            } else if (p != AV_NOPTS_VALUE && (packet->flags & AV_PKT_FLAG_DISCARD) == 0) {
+            } else if ((packet->flags & AV_PKT_FLAG_DISCARD) != 0) {
+                ++discarded;
+            } else if (p != AV_NOPTS_VALUE) {
                 entries.push_back({p, (packet->flags & AV_PKT_FLAG_KEY) != 0});
             }
         }
         av_packet_unref(packet.get());
+    }
+    if (options.abort != nullptr && options.abort->load()) {
+        fail("opening the video was cancelled.");
     }
     if (err != AVERROR_EOF) {
         warnings.push_back("reading stopped early (" + ffmpegErrorText(err) + ") after " +
@@ -213,7 +230,8 @@ void VideoReader::Impl::buildIndex()
             info.frameRate > 0 ? static_cast<TimeNs>(1e9 / info.frameRate) : kNanosPerSecond / 30;
     }
     const AVStream* st = format->streams[stream];
-    if (st->nb_frames > 0 && static_cast<std::size_t>(st->nb_frames) > info.frames + damaged) {
+    if (st->nb_frames > 0 &&
+        static_cast<std::size_t>(st->nb_frames) > info.frames + damaged + discarded) {
         warnings.push_back("the file is cut short: the container lists " +
                            std::to_string(st->nb_frames) + " frames but only " +
                            std::to_string(info.frames) + " are there.");
@@ -287,6 +305,12 @@ bool VideoReader::Impl::decodeNext(std::size_t target)
                 av_packet_unref(packet.get());
                 continue;
             }
+            // Pictures well before the target that no other picture refers to (H.264's
+            // non-reference B-frames) are skipped: a seek decodes a third fewer pictures.
+            const std::int64_t p = packet->pts != AV_NOPTS_VALUE ? packet->pts : packet->dts;
+            const bool farBefore = p != AV_NOPTS_VALUE && target >= kCacheBehind &&
+                                   p < pts[target - kCacheBehind];
+            codec->skip_frame = farBefore ? AVDISCARD_NONREF : AVDISCARD_DEFAULT;
             const int sent = avcodec_send_packet(codec.get(), packet.get());
             av_packet_unref(packet.get());
             if (sent < 0 && sent != AVERROR(EAGAIN) && sent != AVERROR_INVALIDDATA) {
@@ -339,20 +363,29 @@ std::shared_ptr<const VideoFrame> VideoReader::Impl::frame(std::size_t index)
                                    ? decoded->best_effort_timestamp
                                    : decoded->pts;
         const std::optional<std::size_t> at = indexOfPts(p);
-        if (!at) {
-            continue; // a picture the index left out (damaged, or outside an edit list)
+        // Left out: a picture the index does not hold (damaged, outside an edit list), one the
+        // decoder marks as broken, or, just after a seek, an open GOP's leading picture that
+        // refers to the GOP before the keyframe.
+        if (!at || (decoded->flags & AV_FRAME_FLAG_CORRUPT) != 0 ||
+            (!lastDecoded && seekedTo && *at < *seekedTo)) {
+            continue;
         }
-        if (!lastDecoded && *at > index && !retried) {
-            // The container seeked past the target: go back one more keyframe.
+        if (*at > index) {
+            // The container seeked past the target, or the target's picture never came out:
+            // once more from the keyframe before, then give up with a sentence.
+            if (retried) {
+                failAt(index, "this frame cannot be decoded; the file may be damaged here.");
+            }
             retried = true;
-            seekToKeyframeBefore(keyframeBefore(index) > 0 ? keyframeBefore(index) - 1 : 0);
+            const std::size_t k = keyframeBefore(index);
+            seekToKeyframeBefore(k > 0 ? k - 1 : 0);
             continue;
         }
         lastDecoded = *at;
-        if (*at + kCacheBehind >= index || *at >= index) {
+        if (*at + kCacheBehind >= index) {
             std::shared_ptr<VideoFrame> rgb = toRgb(decoded.get());
             cache.insert(*at, rgb);
-            if (*at >= index) {
+            if (*at == index) {
                 return rgb;
             }
         }

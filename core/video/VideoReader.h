@@ -3,6 +3,7 @@
 #include "core/Time.h"
 #include "core/video/VideoFrame.h"
 
+#include <atomic>
 #include <cstddef>
 #include <filesystem>
 #include <memory>
@@ -36,6 +37,9 @@ public:
     struct Options {
         std::size_t cacheFrames = 24; ///< decoded frames kept (2.6 MB each at 720p)
         int decoderThreads = 1;       ///< libavcodec threads; 0 lets FFmpeg choose
+        /// When set (by another thread), reading stops soon with a VideoError: a reader being
+        /// closed does not wait for a long file to be indexed.
+        const std::atomic<bool>* abort = nullptr;
     };
 
     /// Throws VideoError naming the file: missing, empty, not a video, no video stream, a codec

@@ -12,6 +12,7 @@ extern "C" {
 }
 
 #include <cmath>
+#include <string_view>
 
 namespace inertialab {
 
@@ -73,6 +74,12 @@ void VideoWriter::Impl::open()
         fail("the extension '" + file.extension().string() +
              "' names no video container FFmpeg writes (use .mp4, .mov, .mkv or .avi).");
     }
+    // AVI keeps no timestamps, only a frame rate: variable rates and reordered (B-) frames
+    // cannot be told apart from missing frames there.
+    const bool avi = std::string_view(container->name) == "avi";
+    if (avi && settings.variableFrameRate) {
+        fail("an AVI file cannot hold a variable frame rate; use .mkv or .mp4.");
+    }
     temporary = AtomicFile::temporaryFor(file);
     check(avformat_alloc_output_context2(&format, container, nullptr, temporary.c_str()),
           "cannot set up the container");
@@ -100,7 +107,8 @@ void VideoWriter::Impl::open()
         av_opt_set(codec->priv_data, "crf", std::to_string(settings.quality).c_str(), 0);
         // Keyframes exactly every gop_size frames (no scene-cut keyframes), so seeks cost the same
         // everywhere.
-        av_opt_set(codec->priv_data, "x264-params", "scenecut=0", 0);
+        av_opt_set(codec->priv_data, "x264-params", avi ? "scenecut=0:bframes=0" : "scenecut=0",
+                   0);
     } else {
         codec->pix_fmt = AV_PIX_FMT_YUVJ420P;
         codec->flags |= AV_CODEC_FLAG_QSCALE;
@@ -206,7 +214,11 @@ void VideoWriter::finish()
     impl_->encode(nullptr);
     impl_->check(av_write_trailer(impl_->format), "cannot finish the file");
     impl_->check(avio_closep(&impl_->format->pb), "cannot close the file");
-    AtomicFile::commit(impl_->temporary, impl_->file);
+    try {
+        AtomicFile::commit(impl_->temporary, impl_->file);
+    } catch (const Error& e) {
+        throw VideoError(e.sentence(), impl_->file);
+    }
     impl_->finished = true;
 }
 

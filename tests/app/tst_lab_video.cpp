@@ -22,6 +22,11 @@ int cli(const QStringList& args)
 {
     QProcess p;
     p.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    // render-video draws with Mesa, whose allocations LeakSanitizer cannot attribute (see
+    // tests/CMakeLists.txt); the checks on this test process stay whole.
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("ASAN_OPTIONS", "detect_leaks=0:abort_on_error=1");
+    p.setProcessEnvironment(env);
     p.start(qEnvironmentVariable("INERTIALAB_CLI"), args);
     if (!p.waitForFinished(600000)) {
         p.kill();

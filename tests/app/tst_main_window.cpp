@@ -750,6 +750,20 @@ private slots:
         openAndWaitForPose(again, dir.path());
         QCOMPARE(again.videoPanel()->offset(0), aligned);
         QCOMPARE(again.videoPanel()->offset(1), panel->offset(1));
+
+        // A camera started 30 s after the sensors: before that it says so (and stays settled,
+        // with nothing decoding on its own), then shows its first frames.
+        box->setValue(30.0 + toSeconds(origin));
+        t->setCursor(t->range().begin + 5 * kNanosPerSecond);
+        QVERIFY(videosSettle(panel));
+        QVERIFY2(panel->view(0)->message().contains("starts 25.000 s later"),
+                 qPrintable(panel->view(0)->message()));
+        QTest::qWait(200);
+        QVERIFY(panel->view(0)->image().isNull());
+        QVERIFY(panel->isSettled());
+        t->setCursor(t->range().begin + 31 * kNanosPerSecond);
+        QVERIFY(videosSettle(panel));
+        QCOMPARE(counterShown(panel->view(0)), 30);
     }
 
     void badVideosSayWhyAndTheRestWorks()
@@ -792,7 +806,8 @@ private slots:
         // The rest of the window works: the nodes are listed and the timeline scrubs.
         QCOMPARE(w.nodeTable()->rowCount(), 3);
         w.timeline()->setCursor(w.timeline()->range().begin + 5 * kNanosPerSecond);
-        QCOMPARE(w.timeline()->cursor(), w.timeline()->range().begin + 5 * kNanosPerSecond);
+        QVERIFY(std::abs(w.signalPlot()->cursorSeconds() -
+                         toSeconds(w.timeline()->range().begin + 5 * kNanosPerSecond)) < 1e-6);
     }
 
     void demoSessionIsSynchronizedAndItsReportShown()

@@ -1,6 +1,7 @@
 // Eq 6.1 motion starts and zero-error compensation (thesis 6.1.1, 6.1.3) against known truth.
 #include "core/Error.h"
 #include "core/sync/MotionOnsetDetector.h"
+#include "core/sync/SyncReport.h"
 #include "core/sync/ZeroErrorCompensation.h"
 
 #include <QtTest>
@@ -48,6 +49,21 @@ CalibratedStream stillMoveStill(double stillS, double moveS, double degrees, dou
 class TstSynchronizer : public QObject {
     Q_OBJECT
 private slots:
+    void motionStartTimeCountsBridgedSlots()
+    {
+        // Node started 30 samples after the first; it moved at its file's sample 200, after
+        // a run of 3 dropped samples at 120 and 2 more at 250 (after the onset, not counted).
+        SyncReport report;
+        report.rateHz = 50.0;
+        report.commonBeginSample = 40;
+        NodeSyncReport n;
+        n.delaySamples = 30;
+        n.motionStartSample = 200;
+        n.gaps = {{120, 3, 80'000'000}, {250, 2, 60'000'000}};
+        report.nodes = {n};
+        QCOMPARE(report.motionStartTime(report.nodes[0]), TimeNs{30 + 200 + 3} * 20'000'000);
+        QCOMPARE(report.commonBeginTime(), TimeNs{40} * 20'000'000);
+    }
     void onsetRejectsNoisePeaks()
     {
         CalibratedStream s;
