@@ -153,6 +153,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(plot_, &TimeSeriesPlot::seekRequested, timeline_, &TimelineController::setCursor);
     connect(timeline_, &TimelineController::cursorChanged, this, &MainWindow::showFrame);
     connect(timeline_, &TimelineController::cursorChanged, video_, &VideoPanel::showTime);
+    connect(timeline_, &TimelineController::playingChanged, video_, &VideoPanel::setPlaying);
     connect(poseJob_, &PoseJob::progress, this, [this](int done, int total) {
         progress_->setRange(0, total);
         progress_->setValue(done);

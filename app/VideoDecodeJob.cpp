@@ -5,6 +5,11 @@
 
 #include <QElapsedTimer>
 
+#ifdef __linux__
+#include <pthread.h>
+#include <sched.h>
+#endif
+
 namespace inertialab {
 
 class VideoDecodeJob::Worker : public QObject {
@@ -18,10 +23,10 @@ public:
     {
         reader_.reset();
         try {
-            // Two frame threads: a seek (up to 2 s of pictures from the keyframe) is 15-20 %
-            // quicker at p95 (bench_video); playing costs the same.
+            // One thread, ours, whose priority setPlaying() can change (FFmpeg's own frame
+            // threads would keep the one they started with). Two would make a seek 10 % quicker.
             VideoReader::Options options;
-            options.decoderThreads = 2;
+            options.decoderThreads = 1;
             options.abort = &job_->abort_;
             reader_ = std::make_unique<VideoReader>(file.toStdString(), options);
             auto video = std::make_shared<OpenedVideo>();
@@ -102,6 +107,11 @@ VideoDecodeJob::VideoDecodeJob(QObject* parent)
     worker_->moveToThread(&thread_);
     connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
     thread_.start();
+#ifdef __linux__
+    QMetaObject::invokeMethod(
+        worker_, [this] { thread_handle_ = pthread_self(); }, Qt::BlockingQueuedConnection);
+#endif
+    setPlaying(false);
 }
 
 VideoDecodeJob::~VideoDecodeJob()
@@ -109,6 +119,18 @@ VideoDecodeJob::~VideoDecodeJob()
     abort_ = true;
     thread_.quit();
     thread_.wait();
+}
+
+void VideoDecodeJob::setPlaying(bool playing)
+{
+#ifdef __linux__
+    // Set directly: QThread::setPriority cannot bring a thread back from SCHED_IDLE.
+    sched_param param{};
+    param.sched_priority = 0;
+    pthread_setschedparam(thread_handle_, playing ? SCHED_OTHER : SCHED_IDLE, &param);
+#else
+    thread_.setPriority(playing ? QThread::NormalPriority : QThread::LowestPriority);
+#endif
 }
 
 void VideoDecodeJob::open(const QString& file)

@@ -10,8 +10,11 @@
 #include <QThread>
 
 #include <atomic>
-#include <mutex>
+#ifdef __linux__
+#include <pthread.h>
+#endif
 #include <memory>
+#include <mutex>
 #include <vector>
 
 namespace inertialab {
@@ -38,6 +41,10 @@ public:
     /// `fit`: the size the picture is shown at; the frame also comes scaled to it (on the
     /// decoding thread, so the GUI only copies pixels).
     void request(std::size_t index, QSize fit);
+    /// While playing, decoding competes with the GUI at normal priority (the next frame must be
+    /// ready by the next tick); otherwise it runs at idle priority (SCHED_IDLE on Linux), taking
+    /// only what the avatar and plots leave, so that scrubbing stays as quick as without videos.
+    void setPlaying(bool playing);
 
 signals:
     void opened(std::shared_ptr<const OpenedVideo> video);
@@ -60,6 +67,9 @@ private:
     std::atomic<bool> scheduled_{false};
     /// Set when the job goes: FFmpeg's reading stops at its next check (interrupt callback).
     std::atomic<bool> abort_{false};
+#ifdef __linux__
+    pthread_t thread_handle_{}; ///< the decoding thread, for its scheduling policy
+#endif
 };
 
 } // namespace inertialab

@@ -163,6 +163,7 @@ void VideoPanel::setSession(const std::vector<Source>& sources, TimeNs timelineO
         v->addLayout(row);
 
         c->job = new VideoDecodeJob(this);
+        c->job->setPlaying(playing_);
         Camera* cam = c.get();
         // The camera's box is the context: clear() deletes it, and with it any frame still
         // queued from the decoding thread.
@@ -237,6 +238,14 @@ void VideoPanel::setStacked(bool stacked)
         layoutChoice_->setCurrentIndex(i);
     }
     layoutCameras();
+}
+
+void VideoPanel::setPlaying(bool playing)
+{
+    playing_ = playing;
+    for (auto& c : cameras_) {
+        c->job->setPlaying(playing);
+    }
 }
 
 void VideoPanel::showTime(TimeNs timelineTime)

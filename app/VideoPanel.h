@@ -70,6 +70,8 @@ public:
     std::optional<TimeNs> offsetAlignedOn(int camera, TimeNs sessionEventTime) const;
     const std::vector<Event>& events() const { return events_; }
     void setStacked(bool stacked);
+    /// Decoding priority: VideoDecodeJob::setPlaying.
+    void setPlaying(bool playing);
     /// Frames painted and decode times since the session opened (the playback benchmark).
     struct Statistics {
         std::size_t painted = 0;
@@ -101,6 +103,7 @@ private:
     TimeNs origin_ = 0;
     TimeNs cursor_ = 0;
     bool stacked_ = false;
+    bool playing_ = false;
     QLabel* note_;
     QComboBox* layoutChoice_;
     QWidget* grid_;

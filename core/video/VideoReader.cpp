@@ -308,8 +308,8 @@ bool VideoReader::Impl::decodeNext(std::size_t target)
             // Pictures well before the target that no other picture refers to (H.264's
             // non-reference B-frames) are skipped: a seek decodes a third fewer pictures.
             const std::int64_t p = packet->pts != AV_NOPTS_VALUE ? packet->pts : packet->dts;
-            const bool farBefore = p != AV_NOPTS_VALUE && target >= kCacheBehind &&
-                                   p < pts[target - kCacheBehind];
+            const bool farBefore =
+                p != AV_NOPTS_VALUE && target >= kCacheBehind && p < pts[target - kCacheBehind];
             codec->skip_frame = farBefore ? AVDISCARD_NONREF : AVDISCARD_DEFAULT;
             const int sent = avcodec_send_packet(codec.get(), packet.get());
             av_packet_unref(packet.get());

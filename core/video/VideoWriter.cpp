@@ -107,8 +107,7 @@ void VideoWriter::Impl::open()
         av_opt_set(codec->priv_data, "crf", std::to_string(settings.quality).c_str(), 0);
         // Keyframes exactly every gop_size frames (no scene-cut keyframes), so seeks cost the same
         // everywhere.
-        av_opt_set(codec->priv_data, "x264-params", avi ? "scenecut=0:bframes=0" : "scenecut=0",
-                   0);
+        av_opt_set(codec->priv_data, "x264-params", avi ? "scenecut=0:bframes=0" : "scenecut=0", 0);
     } else {
         codec->pix_fmt = AV_PIX_FMT_YUVJ420P;
         codec->flags |= AV_CODEC_FLAG_QSCALE;
