@@ -194,7 +194,12 @@ void MainWindow::restoreLayout()
     restoreState(settings.value("window/state").toByteArray());
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // The undo stack says "clean changed" as it is destroyed with unsaved edits, which would
+    // reach updateTitle() after this window's part of the object is gone.
+    undo_->disconnect(this);
+}
 
 void MainWindow::buildDocks()
 {
