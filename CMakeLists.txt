@@ -20,6 +20,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+find_package(pugixml 1.13 REQUIRED) # ELAN .eaf annotation files
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(AVUTIL REQUIRED IMPORTED_TARGET libavutil)
 # Video decoding and encoding in core (core/video): FFmpeg's own libraries.

@@ -6,6 +6,7 @@ add_executable(inertialab-cli
   cli/DriftCommand.cpp
   cli/EvaluateCommand.cpp
   cli/InspectCommand.cpp
+  cli/NearFallsCommand.cpp
   cli/SimulateCommand.cpp
   cli/SyncCommand.cpp
   cli/TextTable.cpp

@@ -1,7 +1,12 @@
-# inertialab_core: the science. C++20, Eigen, nlohmann-json, HDF5, FFmpeg and the standard library;
+# inertialab_core: the science. C++20, Eigen, nlohmann-json, HDF5, FFmpeg, pugixml and the standard library;
 # tests/core/check_core_includes.cmake fails the suite if anything here includes Qt or VTK.
 add_library(inertialab_core STATIC
   Error.cpp
+  annotate/AnnotationCsv.cpp
+  annotate/AnnotationFile.cpp
+  annotate/AnnotationSet.cpp
+  annotate/AnnotationVocabulary.cpp
+  annotate/ElanFile.cpp
   Time.cpp
   body/BodyModel.cpp
   body/Segment.cpp
@@ -29,6 +34,7 @@ add_library(inertialab_core STATIC
   io/ShimmerCsvReader.cpp
   io/ShimmerCsvWriter.cpp
   io/TextFile.cpp
+  io/VersionedJsonFile.cpp
   session/Session.cpp
   session/SessionManifest.cpp
   calibration/CalibrationEstimator.cpp
@@ -38,7 +44,9 @@ add_library(inertialab_core STATIC
   analysis/BroadEvaluation.cpp
   analysis/SessionOrientationEvaluation.cpp
   analysis/PoseEvaluation.cpp
+  analysis/NearFallDetector.cpp
   analysis/RestPhases.cpp
+  analysis/SessionNearFalls.cpp
   analysis/TruthAlignedSession.cpp
   analysis/DriftAnalysis.cpp
   analysis/OrientationError.cpp
@@ -85,5 +93,5 @@ find_package(Threads REQUIRED)
 target_link_libraries(inertialab_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                                              Threads::Threads)
 # BROAD trials are HDF5; Debian's serial flavour (not the MPI one VTK pulls in).
-target_link_libraries(inertialab_core PRIVATE PkgConfig::HDF5 PkgConfig::FFMPEG)
+target_link_libraries(inertialab_core PRIVATE PkgConfig::HDF5 PkgConfig::FFMPEG pugixml::pugixml)
 set_target_properties(inertialab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,6 +1,8 @@
 #include "Time.h"
 
+#include <chrono>
 #include <cstdio>
+#include <ctime>
 
 namespace inertialab {
 
@@ -27,6 +29,16 @@ std::string formatTime(TimeNs t)
                       static_cast<unsigned long long>(seconds),
                       static_cast<unsigned long long>(millis));
     }
+    return buffer;
+}
+
+std::string utcNowIso8601()
+{
+    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm utc{};
+    gmtime_r(&now, &utc);
+    char buffer[32];
+    std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &utc);
     return buffer;
 }
 

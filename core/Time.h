@@ -26,6 +26,10 @@ struct TimeRange {
 /// formatting helper for times shown to users.
 std::string formatTime(TimeNs t);
 
+/// The wall clock now as ISO 8601 UTC to the second ("2026-12-14T01:20:00Z"): when an
+/// annotation was made, when a file was written.
+std::string utcNowIso8601();
+
 /// Seconds as double, for display and statistics only.
 constexpr double toSeconds(TimeNs t)
 {

@@ -1,6 +1,7 @@
 #include "widgets/BodyAvatar.h"
 
 #include "core/body/NodePlacement.h"
+#include "widgets/lab/ActorPose.h"
 
 #include <vtkActor.h>
 #include <vtkAppendPolyData.h>
@@ -136,19 +137,6 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* shape)
     actor->GetProperty()->SetSpecular(0.25);
     actor->GetProperty()->SetSpecularPower(20.0);
     return actor;
-}
-
-void place(vtkActor* actor, const Eigen::Quaterniond& q, const V& origin)
-{
-    const Eigen::Matrix3d r = q.toRotationMatrix();
-    vtkMatrix4x4* m = actor->GetUserMatrix();
-    for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) {
-            m->SetElement(i, j, r(i, j));
-        }
-        m->SetElement(i, 3, origin[i]);
-    }
-    m->Modified();
 }
 
 } // namespace
@@ -287,15 +275,15 @@ void BodyAvatar::setPose(const BodyPose& pose)
     pose_ = pose;
     const auto joints = model_.jointPositions(pose);
     for (Segment s : kAllSegments) {
-        place(segments_[index(s)], pose[s], joints[index(s)]);
+        setActorPose(segments_[index(s)], pose[s], joints[index(s)]);
         if (joints_[index(s)]) {
-            place(joints_[index(s)], pose[s], joints[index(s)]);
+            setActorPose(joints_[index(s)], pose[s], joints[index(s)]);
         }
     }
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
         const NodeBox& n = nodes_[i];
-        place(nodeActors_[i], pose[n.segment] * n.mount,
-              joints[index(n.segment)] + pose[n.segment] * n.position);
+        setActorPose(nodeActors_[i], pose[n.segment] * n.mount,
+                     joints[index(n.segment)] + pose[n.segment] * n.position);
     }
 }
 

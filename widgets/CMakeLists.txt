@@ -12,7 +12,7 @@ add_library(inertialab_widgets STATIC
   VtkSceneWidget.cpp
 )
 target_link_libraries(inertialab_widgets
-  PUBLIC inertialab_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  PUBLIC inertialab_core inertialab_lab_scene Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
          QCustomPlotQt6::QCustomPlotQt6
          VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::RenderingCore
          VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::InteractionStyle
@@ -20,8 +20,10 @@ target_link_libraries(inertialab_widgets
 vtk_module_autoinit(TARGETS inertialab_widgets MODULES
   VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 
-# The synthetic lab cameras' scene: VTK without Qt, so inertialab-cli can render videos.
+# The synthetic lab cameras' scene: VTK without Qt, so inertialab-cli can render videos. Its
+# ActorPose serves the widgets' avatar too.
 add_library(inertialab_lab_scene STATIC
+  lab/ActorPose.cpp
   lab/LabMannequin.cpp
   lab/LabSceneRenderer.cpp
 )

@@ -36,6 +36,14 @@ struct SyncOptions {
     bool json = false;
 };
 
+struct NearFallsOptions {
+    std::filesystem::path session;
+    double alphaFactor = 3.0;        ///< NearFallDetector::Params
+    double alphaFloorDegS2 = 600.0;  ///< NearFallDetector::Params
+    double baselinePercentile = 0.9; ///< NearFallDetector::Params
+    bool json = false;
+};
+
 struct BenchmarkBroadOptions {
     std::vector<std::filesystem::path> files;
     double rateHz = 50.0;                ///< resampling target, Hz
@@ -68,6 +76,7 @@ struct SimulateOptions {
     bool noCalibration = false;
     double dropProbability = 0.0;
     double clockPpm = 0.0;
+    int nearFalls = 0;
     bool json = false;
 };
 
@@ -99,6 +108,7 @@ int runCalibrate(const CalibrateOptions& options);
 int runDrift(const DriftOptions& options);
 int runSimulate(const SimulateOptions& options);
 int runSync(const SyncOptions& options);
+int runNearFalls(const NearFallsOptions& options);
 int runBenchmarkBroad(const BenchmarkBroadOptions& options);
 int runBenchmarkSessions(const BenchmarkSessionsOptions& options);
 int runEvaluate(const EvaluateOptions& options);

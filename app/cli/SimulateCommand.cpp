@@ -46,6 +46,7 @@ int runSimulate(const SimulateOptions& options)
         o.calibrationRecordings = !options.noCalibration;
         o.dropProbability = options.dropProbability;
         o.clockPpmSigma = options.clockPpm;
+        o.nearFalls = options.nearFalls;
         const std::filesystem::path folder =
             adls.size() > 1
                 ? options.output / ("adl" + std::string(adl < 10 ? "0" : "") + std::to_string(adl))

@@ -74,6 +74,11 @@ int run(int argc, char** argv)
         ->check(CLI::Range(0.0, 0.1));
     simulateCmd->add_option("--clock-ppm", simulate.clockPpm, "Sigma of node clock error, ppm")
         ->check(CLI::Range(0.0, 1000.0));
+    simulateCmd
+        ->add_option("--near-falls", simulate.nearFalls,
+                     "Near-falls (a trip or a slip, a recovery step, back to upright) added "
+                     "at rests of ADLs 1, 2 and 4-9; at most one per repetition")
+        ->check(CLI::Range(0, 1000));
     simulateCmd->add_flag("--json", simulate.json, "Print a JSON object");
 
     SimulateDriftOptions simulateDrift;
@@ -89,6 +94,29 @@ int run(int argc, char** argv)
     driftSimCmd->add_option("-o,--output", simulateDrift.output, "Folder to write")->required();
 
     SyncOptions sync;
+    NearFallsOptions nearFalls;
+    auto* nearFallsCmd = app.add_subcommand(
+        "near-falls",
+        "Find near-fall candidates from the back and waist nodes (docs/near-falls.md)");
+    nearFallsCmd->add_option("SESSION", nearFalls.session, "Session folder (or its session.json)")
+        ->required();
+    nearFallsCmd
+        ->add_option("--alpha-factor", nearFalls.alphaFactor,
+                     "Trunk angular acceleration threshold, times the person's baseline")
+        ->capture_default_str()
+        ->check(CLI::Range(1.0, 100.0));
+    nearFallsCmd
+        ->add_option("--alpha-floor", nearFalls.alphaFloorDegS2,
+                     "Lowest trunk angular acceleration threshold, deg/s^2")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 100000.0));
+    nearFallsCmd
+        ->add_option("--baseline-percentile", nearFalls.baselinePercentile,
+                     "Percentile of the trunk's movement that is the person's baseline, 0-1")
+        ->capture_default_str()
+        ->check(CLI::Range(0.01, 0.999));
+    nearFallsCmd->add_flag("--json", nearFalls.json, "Print a JSON object (docs/cli.md)");
+
     auto* syncCmd = app.add_subcommand(
         "sync", "Synchronize a session's nodes and remove their zero error (thesis 6.1)");
     syncCmd->add_option("SESSION", sync.session, "Session folder (or its session.json)")
@@ -186,6 +214,9 @@ int run(int argc, char** argv)
         }
         if (*syncCmd) {
             return runSync(sync);
+        }
+        if (*nearFallsCmd) {
+            return runNearFalls(nearFalls);
         }
         if (*broadCmd) {
             return runBenchmarkBroad(broad);

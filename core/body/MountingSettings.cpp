@@ -1,8 +1,7 @@
 #include "core/body/MountingSettings.h"
 
 #include "core/Error.h"
-#include "core/io/AtomicFile.h"
-#include "core/io/JsonText.h"
+#include "core/io/VersionedJsonFile.h"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -29,30 +28,13 @@ void MountingSettings::save(const std::filesystem::path& file) const
                              {"yaw_deg", c.yawDeg}});
         }
     }
-    std::error_code ec;
-    std::filesystem::create_directories(file.parent_path(), ec);
-    if (ec) {
-        throw Error("cannot create the folder " + file.parent_path().string() + ": " +
-                    ec.message() + ".");
-    }
-    const nlohmann::json out = {{"schema_version", kSchemaVersion}, {"nodes", nodes}};
-    AtomicFile::write(file, out.dump(2) + "\n");
+    VersionedJsonFile::save(file, kSchemaVersion, {{"nodes", nodes}});
 }
 
 MountingSettings MountingSettings::load(const std::filesystem::path& file)
 {
     MountingSettings s;
-    if (!std::filesystem::exists(file)) {
-        return s;
-    }
-    const nlohmann::json j = JsonText::load(file);
-    try {
-        if (j.at("schema_version").get<int>() != kSchemaVersion) {
-            throw FormatError("schema_version " + j.at("schema_version").dump() +
-                                  " is not one this version reads (expected " +
-                                  std::to_string(kSchemaVersion) + ").",
-                              file);
-        }
+    VersionedJsonFile::load(file, kSchemaVersion, "mounting", [&](const nlohmann::json& j) {
         for (const nlohmann::json& n : j.at("nodes")) {
             MountingCorrection c;
             c.rollDeg = n.value("roll_deg", 0.0);
@@ -70,9 +52,7 @@ MountingSettings MountingSettings::load(const std::filesystem::path& file)
                 throw FormatError("node " + std::to_string(id) + " is listed twice.", file);
             }
         }
-    } catch (const nlohmann::json::exception& e) {
-        throw FormatError(std::string("not a mounting file: ") + e.what() + ".", file);
-    }
+    });
     return s;
 }
 

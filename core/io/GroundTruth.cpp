@@ -117,6 +117,10 @@ GroundTruth GroundTruth::load(const std::filesystem::path& sessionFolder)
             node.mountRotation = quaternionFrom(n.at("mount_rotation_wxyz"), jsonFile, node.id);
             truth.nodes_.push_back(node);
         }
+        for (const nlohmann::json& p : j.value("phases", nlohmann::json::array())) {
+            truth.phases_.push_back({p.at("label").get<std::string>(),
+                                     p.at("begin_s").get<double>(), p.at("end_s").get<double>()});
+        }
     } catch (const nlohmann::json::exception& e) {
         throw FormatError(std::string("not a ground-truth file as the simulator writes it (") +
                               e.what() + ").",

@@ -5,11 +5,19 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace inertialab {
 
 /// What the simulator knows about one node (truth.json, docs/simulator.md).
+/// A labelled stretch of the simulated motion (truth.json "phases"), session time in s.
+struct GroundTruthPhase {
+    std::string label;
+    double beginS = 0.0;
+    double endS = 0.0;
+};
+
 struct GroundTruthNode {
     int id = 0;
     BodyLocation location = BodyLocation::Waist;
@@ -32,6 +40,8 @@ public:
     double rateHz() const { return rateHz_; }
     std::size_t frames() const { return segments_.size() / kSegmentCount; }
     const std::vector<GroundTruthNode>& nodes() const { return nodes_; }
+    /// What the body was doing, in time order (older files may have none).
+    const std::vector<GroundTruthPhase>& phases() const { return phases_; }
     /// nullptr when no node has that id.
     const GroundTruthNode* node(int id) const;
     /// Segment to earth (z up) at a frame.
@@ -60,6 +70,7 @@ private:
 
     double rateHz_ = 50.0;
     std::vector<GroundTruthNode> nodes_;
+    std::vector<GroundTruthPhase> phases_;
     std::vector<Eigen::Quaterniond> segments_; ///< frame-major, kAllSegments order
     std::vector<Eigen::Vector3d> roots_;       ///< hip centre per frame, m
 };

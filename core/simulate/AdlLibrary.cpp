@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
+#include <set>
 #include <stdexcept>
 
 namespace inertialab {
@@ -274,6 +276,67 @@ void climbStairs(MotionBuilder& b)
     (void)m;
 }
 
+/// A near-fall from standing (Maidan 2014; Handelzalts 2019: trunk angular velocity peaks of
+/// 100-250 deg/s within a few hundred ms, a rapid recovery step, upright again within 1-2 s).
+/// Forward (a trip): trunk and pelvis pitch forward, the arms fling forward and up, the right
+/// foot steps ahead. Backward (a slip): the trunk tips back, the arms reach forward, the left
+/// foot steps back. Then back to upright where the step ended, a still moment, and two slow
+/// steps back to the start.
+void nearFall(MotionBuilder& b, std::mt19937_64& rng)
+{
+    const BodyModel& m = b.model();
+    const Posture stand = b.current();
+    const double h = stand[Dof::Heading];
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const bool forward = unit(rng) < 0.65;
+    const double pitchDeg = 25.0 + 15.0 * unit(rng); // trunk in the world, deg
+    const double lossS = 0.30 + 0.15 * unit(rng);    // losing balance, s
+    const double stepM = forward ? 0.35 + 0.2 * unit(rng) : -(0.25 + 0.1 * unit(rng));
+    const double uprightS = 0.9 + 0.6 * unit(rng);
+
+    Posture lost = stand;
+    const double sign = forward ? 1.0 : -1.0;
+    lost[Dof::PelvisPitch] = sign * 0.35 * pitchDeg * kDeg;
+    lost[Dof::TrunkFlex] = sign * 0.65 * pitchDeg * kDeg;
+    lost[Dof::HeadFlex] = -sign * 10 * kDeg;
+    lost[Dof::RShoulderFlex] = lost[Dof::LShoulderFlex] = (forward ? 75 : 55) * kDeg;
+    lost[Dof::RShoulderAbd] = lost[Dof::LShoulderAbd] = 20 * kDeg;
+    lost[Dof::RElbowFlex] = lost[Dof::LElbowFlex] = 25 * kDeg;
+    if (forward) {
+        lost[Dof::RHipFlex] = 30 * kDeg; // the tripped foot comes through
+        lost[Dof::RKneeFlex] = 45 * kDeg;
+    } else {
+        lost[Dof::LHipFlex] = -20 * kDeg;
+        lost[Dof::LKneeFlex] = 20 * kDeg;
+    }
+    lost[Dof::RootX] = stand[Dof::RootX] + 0.25 * stepM * std::cos(h);
+    lost[Dof::RootY] = stand[Dof::RootY] + 0.25 * stepM * std::sin(h);
+    lost[Dof::RootZ] = stand[Dof::RootZ] - 0.04;
+    b.moveTo(lost, lossS, "near-fall: loss of balance");
+
+    Posture step = lost;
+    step[Dof::RootX] = stand[Dof::RootX] + stepM * std::cos(h);
+    step[Dof::RootY] = stand[Dof::RootY] + stepM * std::sin(h);
+    step[Dof::PelvisPitch] *= 0.6;
+    step[Dof::TrunkFlex] *= 0.7;
+    if (forward) {
+        step[Dof::RHipFlex] = 35 * kDeg;
+        step[Dof::RKneeFlex] = 10 * kDeg;
+        step[Dof::LHipFlex] = -15 * kDeg;
+    } else {
+        step[Dof::LHipFlex] = -25 * kDeg;
+        step[Dof::LKneeFlex] = 5 * kDeg;
+        step[Dof::RHipFlex] = 15 * kDeg;
+    }
+    b.moveTo(step, 0.35, "near-fall: recovery step");
+
+    const Posture upright = Posture::standing(m, step[Dof::RootX], step[Dof::RootY], h)
+                                .plantedAt(m, step[Dof::RootX], step[Dof::RootY], 0.0);
+    b.moveTo(upright, uprightS, "near-fall: back to upright");
+    b.hold(1.0, "stand still after the near-fall");
+    b.moveTo(stand, 2.0, "step back to the start", Gait::Walk);
+}
+
 /// Normalises the heading of the current key to (-pi, pi] without moving: the last key of a
 /// turn may sit at 2 pi, and the next blend must start from the equivalent angle.
 void wrapHeading(MotionBuilder& b)
@@ -311,12 +374,29 @@ std::string AdlLibrary::name(int adl)
 }
 
 ProceduralMotion AdlLibrary::build(int adl, const BodyModel& m, double leadInS,
-                                   const ManifestProtocol& protocol)
+                                   const ManifestProtocol& protocol, const NearFallPlan& nearFalls)
 {
     const std::string description = "ADL " + std::to_string(adl) + ": " + name(adl);
     const int reps = protocol.repetitions;
     const double rest = protocol.restBetweenS;
     const Posture stand = Posture::standing(m);
+
+    if (nearFalls.count > 0 && (adl == 3 || adl == 10)) {
+        throw std::invalid_argument(adl == 3 ? "ADL 3 rests seated; near-falls are simulated "
+                                               "from standing (ADLs 1, 2 and 4-9)"
+                                             : "ADL 10 has no rests between repetitions for "
+                                               "near-falls; use ADLs 1, 2 or 4-9");
+    }
+    if (nearFalls.count > reps) {
+        throw std::invalid_argument("at most one near-fall per repetition (" +
+                                    std::to_string(reps) + ")");
+    }
+    // The repetitions whose rest starts with a near-fall: spread evenly.
+    std::set<int> withNearFall;
+    for (int k = 0; k < nearFalls.count; ++k) {
+        withNearFall.insert(1 + static_cast<int>((k + 0.5) * reps / nearFalls.count));
+    }
+    std::mt19937_64 rng(nearFalls.seed);
 
     if (adl == 10) {
         MotionBuilder b(m, stand);
@@ -359,6 +439,9 @@ ProceduralMotion AdlLibrary::build(int adl, const BodyModel& m, double leadInS,
         switch (adl) {
         case 1:
             getUpFromLying(b);
+            if (withNearFall.count(r) > 0) {
+                nearFall(b, rng); // standing, before lying down again
+            }
             b.hold(rest, "stand still");
             lieDown(b);
             break;
@@ -381,6 +464,9 @@ ProceduralMotion AdlLibrary::build(int adl, const BodyModel& m, double leadInS,
             wrapHeading(b);
             break;
         default: throw std::out_of_range("ADL numbers are 1 to 10");
+        }
+        if (adl != 1 && withNearFall.count(r) > 0) {
+            nearFall(b, rng);
         }
         b.hold(r == reps ? 3.0 : rest, r == reps ? "still" : "rest");
     }

@@ -140,7 +140,8 @@ std::unique_ptr<MotionSource> SessionSimulator::makeMotion(double leadInS) const
     ManifestProtocol protocol;
     protocol.repetitions = options_.repetitions;
     return std::make_unique<ProceduralMotion>(
-        AdlLibrary::build(options_.adl, model, leadInS, protocol));
+        AdlLibrary::build(options_.adl, model, leadInS, protocol,
+                          {options_.nearFalls, options_.seed * 7919 + 17}));
 }
 
 void SessionSimulator::record(const MotionSource& motion, std::vector<SimulatedNode>& nodes,

@@ -36,6 +36,7 @@ struct SimulationOptions {
     double dropProbability = 0.0;      ///< per sample: chance a run of 1-5 samples is lost
     bool calibrationRecordings = true; ///< simulate each node's calibration and estimate it
     double backPitchDeg = 15.0;        ///< back node pitched against the spine (6.3.2)
+    int nearFalls = 0; ///< stumbles with recovery added to the ADL (AdlLibrary::NearFalls)
 };
 
 /// One simulated node: how it was strapped, clocked and how wrong it is, and what it logged.

@@ -58,7 +58,7 @@ struct SyncReport {
     /// slots bridged over dropped runs before it, which are added back.
     TimeNs motionStartTime(const NodeSyncReport& node) const
     {
-        std::int64_t slot = static_cast<std::int64_t>(node.motionStartSample);
+        auto slot = static_cast<std::int64_t>(node.motionStartSample);
         for (const CounterGap& g : node.gaps) {
             if (g.afterSample < node.motionStartSample) {
                 slot += g.missingSamples;

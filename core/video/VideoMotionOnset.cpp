@@ -2,6 +2,7 @@
 
 #include "core/video/FrameCounterStamp.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <vector>
 
@@ -43,6 +44,7 @@ std::optional<std::size_t> VideoMotionOnset::find(VideoReader& reader, const Par
     }
     const auto limit =
         static_cast<std::size_t>(params.changedFraction * static_cast<double>(still.size()));
+    std::size_t run = 0; // frames in a row that have changed, up to i
     for (std::size_t i = from + 1; i < frames && i <= from + maxFrames; ++i) {
         const auto frame = reader.frame(i);
         std::size_t changed = 0;
@@ -54,8 +56,9 @@ std::optional<std::size_t> VideoMotionOnset::find(VideoReader& reader, const Par
                 }
             }
         }
-        if (changed > limit) {
-            return i;
+        run = changed > limit ? run + 1 : 0;
+        if (run >= std::max<std::size_t>(params.persistFrames, 1)) {
+            return i + 1 - run;
         }
     }
     return std::nullopt;

@@ -17,9 +17,11 @@ extern "C" {
 namespace inertialab {
 namespace {
 
-// Frames converted to RGB and cached when decoding forward to a target: the target and the few
-// before it, which stepping back by frames asks for next.
-constexpr std::size_t kCacheBehind = 4;
+// A jump decodes and converts only its target: pictures before it that no other picture refers
+// to are skipped. Stepping back (a target just before the last one asked for) instead keeps this
+// many frames before the target as RGB, so the next steps back come from the cache.
+constexpr std::size_t kStepBackWindow = 12;
+constexpr std::size_t kStepBackReach = 2; // frames
 
 struct FormatCloser {
     void operator()(AVFormatContext* c) const { avformat_close_input(&c); }
@@ -69,6 +71,9 @@ struct VideoReader::Impl {
     std::optional<std::size_t> lastDecoded;
     /// The keyframe the last seek went to (the decoder starts there).
     std::optional<std::size_t> seekedTo;
+    /// The frame asked for last, and the first frame decoding towards the current target keeps.
+    std::optional<std::size_t> lastAsked;
+    std::size_t keepFrom = 0;
     bool draining = false;
 
     ~Impl() { sws_freeContext(sws); }
@@ -84,7 +89,8 @@ struct VideoReader::Impl {
     void seekToKeyframeBefore(std::size_t index);
     std::size_t keyframeBefore(std::size_t index) const;
     std::optional<std::size_t> indexOfPts(std::int64_t p) const;
-    /// Next picture out of the decoder; false at the end of the stream.
+    /// Next picture out of the decoder; false at the end of the stream. Non-reference pictures
+    /// before keepFrom are skipped.
     bool decodeNext(std::size_t target);
     std::shared_ptr<VideoFrame> toRgb(const AVFrame* f);
     std::shared_ptr<const VideoFrame> frame(std::size_t index);
@@ -305,12 +311,12 @@ bool VideoReader::Impl::decodeNext(std::size_t target)
                 av_packet_unref(packet.get());
                 continue;
             }
-            // Pictures well before the target that no other picture refers to (H.264's
-            // non-reference B-frames) are skipped: a seek decodes a third fewer pictures.
+            // Pictures before those kept that no other picture refers to (H.264's non-reference
+            // B-frames) are skipped: with three B-frames between P-frames a seek decodes a
+            // quarter of the pictures.
             const std::int64_t p = packet->pts != AV_NOPTS_VALUE ? packet->pts : packet->dts;
-            const bool farBefore =
-                p != AV_NOPTS_VALUE && target >= kCacheBehind && p < pts[target - kCacheBehind];
-            codec->skip_frame = farBefore ? AVDISCARD_NONREF : AVDISCARD_DEFAULT;
+            const bool before = p != AV_NOPTS_VALUE && p < pts[keepFrom];
+            codec->skip_frame = before ? AVDISCARD_NONREF : AVDISCARD_DEFAULT;
             const int sent = avcodec_send_packet(codec.get(), packet.get());
             av_packet_unref(packet.get());
             if (sent < 0 && sent != AVERROR(EAGAIN) && sent != AVERROR_INVALIDDATA) {
@@ -341,6 +347,9 @@ std::shared_ptr<const VideoFrame> VideoReader::Impl::frame(std::size_t index)
     if (index >= pts.size()) {
         failAt(index, "the video has only " + std::to_string(pts.size()) + " frames.");
     }
+    const bool steppingBack =
+        lastAsked && index < *lastAsked && *lastAsked - index <= kStepBackReach;
+    lastAsked = index;
     if (auto hit = cache.find(index)) {
         ++stats.cacheHits;
         return hit;
@@ -349,6 +358,7 @@ std::shared_ptr<const VideoFrame> VideoReader::Impl::frame(std::size_t index)
     // (decoding on costs no more than starting from that keyframe), else jump back to the
     // keyframe before the target.
     const std::size_t k = keyframeBefore(index);
+    keepFrom = steppingBack ? std::max(k, index - std::min(index, kStepBackWindow)) : index;
     const bool ahead = lastDecoded ? (*lastDecoded + 1 >= k && *lastDecoded < index)
                                    : (seekedTo && *seekedTo == k && !draining);
     if (!ahead) {
@@ -382,7 +392,7 @@ std::shared_ptr<const VideoFrame> VideoReader::Impl::frame(std::size_t index)
             continue;
         }
         lastDecoded = *at;
-        if (*at + kCacheBehind >= index) {
+        if (*at >= keepFrom) {
             std::shared_ptr<VideoFrame> rgb = toRgb(decoded.get());
             cache.insert(*at, rgb);
             if (*at == index) {

@@ -105,9 +105,11 @@ void VideoWriter::Impl::open()
         codec->pix_fmt = AV_PIX_FMT_YUV420P;
         av_opt_set(codec->priv_data, "preset", "veryfast", 0);
         av_opt_set(codec->priv_data, "crf", std::to_string(settings.quality).c_str(), 0);
-        // Keyframes exactly every gop_size frames (no scene-cut keyframes), so seeks cost the same
-        // everywhere.
-        av_opt_set(codec->priv_data, "x264-params", avi ? "scenecut=0:bframes=0" : "scenecut=0", 0);
+        // Written to be seeked: keyframes exactly every gop_size frames (no scene-cut keyframes),
+        // so seeks cost the same everywhere, and B-frames that no picture refers to (no B-pyramid),
+        // which a seek skips (VideoReader): 40 % faster seeks for 1 % more bytes.
+        av_opt_set(codec->priv_data, "x264-params",
+                   avi ? "scenecut=0:bframes=0" : "scenecut=0:b-pyramid=none", 0);
     } else {
         codec->pix_fmt = AV_PIX_FMT_YUVJ420P;
         codec->flags |= AV_CODEC_FLAG_QSCALE;

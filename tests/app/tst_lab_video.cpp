@@ -54,7 +54,7 @@ private slots:
         QCOMPARE(
             cli({"simulate", "--adl", "5", "--repetitions", "1", "--seed", "4", "-o", session_}),
             0);
-        QCOMPARE(cli({"render-video", session_, "--width", "480", "--height", "270",
+        QCOMPARE(cli({"render-video", session_, "--width", "1280", "--height", "720",
                       "--front-offset", "-1.25", "--side-offset", "-0.61"}),
                  0);
     }
@@ -82,7 +82,7 @@ private slots:
         QFETCH(QString, file);
         QFETCH(qint64, offset);
         VideoReader reader(std::filesystem::path(session_.toStdString()) / file.toStdString());
-        QCOMPARE(reader.info().width, 480);
+        QCOMPARE(reader.info().width, 1280);
         QCOMPARE(QString::fromStdString(reader.info().codec), QString("h264"));
         QVERIFY(std::abs(reader.info().frameRate - 30.0) < 1e-6);
         QVERIFY(reader.warnings().empty());

@@ -61,6 +61,8 @@ void randomSeek(benchmark::State& state)
     state.counters["p95_ms"] = percentile(ms, 0.95);
     state.counters["max_ms"] = percentile(ms, 1.0);
     state.counters["width"] = reader.info().width;
+    state.counters["decoded_per_seek"] = static_cast<double>(reader.statistics().decodedFrames) /
+                                         static_cast<double>(state.iterations());
 }
 BENCHMARK(randomSeek)->Arg(1)->Arg(2)->Iterations(300)->Unit(benchmark::kMillisecond);
 

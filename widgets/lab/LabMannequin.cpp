@@ -1,5 +1,7 @@
 #include "widgets/lab/LabMannequin.h"
 
+#include "widgets/lab/ActorPose.h"
+
 #include <vtkActor.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPolyDataMapper.h>
@@ -65,19 +67,6 @@ double limbRadius(Segment s)
     }
 }
 
-void place(vtkActor* actor, const Eigen::Quaterniond& q, const V& origin)
-{
-    const Eigen::Matrix3d r = q.toRotationMatrix();
-    vtkMatrix4x4* m = actor->GetUserMatrix();
-    for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) {
-            m->SetElement(i, j, r(i, j));
-        }
-        m->SetElement(i, 3, origin[i]);
-    }
-    actor->Modified();
-}
-
 } // namespace
 
 LabMannequin::LabMannequin(BodyModel model)
@@ -131,10 +120,10 @@ void LabMannequin::setPose(const BodyPose& pose)
 {
     const auto origins = model_.jointPositions(pose);
     for (Segment s : kAllSegments) {
-        place(segments_[index(s)], pose[s], origins[index(s)]);
+        setActorPose(segments_[index(s)], pose[s], origins[index(s)]);
     }
     for (const auto& [s, a] : joints_) {
-        place(a, pose[s], origins[index(s)]);
+        setActorPose(a, pose[s], origins[index(s)]);
     }
 }
 

@@ -136,11 +136,24 @@ private slots:
             QCOMPARE(FrameCounterStamp::read(*reader.frame(i)), std::optional<int>(int(i)));
         }
         QCOMPARE(reader.statistics().decodedFrames, decoded);
-        // Stepping back past the cache decodes from the keyframe before, once.
+        // A jump decodes from the keyframe before (frame 60) and keeps only its target.
         QCOMPARE(FrameCounterStamp::read(*reader.frame(70)), std::optional<int>(70));
         QCOMPARE(reader.statistics().seeks, std::size_t{1});
+        // The first step back after it decodes once more and keeps the frames back to that
+        // keyframe: the next steps come from the cache.
         QCOMPARE(FrameCounterStamp::read(*reader.frame(69)), std::optional<int>(69));
-        QCOMPARE(reader.statistics().seeks, std::size_t{1});
+        QCOMPARE(reader.statistics().seeks, std::size_t{2});
+        for (int i = 68; i >= 60; --i) {
+            QCOMPARE(FrameCounterStamp::read(*reader.frame(std::size_t(i))), std::optional<int>(i));
+        }
+        QCOMPARE(reader.statistics().seeks, std::size_t{2});
+        // Past the keyframe, into the group of pictures before.
+        QCOMPARE(FrameCounterStamp::read(*reader.frame(59)), std::optional<int>(59));
+        QCOMPARE(reader.statistics().seeks, std::size_t{3});
+        QCOMPARE(FrameCounterStamp::read(*reader.frame(50)), std::optional<int>(50));
+        QCOMPARE(reader.statistics().seeks, std::size_t{3}); // 12 frames back from 59 are kept
+        QCOMPARE(FrameCounterStamp::read(*reader.frame(30)), std::optional<int>(30));
+        QCOMPARE(reader.statistics().seeks, std::size_t{4});
     }
 
     void variableFrameRateGoesByTimestamps()

@@ -1,0 +1,76 @@
+#include "app/cli/Commands.h"
+#include "app/cli/TextTable.h"
+#include "core/analysis/SessionNearFalls.h"
+#include "core/io/GroundTruth.h"
+#include "core/session/Session.h"
+#include "core/sync/SessionSynchronizer.h"
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+namespace inertialab::cli {
+
+int runNearFalls(const NearFallsOptions& options)
+{
+    const Session session = Session::open(options.session);
+    const SynchronizedSession synced = SessionSynchronizer({}, session.manifest().samplingRateHz)
+                                           .run(SessionSynchronizer::inputsOf(session));
+    NearFallDetector::Params params;
+    params.alphaFactor = options.alphaFactor;
+    params.alphaFloorDegS2 = options.alphaFloorDegS2;
+    params.baselinePercentile = options.baselinePercentile;
+    const SessionNearFalls::Result result = SessionNearFalls::find(session, synced, params);
+    const bool hasTruth = GroundTruth::existsIn(session.folder());
+    const std::vector<TimeRange> truth =
+        hasTruth ? SessionNearFalls::truthIn(session.folder(), synced) : std::vector<TimeRange>{};
+    const SessionNearFalls::Score score = SessionNearFalls::score(result, truth);
+
+    if (options.json) {
+        nlohmann::json candidates = nlohmann::json::array();
+        for (const SessionNearFalls::Found& f : result.candidates) {
+            candidates.push_back({{"begin_s", toSeconds(f.range.begin)},
+                                  {"end_s", toSeconds(f.range.end)},
+                                  {"peak_s", toSeconds(f.peak)},
+                                  {"score", f.candidate.score},
+                                  {"peak_trunk_alpha_deg_s2", f.candidate.peakAlphaDegS2},
+                                  {"peak_trunk_omega_deg_s", f.candidate.peakOmegaDegS},
+                                  {"peak_waist_acc_g", f.candidate.peakWaistAccG},
+                                  {"recovered_after_s", f.candidate.recoveredAfterS},
+                                  {"reason", f.candidate.reason}});
+        }
+        nlohmann::json out = {{"session", session.folder().generic_string()},
+                              {"duration_s", result.durationS},
+                              {"baseline",
+                               {{"trunk_alpha_deg_s2", result.baseline.alphaDegS2},
+                                {"trunk_omega_deg_s", result.baseline.omegaDegS},
+                                {"waist_acc_g", result.baseline.waistAccG},
+                                {"alpha_threshold_deg_s2", result.baseline.alphaThresholdDegS2}}},
+                              {"candidates", candidates}};
+        if (hasTruth) {
+            out["truth"] = {{"near_falls", score.truths},
+                            {"found", score.found},
+                            {"false_candidates", score.falseCandidates},
+                            {"recall", score.recall()},
+                            {"false_per_hour", score.falsePerHour()}};
+        }
+        std::cout << out.dump(2) << '\n';
+        return 0;
+    }
+    std::cout << session.folder().generic_string() << ": " << result.candidates.size()
+              << " near-fall candidates in " << TextTable::number(result.durationS, 1)
+              << " s (trunk angular acceleration threshold "
+              << TextTable::number(result.baseline.alphaThresholdDegS2, 0) << " deg/s^2)\n";
+    for (const SessionNearFalls::Found& f : result.candidates) {
+        std::cout << "  " << formatTime(f.range.begin) << " - " << formatTime(f.range.end)
+                  << "  score " << TextTable::number(f.candidate.score, 2) << "  "
+                  << f.candidate.reason << '\n';
+    }
+    if (hasTruth) {
+        std::cout << "Ground truth: " << score.found << " of " << score.truths
+                  << " near-falls found, " << score.falseCandidates << " false candidates ("
+                  << TextTable::number(score.falsePerHour(), 1) << " per hour)\n";
+    }
+    return 0;
+}
+
+} // namespace inertialab::cli
