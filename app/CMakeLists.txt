@@ -1,6 +1,7 @@
 # The command line tool: core only, no Qt.
 add_executable(inertialab-cli
   cli/main.cpp
+  cli/AnnotationsCommand.cpp
   cli/BenchmarkCommand.cpp
   cli/CalibrateCommand.cpp
   cli/DriftCommand.cpp

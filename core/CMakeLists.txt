@@ -4,6 +4,7 @@ add_library(inertialab_core STATIC
   Error.cpp
   annotate/AnnotationCsv.cpp
   annotate/AnnotationFile.cpp
+  annotate/AnnotationProposals.cpp
   annotate/AnnotationSet.cpp
   annotate/AnnotationVocabulary.cpp
   annotate/ElanFile.cpp
@@ -45,6 +46,7 @@ add_library(inertialab_core STATIC
   analysis/SessionOrientationEvaluation.cpp
   analysis/PoseEvaluation.cpp
   analysis/NearFallDetector.cpp
+  analysis/RepetitionSegmenter.cpp
   analysis/RestPhases.cpp
   analysis/SessionNearFalls.cpp
   analysis/TruthAlignedSession.cpp

@@ -44,6 +44,15 @@ struct NearFallsOptions {
     bool json = false;
 };
 
+struct AnnotationsOptions {
+    std::filesystem::path session;
+    std::vector<std::string> propose; ///< "repetitions", "near-falls"
+    std::vector<std::filesystem::path> imports;
+    std::vector<std::filesystem::path> exports;
+    bool noSave = false;
+    bool json = false;
+};
+
 struct BenchmarkBroadOptions {
     std::vector<std::filesystem::path> files;
     double rateHz = 50.0;                ///< resampling target, Hz
@@ -109,6 +118,7 @@ int runDrift(const DriftOptions& options);
 int runSimulate(const SimulateOptions& options);
 int runSync(const SyncOptions& options);
 int runNearFalls(const NearFallsOptions& options);
+int runAnnotations(const AnnotationsOptions& options);
 int runBenchmarkBroad(const BenchmarkBroadOptions& options);
 int runBenchmarkSessions(const BenchmarkSessionsOptions& options);
 int runEvaluate(const EvaluateOptions& options);

@@ -94,6 +94,26 @@ int run(int argc, char** argv)
     driftSimCmd->add_option("-o,--output", simulateDrift.output, "Folder to write")->required();
 
     SyncOptions sync;
+    AnnotationsOptions annotations;
+    auto* annotationsCmd = app.add_subcommand(
+        "annotations",
+        "List, propose, import and export a session's annotations (docs/annotations.md)");
+    annotationsCmd
+        ->add_option("SESSION", annotations.session, "Session folder (or its session.json)")
+        ->required();
+    annotationsCmd
+        ->add_option("--propose", annotations.propose,
+                     "Add proposals as their own tier, replacing earlier ones: repetitions, "
+                     "near-falls")
+        ->check(CLI::IsMember({"repetitions", "near-falls"}));
+    annotationsCmd->add_option("--import", annotations.imports, "Add an ELAN .eaf or a .csv file")
+        ->check(CLI::ExistingFile);
+    annotationsCmd->add_option("--export", annotations.exports,
+                               "Write the annotations to a .eaf, .csv or .json file");
+    annotationsCmd->add_flag("--no-save", annotations.noSave,
+                             "Leave processing/annotations.json as it is");
+    annotationsCmd->add_flag("--json", annotations.json, "Print a JSON object (docs/cli.md)");
+
     NearFallsOptions nearFalls;
     auto* nearFallsCmd = app.add_subcommand(
         "near-falls",
@@ -217,6 +237,9 @@ int run(int argc, char** argv)
         }
         if (*nearFallsCmd) {
             return runNearFalls(nearFalls);
+        }
+        if (*annotationsCmd) {
+            return runAnnotations(annotations);
         }
         if (*broadCmd) {
             return runBenchmarkBroad(broad);

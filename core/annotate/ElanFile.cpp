@@ -65,7 +65,7 @@ std::string ElanFile::write(const AnnotationSet& set, const std::vector<Media>& 
     header.append_attribute("TIME_UNITS") = "milliseconds";
     for (const Media& m : media) {
         pugi::xml_node d = header.append_child("MEDIA_DESCRIPTOR");
-        d.append_attribute("MEDIA_URL") = m.relativePath.c_str();
+        d.append_attribute("MEDIA_URL") = (m.url.empty() ? m.relativePath : m.url).c_str();
         d.append_attribute("MIME_TYPE") = m.mimeType.c_str();
         d.append_attribute("RELATIVE_MEDIA_URL") = m.relativePath.c_str();
         if (toMs(m.timeOrigin) != 0) {

@@ -19,6 +19,7 @@ public:
     /// A linked video: its path relative to the .eaf and where the timeline's zero falls in it.
     struct Media {
         std::string relativePath; ///< e.g. "../videos/front.mp4"
+        std::string url;          ///< absolute, "file:///..." (relativePath when empty)
         std::string mimeType = "video/mp4";
         TimeNs timeOrigin = 0; ///< media time at timeline zero, ns (ELAN keeps ms)
     };

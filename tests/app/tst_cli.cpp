@@ -206,6 +206,63 @@ private slots:
         QVERIFY(table.out.contains("timestamps"));
     }
 
+    void nearFallsAreFoundAndScoredAgainstTheTruth()
+    {
+        QTemporaryDir dir;
+        const QString session = dir.filePath("s");
+        QCOMPARE(cli({"simulate", "--adl", "4", "--seed", "8", "--near-falls", "2", "-o", session})
+                     .exitCode,
+                 0);
+        const Run r = cli({"near-falls", session, "--json"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject root = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(root["candidates"].toArray().size(), 2);
+        QCOMPARE(root["truth"].toObject()["near_falls"].toInt(), 2);
+        QCOMPARE(root["truth"].toObject()["found"].toInt(), 2);
+        QCOMPARE(root["truth"].toObject()["false_candidates"].toInt(), 0);
+        QVERIFY(root["candidates"].toArray()[0].toObject()["reason"].toString().contains(
+            "Upright again"));
+        // ADL 3 rests seated: no near-falls can be simulated there, and the sentence says why.
+        const Run seated =
+            cli({"simulate", "--adl", "3", "--near-falls", "1", "-o", dir.filePath("t")});
+        QVERIFY(seated.exitCode != 0);
+        QVERIFY2(seated.err.contains("rests seated"), seated.err.constData());
+    }
+
+    void annotationsAreProposedSavedAndExported()
+    {
+        QTemporaryDir dir;
+        const QString session = dir.filePath("s");
+        QCOMPARE(cli({"simulate", "--adl", "5", "--seed", "9", "--near-falls", "1", "-o", session})
+                     .exitCode,
+                 0);
+        const QString eaf = dir.filePath("s.eaf");
+        const QString csv = dir.filePath("s.csv");
+        Run r = cli({"annotations", session, "--propose", "repetitions", "--propose", "near-falls",
+                     "--export", eaf, "--export", csv, "--json"});
+        QCOMPARE(r.exitCode, 0);
+        QJsonObject root = QJsonDocument::fromJson(r.out).object();
+        QVERIFY(root["saved"].toBool());
+        QCOMPARE(root["annotations"].toArray().size(), 5 + 1);
+        QVERIFY(QFile::exists(session + "/processing/annotations.json"));
+        QVERIFY(QFile::exists(eaf) && QFile::exists(csv));
+        // Proposing again replaces the proposals instead of adding to them.
+        r = cli({"annotations", session, "--propose", "repetitions", "--json"});
+        QCOMPARE(QJsonDocument::fromJson(r.out).object()["annotations"].toArray().size(), 6);
+        // An ELAN file read into another session brings the same annotations.
+        const QString other = dir.filePath("o");
+        QCOMPARE(cli({"simulate", "--adl", "5", "--seed", "9", "-o", other}).exitCode, 0);
+        r = cli({"annotations", other, "--import", eaf, "--no-save", "--json"});
+        QCOMPARE(r.exitCode, 0);
+        root = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(root["annotations"].toArray().size(), 6);
+        QVERIFY(!root["saved"].toBool());
+        QVERIFY(!QFile::exists(other + "/processing/annotations.json"));
+        const Run bad = cli({"annotations", other, "--export", dir.filePath("x.txt")});
+        QVERIFY(bad.exitCode != 0);
+        QVERIFY2(bad.err.contains(".eaf (ELAN), .csv and .json"), bad.err.constData());
+    }
+
     void syncNamesANodeThatNeverMoves()
     {
         QTemporaryDir dir;

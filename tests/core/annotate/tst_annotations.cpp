@@ -226,9 +226,13 @@ private slots:
         QTemporaryDir dir;
         const AnnotationSet set = sample();
         const auto file = pathIn(dir, "session.eaf");
-        ElanFile::save(set, file, {{"../videos/front.mp4", "video/mp4", 1'500'000'000}});
+        ElanFile::save(set, file,
+                       {{"../videos/front.mp4", "file:///lab/s1/videos/front.mp4", "video/mp4",
+                         1'500'000'000}});
         const std::string text = TextFile::readAll(file);
         QVERIFY(text.find("TIME_ORIGIN=\"1500\"") != std::string::npos);
+        QVERIFY(text.find("MEDIA_URL=\"file:///lab/s1/videos/front.mp4\"") != std::string::npos);
+        QVERIFY(text.find("RELATIVE_MEDIA_URL=\"../videos/front.mp4\"") != std::string::npos);
         QVERIFY(text.find("CV_ENTRY_ML") != std::string::npos);
         QVERIFY(text.find("TIER_ID=\"near-fall review (text)\"") != std::string::npos);
         AnnotationSet back;

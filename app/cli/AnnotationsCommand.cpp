@@ -1,0 +1,169 @@
+#include "app/cli/Commands.h"
+#include "core/Error.h"
+#include "core/analysis/SessionNearFalls.h"
+#include "core/annotate/AnnotationCsv.h"
+#include "core/annotate/AnnotationFile.h"
+#include "core/annotate/AnnotationProposals.h"
+#include "core/annotate/ElanFile.h"
+#include "core/session/Session.h"
+#include "core/sync/SessionSynchronizer.h"
+#include "core/video/VideoSyncSettings.h"
+
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+namespace inertialab::cli {
+namespace {
+
+std::string extensionOf(const std::filesystem::path& file)
+{
+    std::string e = file.extension().string();
+    for (char& c : e) {
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    return e;
+}
+
+/// Replaces the annotations of `tier` with `proposals`: proposing again does not pile up.
+void replaceTier(AnnotationSet& set, const std::string& tier, const std::vector<Annotation>& add)
+{
+    std::vector<std::string> old;
+    for (const Annotation& a : set.annotations()) {
+        if (a.tier == tier) {
+            old.push_back(a.id);
+        }
+    }
+    for (const std::string& id : old) {
+        set.remove(id);
+    }
+    for (const Annotation& a : add) {
+        set.add(a);
+    }
+}
+
+/// The session's videos for ELAN: relative to the .eaf, and where the timeline's zero falls in
+/// each (its offset, from processing/video-sync.json when the user changed it).
+std::vector<ElanFile::Media> mediaFor(const Session& session, const SynchronizedSession& synced,
+                                      const std::filesystem::path& eaf)
+{
+    std::map<std::string, TimeNs> saved;
+    try {
+        saved = VideoSyncSettings::load(VideoSyncSettings::pathIn(session.folder())).offsets;
+    } catch (const Error&) {
+        // A bad video-sync file leaves the manifest's offsets; the workbench reports it.
+    }
+    std::vector<ElanFile::Media> out;
+    const std::filesystem::path eafFolder =
+        std::filesystem::absolute(eaf).lexically_normal().parent_path();
+    for (const ManifestVideo& v : session.manifest().videos) {
+        const auto it = saved.find(v.file.generic_string());
+        const TimeNs offset = it != saved.end() ? it->second : v.offset;
+        const std::filesystem::path file =
+            std::filesystem::absolute(session.resolve(v.file)).lexically_normal();
+        out.push_back({file.lexically_relative(eafFolder).generic_string(),
+                       "file://" + file.generic_string(),
+                       extensionOf(file) == ".mov" ? "video/quicktime" : "video/mp4",
+                       synced.report.commonBeginTime() - offset});
+    }
+    return out;
+}
+
+} // namespace
+
+int runAnnotations(const AnnotationsOptions& options)
+{
+    const Session session = Session::open(options.session);
+    const std::filesystem::path file = AnnotationFile::pathIn(session.folder());
+    AnnotationSet set = AnnotationFile::load(file);
+    bool changed = false;
+
+    std::optional<SynchronizedSession> synced;
+    auto sync = [&]() -> const SynchronizedSession& {
+        if (!synced) {
+            synced = SessionSynchronizer({}, session.manifest().samplingRateHz)
+                         .run(SessionSynchronizer::inputsOf(session));
+        }
+        return *synced;
+    };
+    for (const std::filesystem::path& in : options.imports) {
+        const std::string e = extensionOf(in);
+        if (e == ".eaf") {
+            ElanFile::read(in, set);
+        } else if (e == ".csv") {
+            AnnotationCsv::read(in, set);
+        } else {
+            throw Error("--import reads .eaf (ELAN) and .csv files, not " + in.string() + ".");
+        }
+        changed = true;
+    }
+    for (const std::string& what : options.propose) {
+        if (what == "repetitions") {
+            replaceTier(set, AnnotationProposals::kRepetitionTier,
+                        AnnotationProposals::repetitions(session, sync()));
+        } else if (what == "near-falls") {
+            replaceTier(set, AnnotationProposals::kNearFallTier,
+                        AnnotationProposals::nearFalls(SessionNearFalls::find(session, sync())));
+        } else {
+            throw Error("--propose takes repetitions or near-falls, not \"" + what + "\".");
+        }
+        changed = true;
+    }
+    if (changed && !options.noSave) {
+        AnnotationFile::save(set, file);
+    }
+    for (const std::filesystem::path& out : options.exports) {
+        const std::string e = extensionOf(out);
+        if (e == ".eaf") {
+            ElanFile::save(set, out, mediaFor(session, sync(), out));
+        } else if (e == ".csv") {
+            AnnotationCsv::save(set, out);
+        } else if (e == ".json") {
+            AnnotationFile::save(set, out);
+        } else {
+            throw Error("--export writes .eaf (ELAN), .csv and .json files, not " + out.string() +
+                        ".");
+        }
+    }
+
+    if (options.json) {
+        nlohmann::json list = nlohmann::json::array();
+        for (const Annotation& a : set.annotations()) {
+            list.push_back({{"id", a.id},
+                            {"tier", a.tier},
+                            {"label", a.label},
+                            {"begin_s", toSeconds(a.begin)},
+                            {"end_s", toSeconds(a.end)},
+                            {"text", a.text},
+                            {"author", a.author}});
+        }
+        std::cout << nlohmann::json{{"session", session.folder().generic_string()},
+                                    {"file", file.generic_string()},
+                                    {"saved", changed && !options.noSave},
+                                    {"tiers", set.tiers()},
+                                    {"annotations", list}}
+                         .dump(2)
+                  << '\n';
+        return 0;
+    }
+    std::cout << session.folder().generic_string() << ": " << set.annotations().size()
+              << " annotations"
+              << (!changed         ? " in " + file.generic_string()
+                  : options.noSave ? " (not saved)"
+                                   : ", saved to " + file.generic_string())
+              << '\n';
+    for (const std::string& tier : set.tiers()) {
+        std::size_t count = 0;
+        for (const Annotation& a : set.annotations()) {
+            count += a.tier == tier ? 1 : 0;
+        }
+        std::cout << "  " << tier << ": " << count << '\n';
+    }
+    for (const std::filesystem::path& out : options.exports) {
+        std::cout << "Wrote " << out.generic_string() << '\n';
+    }
+    return 0;
+}
+
+} // namespace inertialab::cli
