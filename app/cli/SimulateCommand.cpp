@@ -35,6 +35,11 @@ std::vector<int> adlList(const std::string& text)
 int runSimulate(const SimulateOptions& options)
 {
     const std::vector<int> adls = options.bvh ? std::vector<int>{0} : adlList(options.adl);
+    if (options.nearFalls > 0 && (options.bvh || adls.size() > 1)) {
+        throw Error(options.bvh ? "--near-falls are added to ADLs, not to BVH clips."
+                                : "--near-falls need one ADL (1, 2 or 4-9); 'all' includes ADL 3, "
+                                  "which rests seated, and ADL 10, which has no rests.");
+    }
     nlohmann::json sessions = nlohmann::json::array();
     for (int adl : adls) {
         SimulationOptions o;

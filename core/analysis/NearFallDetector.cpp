@@ -38,7 +38,7 @@ NearFallDetector::Result NearFallDetector::detect(const CalibratedStream& trunk,
     Result result;
     const std::size_t n = std::min(trunk.size(), waist.size());
     const auto second = static_cast<std::size_t>(std::lround(rateHz));
-    if (n < 3 * second) {
+    if (!(rateHz > 0.0) || n < 3 * second) {
         return result;
     }
     const double dt = 1.0 / rateHz;
@@ -87,7 +87,7 @@ NearFallDetector::Result NearFallDetector::detect(const CalibratedStream& trunk,
         std::max(params.alphaFloorDegS2, params.alphaFactor * base.alphaDegS2);
 
     // Peaks of angular acceleration beyond the threshold, one per merge window.
-    const auto merge = static_cast<std::size_t>(params.mergeS * rateHz);
+    const auto merge = std::max<std::size_t>(1, static_cast<std::size_t>(params.mergeS * rateHz));
     const auto within = static_cast<std::size_t>(params.recoverWithinS * rateHz);
     const auto hold =
         std::max<std::size_t>(1, static_cast<std::size_t>(params.holdUprightS * rateHz));
@@ -157,6 +157,7 @@ NearFallDetector::Result NearFallDetector::detect(const CalibratedStream& trunk,
                    c.peakOmegaDegS) +
             format("the waist felt %.1f g beyond gravity. Upright again %.1f s later.",
                    c.peakWaistAccG, c.recoveredAfterS);
+        i = std::max(i, c.end); // a second jolt before upright again is the same event
         result.candidates.push_back(std::move(c));
     }
     return result;

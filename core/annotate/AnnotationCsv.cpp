@@ -4,6 +4,7 @@
 #include "core/io/AtomicFile.h"
 #include "core/io/TextFile.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -40,7 +41,8 @@ std::string seconds(TimeNs t)
     return buffer;
 }
 
-/// Seconds with up to nine decimals to ns; nullopt when it is not such a number.
+/// Seconds with up to nine decimals to ns ("-12.5", "3", "0.000000001"); nullopt when it is not
+/// such a number or lies beyond 100 years.
 std::optional<TimeNs> parseSeconds(const std::string& text)
 {
     std::string_view s = text;
@@ -51,21 +53,23 @@ std::optional<TimeNs> parseSeconds(const std::string& text)
     const std::size_t dot = s.find('.');
     const std::string_view wholePart = s.substr(0, dot);
     const std::string_view fracPart = dot == std::string_view::npos ? "" : s.substr(dot + 1);
-    if (wholePart.empty() || fracPart.size() > 9) {
+    auto digits = [](std::string_view d) {
+        return std::all_of(d.begin(), d.end(), [](char c) { return c >= '0' && c <= '9'; });
+    };
+    constexpr std::size_t kMaxWholeDigits = 10; // 100 years is 3.2e9 s
+    if (wholePart.empty() || wholePart.size() > kMaxWholeDigits || fracPart.size() > 9 ||
+        !digits(wholePart) || !digits(fracPart) ||
+        (dot != std::string_view::npos && fracPart.empty())) {
         return std::nullopt;
     }
     long long whole = 0;
-    auto [end, ec] = std::from_chars(wholePart.data(), wholePart.data() + wholePart.size(), whole);
-    if (ec != std::errc() || end != wholePart.data() + wholePart.size()) {
+    std::from_chars(wholePart.data(), wholePart.data() + wholePart.size(), whole);
+    if (whole > 100LL * 366 * 86400) {
         return std::nullopt;
     }
     long long frac = 0;
     if (!fracPart.empty()) {
-        auto [fend, fec] =
-            std::from_chars(fracPart.data(), fracPart.data() + fracPart.size(), frac);
-        if (fec != std::errc() || fend != fracPart.data() + fracPart.size()) {
-            return std::nullopt;
-        }
+        std::from_chars(fracPart.data(), fracPart.data() + fracPart.size(), frac);
         for (std::size_t i = fracPart.size(); i < 9; ++i) {
             frac *= 10;
         }
@@ -155,7 +159,11 @@ void AnnotationCsv::save(const AnnotationSet& set, const std::filesystem::path& 
 
 void AnnotationCsv::read(const std::filesystem::path& file, AnnotationSet& into)
 {
-    const std::vector<Row> rows = parseCsv(TextFile::readAll(file), file);
+    std::string text = TextFile::readAll(file);
+    if (text.rfind("\xEF\xBB\xBF", 0) == 0) {
+        text.erase(0, 3); // the UTF-8 byte-order mark spreadsheets write
+    }
+    const std::vector<Row> rows = parseCsv(text, file);
     if (rows.empty()) {
         throw FormatError("the file is empty; expected the header id,tier,label,begin_s,end_s,...",
                           file, 1, Error::Where::Line);
@@ -182,8 +190,9 @@ void AnnotationCsv::read(const std::filesystem::path& file, AnnotationSet& into)
     AnnotationSet staged = into; // nothing is added unless every row reads
     for (std::size_t r = 1; r < rows.size(); ++r) {
         const Row& row = rows[r];
-        if (row.fields.size() == 1 && row.fields.front().empty()) {
-            continue; // a blank line
+        if (std::all_of(row.fields.begin(), row.fields.end(),
+                        [](const std::string& f) { return f.empty(); })) {
+            continue; // a blank line, or one of commas only
         }
         auto field = [&](std::size_t k) -> std::string {
             return at[k] >= 0 && static_cast<std::size_t>(at[k]) < row.fields.size()

@@ -359,11 +359,24 @@ std::shared_ptr<const VideoFrame> VideoReader::Impl::frame(std::size_t index)
     // keyframe before the target.
     const std::size_t k = keyframeBefore(index);
     keepFrom = steppingBack ? std::max(k, index - std::min(index, kStepBackWindow)) : index;
-    const bool ahead = lastDecoded ? (*lastDecoded + 1 >= k && *lastDecoded < index)
-                                   : (seekedTo && *seekedTo == k && !draining);
+    const bool ahead = !draining && (lastDecoded ? (*lastDecoded + 1 >= k && *lastDecoded < index)
+                                                 : (seekedTo && *seekedTo == k));
     if (!ahead) {
         seekToKeyframeBefore(index);
     }
+    // A request that fails leaves the decoder somewhere unknown (pictures skipped, the stream
+    // drained): the next one starts again from a keyframe.
+    struct SeekNextTime {
+        Impl& impl;
+        bool succeeded = false;
+        ~SeekNextTime()
+        {
+            if (!succeeded) {
+                impl.lastDecoded.reset();
+                impl.seekedTo.reset();
+            }
+        }
+    } guard{*this};
     bool retried = false;
     for (;;) {
         if (!decodeNext(index)) {
@@ -396,6 +409,7 @@ std::shared_ptr<const VideoFrame> VideoReader::Impl::frame(std::size_t index)
             std::shared_ptr<VideoFrame> rgb = toRgb(decoded.get());
             cache.insert(*at, rgb);
             if (*at == index) {
+                guard.succeeded = true;
                 return rgb;
             }
         }

@@ -215,6 +215,19 @@ private slots:
             QCOMPARE(e.position(), std::int64_t{3});
         }
         QVERIFY(into.empty());
+        for (const char* bad : {"--1.5", "1.-5", "1.", "1e3", "99999999999"}) {
+            writeText(file,
+                      std::string("id,tier,label,begin_s,end_s\na1,ADL,note,") + bad + ",2\n");
+            QVERIFY_THROWS_EXCEPTION(FormatError, AnnotationCsv::read(file, into));
+        }
+        // What spreadsheets write: a byte-order mark, CRLF, rows of commas only.
+        writeText(file, "\xEF\xBB\xBFid,tier,label,begin_s,end_s\r\na1,ADL,note,-1.5,2\r\n"
+                        ",,,,\r\n");
+        AnnotationCsv::read(file, into);
+        QCOMPARE(into.annotations().size(), std::size_t{1});
+        QCOMPARE(into.annotations().front().id, std::string("a1"));
+        QCOMPARE(into.annotations().front().begin, TimeNs(-1'500'000'000));
+        into = AnnotationSet();
         writeText(file, "id,tier,label,begin\n");
         QVERIFY_THROWS_EXCEPTION(FormatError, AnnotationCsv::read(file, into));
         writeText(file, "");

@@ -222,6 +222,19 @@ private slots:
             const std::size_t last = reader.info().frames - 1;
             QCOMPARE(FrameCounterStamp::read(*reader.frame(last / 2)),
                      std::optional<int>(int(last / 2)));
+            // Stepping back from the cut end: each frame is its own or a VideoError, and a
+            // failure leaves the reader working (the next request seeks afresh).
+            int failed = 0;
+            for (std::size_t i = last; i + 8 > last; --i) {
+                try {
+                    QCOMPARE(FrameCounterStamp::read(*reader.frame(i)), std::optional<int>(int(i)));
+                } catch (const VideoError&) {
+                    ++failed;
+                }
+            }
+            QVERIFY(failed <= 2);
+            QCOMPARE(FrameCounterStamp::read(*reader.frame(last - 10)),
+                     std::optional<int>(int(last - 10)));
         }
 
         // A codec nobody knows: an MJPEG AVI with its fourcc overwritten.
