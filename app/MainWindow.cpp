@@ -34,6 +34,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
@@ -85,6 +86,18 @@ const std::vector<std::pair<QString, QString>>& estimatorChoices()
 }
 
 } // namespace
+
+QImage MainWindow::screenshot()
+{
+    QImage image = grab().toImage();
+    const QImage scene = scene_->grabFramebuffer();
+    if (!scene.isNull() && scene_->isVisible()) {
+        QPainter painter(&image);
+        const QPoint at = scene_->mapTo(this, QPoint(0, 0));
+        painter.drawImage(QRect(at, scene_->size()), scene);
+    }
+    return image;
+}
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent)

@@ -57,6 +57,9 @@ public:
     static QString aboutText();
 
     VtkSceneWidget* sceneView() const { return scene_; }
+    /// The window as shown, the 3D view's native window included (QWidget::grab() leaves it
+    /// out): for --screenshot and tests.
+    QImage screenshot();
     SignalPlotWidget* signalPlot() const { return plot_; }
     QTableWidget* nodeTable() const { return nodeTable_; }
     TimelineController* timeline() const { return timeline_; }

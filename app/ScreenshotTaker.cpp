@@ -5,7 +5,7 @@
 #include "widgets/TimelineController.h"
 
 #include <QApplication>
-#include <QPixmap>
+#include <QImage>
 #include <QTimer>
 
 #include <cmath>
@@ -59,8 +59,7 @@ void ScreenshotTaker::capture()
         QTimer::singleShot(20, this, &ScreenshotTaker::capture);
         return;
     }
-    const QPixmap pixmap = window_->grab();
-    const bool saved = pixmap.save(file_, "PNG");
+    const bool saved = window_->screenshot().save(file_, "PNG");
     // Says what was captured, for scripts and tests: the title names the open session.
     std::printf("%s: %s\n", file_.toLocal8Bit().constData(),
                 window_->windowTitle().toLocal8Bit().constData());

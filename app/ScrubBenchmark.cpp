@@ -66,7 +66,7 @@ void ScrubBenchmark::run()
         const TimeNs at = range.begin + range.duration() * k / steps_;
         clock.start();
         t->setCursor(at);
-        // Rendered and read back, as a QOpenGLWidget reaches the window (what the user sees).
+        // Rendered and read back (what the user sees, and then certainly finished).
         part.start();
         (void)scene->grabFramebuffer();
         sceneMs.push_back(static_cast<double>(part.nsecsElapsed()) / 1e6);

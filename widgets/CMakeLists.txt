@@ -4,6 +4,7 @@ add_library(inertialab_widgets STATIC
   MountingPanel.cpp
   NodePalette.cpp
   PhaseStrip.cpp
+  SceneGlWindow.cpp
   SignalPlotWidget.cpp
   TimeSeriesPlot.cpp
   TimelineBar.cpp

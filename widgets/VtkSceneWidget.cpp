@@ -1,7 +1,10 @@
 #include "widgets/VtkSceneWidget.h"
 
+#include "widgets/SceneGlWindow.h"
+
 #include <QMouseEvent>
 #include <QSurfaceFormat>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 #include <vtkActor.h>
 #include <vtkAxesActor.h>
@@ -61,14 +64,24 @@ vtkSmartPointer<vtkActor> gridActor(double halfSize, double spacing, double gray
 } // namespace
 
 VtkSceneWidget::VtkSceneWidget(QWidget* parent)
-    : QOpenGLWidget(parent)
+    : QWidget(parent)
+    , gl_(new SceneGlWindow)
 {
     QSurfaceFormat format = QSurfaceFormat::defaultFormat();
     format.setVersion(3, 2);
     format.setProfile(QSurfaceFormat::CoreProfile);
     format.setDepthBufferSize(24);
     format.setStencilBufferSize(8);
-    setFormat(format);
+    gl_->setFormat(format);
+    gl_->onInitialize = [this] { initializeScene(); };
+    gl_->onPaint = [this] { paintScene(); };
+    gl_->onResize = [this](int w, int h) { resizeScene(w, h); };
+    gl_->onInput = [this](QEvent* event) { handleInput(event); };
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    QWidget* container = QWidget::createWindowContainer(gl_, this);
+    container->setFocusPolicy(Qt::NoFocus);
+    layout->addWidget(container);
     setMinimumSize(320, 240);
     setFocusPolicy(Qt::StrongFocus);
 
@@ -78,8 +91,8 @@ VtkSceneWidget::VtkSceneWidget(QWidget* parent)
     window_->SetMultiSamples(0);
     interactor_->SetRenderWindow(window_);
     throttle_.setSingleShot(true);
-    connect(&throttle_, &QTimer::timeout, this, [this] { update(); });
-    // Renders only happen in paintGL; the interactor asks for them through update().
+    connect(&throttle_, &QTimer::timeout, this, [this] { redraw(); });
+    // Renders only happen in paintScene; the interactor asks for them through redraw().
     interactor_->EnableRenderOff();
     auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
     interactor_->SetInteractorStyle(style);
@@ -88,11 +101,22 @@ VtkSceneWidget::VtkSceneWidget(QWidget* parent)
 
 VtkSceneWidget::~VtkSceneWidget()
 {
-    makeCurrent();
+    gl_->makeCurrent(); // does nothing if the window never had a context
     avatar_.reset();
     ghost_.reset();
     window_->Finalize();
-    doneCurrent();
+    gl_->doneCurrent();
+    // The container, a child, deletes gl_ after this.
+}
+
+void VtkSceneWidget::redraw()
+{
+    gl_->update();
+}
+
+QImage VtkSceneWidget::grabFramebuffer()
+{
+    return gl_->renderToImage();
 }
 
 vtkRenderer* VtkSceneWidget::renderer() const
@@ -130,7 +154,7 @@ void VtkSceneWidget::resetCamera()
     camera->SetViewUp(0.0, 0.0, 1.0);
     camera->SetViewAngle(40.0);
     renderer_->ResetCameraClippingRange();
-    update();
+    redraw();
 }
 
 Eigen::Vector3d VtkSceneWidget::lookAt() const
@@ -164,7 +188,7 @@ void VtkSceneWidget::setCameraPreset(CameraPreset preset)
     camera->SetViewAngle(40.0);
     followed_ = f;
     renderer_->ResetCameraClippingRange();
-    update();
+    redraw();
 }
 
 void VtkSceneWidget::setFollow(bool follow)
@@ -186,7 +210,7 @@ void VtkSceneWidget::showBody(const BodyModel& model,
     ghost_->setGhost(QColor(90, 170, 255), 0.35);
     ghost_->setVisible(false);
     ghost_->addTo(renderer_);
-    update();
+    redraw();
 }
 
 void VtkSceneWidget::clearBody()
@@ -194,7 +218,7 @@ void VtkSceneWidget::clearBody()
     avatar_.reset(); // BodyAvatar removes its actors from the renderer
     ghost_.reset();
     renderer_->SetUseDepthPeeling(0);
-    update();
+    redraw();
 }
 
 void VtkSceneWidget::setPose(const BodyPose& pose)
@@ -232,7 +256,7 @@ void VtkSceneWidget::setGhostPose(const BodyPose* pose)
     requestRender();
 }
 
-void VtkSceneWidget::initializeGL()
+void VtkSceneWidget::initializeScene()
 {
     window_->SetOwnContext(false);
     window_->SetIsCurrent(true);
@@ -240,16 +264,13 @@ void VtkSceneWidget::initializeGL()
     window_->OpenGLInitContext();
 }
 
-void VtkSceneWidget::resizeGL(int width, int height)
+void VtkSceneWidget::resizeScene(int width, int height)
 {
-    const qreal ratio = devicePixelRatioF();
-    const int w = static_cast<int>(width * ratio);
-    const int h = static_cast<int>(height * ratio);
-    window_->SetSize(w, h);
-    interactor_->SetSize(w, h);
+    window_->SetSize(width, height);
+    interactor_->SetSize(width, height);
 }
 
-void VtkSceneWidget::paintGL()
+void VtkSceneWidget::paintScene()
 {
     QElapsedTimer clock;
     clock.start();
@@ -272,58 +293,59 @@ void VtkSceneWidget::requestRender()
     const qint64 sinceMs = sinceRender_.isValid() ? sinceRender_.elapsed() : spacingMs;
     if (sinceMs >= spacingMs) {
         throttle_.stop();
-        update();
+        redraw();
     } else {
         throttle_.start(static_cast<int>(spacingMs - sinceMs) + 40);
     }
 }
 
-void VtkSceneWidget::forwardMouse(QMouseEvent* event, unsigned long vtkEvent)
+void VtkSceneWidget::forwardMouse(const QMouseEvent* event, unsigned long vtkEvent)
 {
-    const qreal ratio = devicePixelRatioF();
+    if (vtkEvent == vtkCommand::NoEvent) {
+        return; // a button VTK has no use for
+    }
+    const qreal ratio = gl_->devicePixelRatio();
     const QPointF p = event->position();
     interactor_->SetEventInformationFlipY(static_cast<int>(p.x() * ratio),
                                           static_cast<int>(p.y() * ratio),
                                           (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
                                           (event->modifiers() & Qt::ShiftModifier) ? 1 : 0);
     interactor_->InvokeEvent(vtkEvent);
-    update();
+    redraw();
 }
 
-void VtkSceneWidget::mousePressEvent(QMouseEvent* event)
+void VtkSceneWidget::handleInput(QEvent* event)
 {
-    switch (event->button()) {
-    case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonPressEvent); break;
-    case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonPressEvent); break;
-    case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonPressEvent); break;
+    const auto* mouse = dynamic_cast<const QMouseEvent*>(event);
+    const auto button = mouse != nullptr ? mouse->button() : Qt::NoButton;
+    switch (event->type()) {
+    case QEvent::MouseButtonPress:
+        setFocus(Qt::MouseFocusReason); // the arrows and Space then move the timeline
+        forwardMouse(mouse, button == Qt::LeftButton     ? vtkCommand::LeftButtonPressEvent
+                            : button == Qt::MiddleButton ? vtkCommand::MiddleButtonPressEvent
+                            : button == Qt::RightButton  ? vtkCommand::RightButtonPressEvent
+                                                         : vtkCommand::NoEvent);
+        break;
+    case QEvent::MouseButtonRelease:
+        forwardMouse(mouse, button == Qt::LeftButton     ? vtkCommand::LeftButtonReleaseEvent
+                            : button == Qt::MiddleButton ? vtkCommand::MiddleButtonReleaseEvent
+                            : button == Qt::RightButton  ? vtkCommand::RightButtonReleaseEvent
+                                                         : vtkCommand::NoEvent);
+        break;
+    case QEvent::MouseMove: forwardMouse(mouse, vtkCommand::MouseMoveEvent); break;
+    case QEvent::Wheel: {
+        const auto* wheel = static_cast<const QWheelEvent*>(event);
+        const qreal ratio = gl_->devicePixelRatio();
+        const QPointF p = wheel->position();
+        interactor_->SetEventInformationFlipY(static_cast<int>(p.x() * ratio),
+                                              static_cast<int>(p.y() * ratio));
+        interactor_->InvokeEvent(wheel->angleDelta().y() > 0 ? vtkCommand::MouseWheelForwardEvent
+                                                             : vtkCommand::MouseWheelBackwardEvent);
+        redraw();
+        break;
+    }
     default: break;
     }
-}
-
-void VtkSceneWidget::mouseReleaseEvent(QMouseEvent* event)
-{
-    switch (event->button()) {
-    case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonReleaseEvent); break;
-    case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonReleaseEvent); break;
-    case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonReleaseEvent); break;
-    default: break;
-    }
-}
-
-void VtkSceneWidget::mouseMoveEvent(QMouseEvent* event)
-{
-    forwardMouse(event, vtkCommand::MouseMoveEvent);
-}
-
-void VtkSceneWidget::wheelEvent(QWheelEvent* event)
-{
-    const qreal ratio = devicePixelRatioF();
-    const QPointF p = event->position();
-    interactor_->SetEventInformationFlipY(static_cast<int>(p.x() * ratio),
-                                          static_cast<int>(p.y() * ratio));
-    interactor_->InvokeEvent(event->angleDelta().y() > 0 ? vtkCommand::MouseWheelForwardEvent
-                                                         : vtkCommand::MouseWheelBackwardEvent);
-    update();
 }
 
 } // namespace inertialab

@@ -5,8 +5,9 @@
 #include "widgets/BodyAvatar.h"
 
 #include <QElapsedTimer>
-#include <QOpenGLWidget>
+#include <QImage>
 #include <QTimer>
+#include <QWidget>
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
@@ -18,11 +19,14 @@ class vtkRenderer;
 
 namespace inertialab {
 
-/// The workbench's 3D view: VTK rendering inside a Qt6 QOpenGLWidget (Debian's VTK Qt module is
-/// built for Qt5, so QVTKOpenGLNativeWidget cannot be used). Shows the lab floor (1 m grid, 0.25 m
+/// The workbench's 3D view: VTK rendering in a native OpenGL window (SceneGlWindow) that this
+/// widget contains (Debian's VTK Qt module is built for Qt5, so QVTKOpenGLNativeWidget cannot be
+/// used). Shows the lab floor (1 m grid, 0.25 m
 /// minor lines) and the world axes (x red, y green, z up blue), metres; mouse rotates/zooms.
 /// Holds the session's avatar and, for comparisons, a ghost avatar.
-class VtkSceneWidget : public QOpenGLWidget {
+class SceneGlWindow;
+
+class VtkSceneWidget : public QWidget {
     Q_OBJECT
 public:
     enum class CameraPreset { Front, Side, Top, Perspective };
@@ -49,28 +53,30 @@ public:
     BodyAvatar* avatar() const { return avatar_.get(); }
     BodyAvatar* ghost() const { return ghost_.get(); }
 
-public:
+    /// The scene as drawn now, in device pixels (for screenshots and tests: a native window
+    /// is not part of QWidget::grab()); empty before the view was first shown.
+    QImage grabFramebuffer();
+
     /// Renders so far, and how long the last took (the playback benchmark reports them).
     std::size_t renderCount() const { return renders_; }
     double lastRenderMs() const { return renderMs_; }
 
-protected:
-    void initializeGL() override;
-    void paintGL() override;
-    void resizeGL(int width, int height) override;
-    void mousePressEvent(QMouseEvent* event) override;
-    void mouseReleaseEvent(QMouseEvent* event) override;
-    void mouseMoveEvent(QMouseEvent* event) override;
-    void wheelEvent(QWheelEvent* event) override;
-
 private:
+    void initializeScene();
+    void paintScene();
+    void resizeScene(int width, int height);
+    /// Mouse buttons, moves and the wheel from the GL window, to VTK's trackball camera.
+    void handleInput(QEvent* event);
     void buildScene();
+    /// Draws at the next frame (the GL window's update()).
+    void redraw();
     /// update(), spaced so that rendering takes at most half of the GUI thread.
     void requestRender();
-    void forwardMouse(QMouseEvent* event, unsigned long vtkEvent);
+    void forwardMouse(const QMouseEvent* event, unsigned long vtkEvent);
 
     Eigen::Vector3d lookAt() const;
 
+    SceneGlWindow* gl_; ///< owned by its window container, a child of this widget
     vtkNew<vtkGenericOpenGLRenderWindow> window_;
     vtkNew<vtkRenderer> renderer_;
     vtkNew<vtkGenericRenderWindowInteractor> interactor_;

@@ -684,7 +684,7 @@ private slots:
         QVERIFY2(counterShown(panel->view(0)) > before + 5,
                  qPrintable(QString::number(counterShown(panel->view(0)) - before)));
         if (!qEnvironmentVariable("INERTIALAB_TEST_SHOTS").isEmpty()) {
-            w.grab().save(qEnvironmentVariable("INERTIALAB_TEST_SHOTS") + "/videos.png");
+            w.screenshot().save(qEnvironmentVariable("INERTIALAB_TEST_SHOTS") + "/videos.png");
         }
     }
 
