@@ -23,6 +23,8 @@ endif()
 if(INERTIALAB_BUILD_GUI)
   # Everything of the GUI but main(), so tests can drive the real window.
   add_library(inertialab_app STATIC
+    AnnotationController.cpp
+    AnnotationWorkspace.cpp
     ComparisonJob.cpp
     MainWindow.cpp
     MountingEditCommand.cpp

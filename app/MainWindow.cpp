@@ -1,5 +1,6 @@
 #include "app/MainWindow.h"
 
+#include "app/AnnotationWorkspace.h"
 #include "app/ComparisonJob.h"
 #include "app/MountingEditCommand.h"
 #include "app/PoseJob.h"
@@ -13,7 +14,9 @@
 #include "core/body/NodePlacement.h"
 #include "core/io/GroundTruth.h"
 #include "core/video/VideoSyncSettings.h"
+#include "widgets/AnnotationPanel.h"
 #include "widgets/MountingPanel.h"
+#include "widgets/NearFallReviewPanel.h"
 #include "widgets/NodePalette.h"
 #include "widgets/SignalPlotWidget.h"
 #include "widgets/TimelineBar.h"
@@ -62,11 +65,6 @@ namespace {
 
 constexpr int kMaxRecent = 8;
 constexpr const char* kRecentKey = "session/recent";
-
-QString noteStyle()
-{
-    return QStringLiteral("color: palette(mid); padding: 12px;");
-}
 
 /// The estimators offered, with the id EstimatorRegistry knows them by.
 const std::vector<std::pair<QString, QString>>& estimatorChoices()
@@ -253,11 +251,7 @@ void MainWindow::buildDocks()
                 video_->setOffset(c, offset);
             }));
         });
-    annotationNote_ = new QLabel(tr("No session open."), this);
-    annotationNote_->setObjectName("annotationNote");
-    annotationNote_->setAlignment(Qt::AlignCenter);
-    annotationNote_->setWordWrap(true);
-    annotationNote_->setStyleSheet(noteStyle());
+    annotations_ = new AnnotationWorkspace(this, timeline_, timelineBar_, undo_);
 
     auto addDock = [this](const QString& title, const QString& name, QWidget* content,
                           Qt::DockWidgetArea area) {
@@ -272,8 +266,10 @@ void MainWindow::buildDocks()
     QDockWidget* nodesDock =
         addDock(tr("Nodes"), "nodesDock", nodeTable_, Qt::BottomDockWidgetArea);
     QDockWidget* videoDock = addDock(tr("Video"), "videoDock", video_, Qt::RightDockWidgetArea);
-    QDockWidget* annotationsDock =
-        addDock(tr("Annotations"), "annotationsDock", annotationNote_, Qt::BottomDockWidgetArea);
+    QDockWidget* annotationsDock = addDock(tr("Annotations"), "annotationsDock",
+                                           annotations_->panel(), Qt::BottomDockWidgetArea);
+    QDockWidget* reviewDock = addDock(tr("Near-fall review"), "nearFallReviewDock",
+                                      annotations_->review(), Qt::BottomDockWidgetArea);
     mounting_ = new MountingPanel(this);
     mounting_->setObjectName("mountingPanel");
     QDockWidget* mountingDock =
@@ -290,6 +286,7 @@ void MainWindow::buildDocks()
     tabifyDockWidget(videoDock, mountingDock);
     videoDock->raise();
     tabifyDockWidget(nodesDock, annotationsDock);
+    tabifyDockWidget(annotationsDock, reviewDock);
     nodesDock->raise();
     resizeDocks({signalsDock}, {620}, Qt::Horizontal);
     resizeDocks({signalsDock, videoDock}, {520, 340}, Qt::Vertical);
@@ -463,7 +460,7 @@ void MainWindow::buildMenus()
     redo->setObjectName("actionRedo");
     edit->addAction(undo);
     edit->addAction(redo);
-    connect(undo_, &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    connect(undo_, &QUndoStack::indexChanged, this, &MainWindow::updateTitle);
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     for (QDockWidget* dock : findChildren<QDockWidget*>()) {
@@ -477,6 +474,11 @@ void MainWindow::buildMenus()
         viewMenu_->addAction(tr("&Reset 3D camera"), scene_, &VtkSceneWidget::resetCamera);
     reset->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
     buildPlaybackMenu();
+    QMenu* annotate = menuBar()->addMenu(tr("&Annotate"));
+    annotate->setObjectName("annotateMenu");
+    for (QAction* a : annotations_->actions()) {
+        annotate->addAction(a);
+    }
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* about = help->addAction(tr("&About InertiaLab"), this, &MainWindow::showAbout);
@@ -639,9 +641,8 @@ void MainWindow::onLoaded(const std::shared_ptr<const SessionDocument>& document
     }
 
     showVideos();
-    annotationNote_->setText(m.annotationsFile ? tr("This session has an annotations file; this "
-                                                    "version of InertiaLab does not show it yet.")
-                                               : tr("This session has no annotations."));
+    rememberSavedSettings();
+    annotations_->setDocument(document_);
     pose_.reset();
     scene_->clearBody();
     compareJob_->stop();
@@ -791,7 +792,7 @@ bool MainWindow::saveSettings()
         QMessageBox::warning(this, tr("Settings not saved"), QString::fromStdString(e.what()));
         return false;
     }
-    undo_->setClean();
+    rememberSavedSettings();
     statusBar()->showMessage(tr("Saved %1").arg(QString::fromStdString(file.string())));
     return true;
 }
@@ -802,12 +803,25 @@ void MainWindow::updateTitle()
         setWindowTitle(tr("InertiaLab"));
         return;
     }
-    setWindowTitle(tr("InertiaLab - %1%2").arg(folder_, undo_->isClean() ? "" : " *"));
+    setWindowTitle(tr("InertiaLab - %1%2").arg(folder_, hasUnsavedSettings() ? " *" : ""));
+}
+
+bool MainWindow::hasUnsavedSettings() const
+{
+    return document_ && (corrections_ != savedCorrections_ || video_->offsets() != savedOffsets_);
+}
+
+void MainWindow::rememberSavedSettings()
+{
+    savedCorrections_ = corrections_;
+    savedOffsets_ = video_->offsets();
+    updateTitle();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
-    if (!undo_->isClean()) {
+    annotations_->flush();
+    if (hasUnsavedSettings()) {
         const auto answer = QMessageBox::question(
             this, tr("Unsaved processing settings"),
             tr("The mounting corrections or video offsets have changed. Save them with the "

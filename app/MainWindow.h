@@ -20,6 +20,7 @@ class QUndoStack;
 
 namespace inertialab {
 
+class AnnotationWorkspace;
 class ComparisonJob;
 class MountingPanel;
 class PoseJob;
@@ -84,6 +85,10 @@ public:
     void restoreLayout();
     QString lastError() const { return lastError_; }
     SyncReportDialog* syncReportDialog() const { return syncDialog_; }
+    AnnotationWorkspace* annotations() const { return annotations_; }
+    /// The mounting corrections or video offsets differ from those last saved or loaded
+    /// (annotations save themselves and never count).
+    bool hasUnsavedSettings() const;
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -123,6 +128,7 @@ private:
     void rememberRecent(const QString& folder);
     void rebuildRecentMenu();
     void showVideos();
+    void rememberSavedSettings();
 
     std::shared_ptr<const SessionDocument> document_;
     TimelineController* timeline_;
@@ -133,7 +139,7 @@ private:
     QComboBox* nodeChoice_ = nullptr;
     QTableWidget* nodeTable_ = nullptr;
     VideoPanel* video_ = nullptr;
-    QLabel* annotationNote_ = nullptr;
+    AnnotationWorkspace* annotations_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QProgressBar* progress_ = nullptr;
@@ -151,6 +157,8 @@ private:
     MountingPanel* mounting_ = nullptr;
     QUndoStack* undo_ = nullptr;
     std::map<int, MountingCorrection> corrections_;
+    std::map<int, MountingCorrection> savedCorrections_;
+    std::map<std::string, TimeNs> savedOffsets_;
     QString folder_;
     ComparisonJob* compareJob_;
     QComboBox* compareChoice_ = nullptr;

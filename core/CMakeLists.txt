@@ -4,6 +4,7 @@ add_library(inertialab_core STATIC
   Error.cpp
   annotate/AnnotationCsv.cpp
   annotate/AnnotationFile.cpp
+  annotate/AnnotationImport.cpp
   annotate/AnnotationProposals.cpp
   annotate/AnnotationSet.cpp
   annotate/AnnotationVocabulary.cpp

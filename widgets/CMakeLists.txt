@@ -1,7 +1,12 @@
 # inertialab_widgets: Qt6 views over core results. No science here.
 add_library(inertialab_widgets STATIC
+  AnnotationEditDialog.cpp
+  AnnotationPanel.cpp
+  AnnotationTrack.cpp
   BodyAvatar.cpp
+  IdRows.cpp
   MountingPanel.cpp
+  NearFallReviewPanel.cpp
   NodePalette.cpp
   PhaseStrip.cpp
   SceneGlWindow.cpp

@@ -35,19 +35,22 @@ TimelineBar::TimelineBar(TimelineController* timeline, QWidget* parent)
     , loop_(new QToolButton(this))
     , strip_(new PhaseStrip(this))
 {
-    auto* layout = new QHBoxLayout(this);
-    layout->setContentsMargins(6, 2, 6, 2);
-    layout->addWidget(play_);
-    layout->addWidget(speed_);
-    auto* track = new QVBoxLayout;
-    track->setSpacing(0);
-    track->addWidget(strip_);
-    track->addWidget(slider_);
-    layout->addLayout(track, 1);
-    layout->addWidget(zoomOut_);
-    layout->addWidget(zoomIn_);
-    layout->addWidget(loop_);
-    layout->addWidget(time_);
+    // The buttons on a line of their own, so the time axis (phases, slider, annotation
+    // track) has the whole width.
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(play_);
+    buttons->addWidget(speed_);
+    buttons->addStretch(1);
+    buttons->addWidget(zoomOut_);
+    buttons->addWidget(zoomIn_);
+    buttons->addWidget(loop_);
+    buttons->addWidget(time_);
+    track_ = new QVBoxLayout(this);
+    track_->setContentsMargins(6, 2, 6, 2);
+    track_->setSpacing(0);
+    track_->addLayout(buttons);
+    track_->addWidget(strip_);
+    track_->addWidget(slider_);
     for (auto [button, name, text, tip] :
          {std::tuple{zoomIn_, "zoomIn", "+", tr("Zoom in on the cursor (half the range)")},
           std::tuple{zoomOut_, "zoomOut", "-", tr("Zoom out (twice the range)")},
@@ -130,6 +133,12 @@ void TimelineBar::setPhases(std::vector<PhaseStrip::Phase> phases)
     strip_->setPhases(std::move(phases));
 }
 
+void TimelineBar::addTrack(QWidget* track)
+{
+    track_->addWidget(track);
+    emit viewChanged(view_);
+}
+
 void TimelineBar::setView(TimeRange view)
 {
     const TimeRange range = timeline_->range();
@@ -138,6 +147,7 @@ void TimelineBar::setView(TimeRange view)
     TimeNs begin = std::clamp(view.begin, range.begin, range.end - length);
     view_ = {begin, begin + length};
     strip_->setView(view_);
+    emit viewChanged(view_);
     syncFromController();
 }
 
@@ -162,6 +172,7 @@ void TimelineBar::syncFromController()
     if (view_.isEmpty() || view_.begin < range.begin || view_.end > range.end) {
         view_ = range;
         strip_->setView(view_);
+        emit viewChanged(view_);
     }
     const TimeNs c = timeline_->cursor();
     if (!range.isEmpty() && (c < view_.begin || c > view_.end)) {
@@ -170,6 +181,7 @@ void TimelineBar::syncFromController()
             std::clamp(c - (c < view_.begin ? length : 0), range.begin, range.end - length);
         view_ = {begin, begin + length};
         strip_->setView(view_);
+        emit viewChanged(view_);
     }
     const QSignalBlocker block(slider_);
     slider_->setEnabled(!range.isEmpty());

@@ -9,6 +9,7 @@ class QComboBox;
 class QLabel;
 class QSlider;
 class QToolButton;
+class QVBoxLayout;
 
 namespace inertialab {
 
@@ -33,6 +34,13 @@ public:
     TimeRange view() const { return view_; }
 
     void setPhases(std::vector<PhaseStrip::Phase> phases);
+    /// Puts a widget under the slider, as wide as it (the annotation track); it follows
+    /// viewChanged().
+    void addTrack(QWidget* track);
+
+signals:
+    /// The visible range changed (zoom, paging, a new session).
+    void viewChanged(inertialab::TimeRange view);
 
 public slots:
     /// Halves (doubles) the visible range around the cursor; never below 2 s or past the
@@ -54,6 +62,7 @@ private:
     QToolButton* zoomOut_;
     QToolButton* loop_;
     PhaseStrip* strip_;
+    QVBoxLayout* track_ = nullptr;
     TimeRange view_;
 };
 

@@ -3,6 +3,7 @@
 #include "core/analysis/SessionNearFalls.h"
 #include "core/annotate/AnnotationCsv.h"
 #include "core/annotate/AnnotationFile.h"
+#include "core/annotate/AnnotationImport.h"
 #include "core/annotate/AnnotationProposals.h"
 #include "core/annotate/ElanFile.h"
 #include "core/session/Session.h"
@@ -27,22 +28,6 @@ std::string extensionOf(const std::filesystem::path& file)
 }
 
 /// Replaces the annotations of `tier` with `proposals`: proposing again does not pile up.
-void replaceTier(AnnotationSet& set, const std::string& tier, const std::vector<Annotation>& add)
-{
-    std::vector<std::string> old;
-    for (const Annotation& a : set.annotations()) {
-        if (a.tier == tier) {
-            old.push_back(a.id);
-        }
-    }
-    for (const std::string& id : old) {
-        set.remove(id);
-    }
-    for (const Annotation& a : add) {
-        set.add(a);
-    }
-}
-
 /// The session's videos for ELAN: relative to the .eaf, and where the timeline's zero falls in
 /// each (its offset, from processing/video-sync.json when the user changed it).
 std::vector<ElanFile::Media> mediaFor(const Session& session, const SynchronizedSession& synced,
@@ -88,23 +73,17 @@ int runAnnotations(const AnnotationsOptions& options)
         return *synced;
     };
     for (const std::filesystem::path& in : options.imports) {
-        const std::string e = extensionOf(in);
-        if (e == ".eaf") {
-            ElanFile::read(in, set);
-        } else if (e == ".csv") {
-            AnnotationCsv::read(in, set);
-        } else {
-            throw Error("--import reads .eaf (ELAN) and .csv files, not " + in.string() + ".");
-        }
+        AnnotationImport::read(in, set);
         changed = true;
     }
     for (const std::string& what : options.propose) {
         if (what == "repetitions") {
-            replaceTier(set, AnnotationProposals::kRepetitionTier,
-                        AnnotationProposals::repetitions(session, sync()));
+            set.replaceTier(AnnotationProposals::kRepetitionTier,
+                            AnnotationProposals::repetitions(session, sync()));
         } else if (what == "near-falls") {
-            replaceTier(set, AnnotationProposals::kNearFallTier,
-                        AnnotationProposals::nearFalls(SessionNearFalls::find(session, sync())));
+            set.replaceTier(
+                AnnotationProposals::kNearFallTier,
+                AnnotationProposals::nearFalls(SessionNearFalls::find(session, sync())));
         } else {
             throw Error("--propose takes repetitions or near-falls, not \"" + what + "\".");
         }

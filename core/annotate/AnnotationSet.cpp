@@ -122,6 +122,20 @@ Annotation AnnotationSet::remove(const std::string& id)
     return removed;
 }
 
+void AnnotationSet::replaceTier(const std::string& tier, std::vector<Annotation> annotations)
+{
+    AnnotationSet next = *this; // all or nothing: a bad annotation leaves the set as it was
+    next.annotations_.erase(std::remove_if(next.annotations_.begin(), next.annotations_.end(),
+                                           [&](const Annotation& a) { return a.tier == tier; }),
+                            next.annotations_.end());
+    next.addTier(tier);
+    for (Annotation& a : annotations) {
+        a.tier = tier;
+        next.add(std::move(a));
+    }
+    *this = std::move(next);
+}
+
 const Annotation* AnnotationSet::next(TimeNs t, const AnnotationFilter& filter) const
 {
     for (const Annotation& a : annotations_) {

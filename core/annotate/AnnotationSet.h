@@ -39,6 +39,9 @@ public:
     void update(const Annotation& annotation);
     /// Removes and returns the annotation.
     Annotation remove(const std::string& id);
+    /// Replaces everything in the tier with `annotations` (put in that tier): proposals made
+    /// again replace the earlier ones.
+    void replaceTier(const std::string& tier, std::vector<Annotation> annotations);
 
     /// The first annotation the filter accepts that begins after t, or the last that begins
     /// before t: for jumping from the cursor.

@@ -8,6 +8,7 @@
 #include "core/video/VideoMotionOnset.h"
 #include "core/video/VideoReader.h"
 #include "core/video/VideoSyncSettings.h"
+#include "tests/support/GuiTestMain.h"
 #include "tests/support/TestSessionWriter.h"
 #include "widgets/BodyAvatar.h"
 #include "widgets/MountingPanel.h"
@@ -138,7 +139,7 @@ private slots:
         for (QAction* a : w.menuBar()->actions()) {
             titles << a->text().remove('&');
         }
-        QCOMPARE(titles, (QStringList{"File", "Edit", "View", "Playback", "Help"}));
+        QCOMPARE(titles, (QStringList{"File", "Edit", "View", "Playback", "Annotate", "Help"}));
         QVERIFY(w.findChild<QAction*>("actionOpenSession") != nullptr);
         QVERIFY(w.findChild<QAction*>("actionQuit") != nullptr);
         QVERIFY(w.findChild<QMenu*>("recentMenu") != nullptr);
@@ -940,15 +941,5 @@ private:
     }
 };
 
-int main(int argc, char** argv)
-{
-    QSurfaceFormat format;
-    format.setVersion(3, 2);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    QSurfaceFormat::setDefaultFormat(format);
-    QApplication app(argc, argv);
-    TstMainWindow test;
-    return QTest::qExec(&test, argc, argv);
-}
+INERTIALAB_GUI_TEST_MAIN(TstMainWindow)
 #include "tst_main_window.moc"

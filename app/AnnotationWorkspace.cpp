@@ -1,0 +1,317 @@
+#include "app/AnnotationWorkspace.h"
+
+#include "app/AnnotationController.h"
+#include "core/Error.h"
+#include "core/analysis/SessionNearFalls.h"
+#include "core/annotate/AnnotationProposals.h"
+#include "widgets/AnnotationEditDialog.h"
+#include "widgets/AnnotationPanel.h"
+#include "widgets/AnnotationTrack.h"
+#include "widgets/NearFallReviewPanel.h"
+#include "widgets/TimelineBar.h"
+#include "widgets/TimelineController.h"
+
+#include <QAction>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMainWindow>
+#include <QPushButton>
+#include <QStatusBar>
+#include <QtConcurrent/QtConcurrentRun>
+
+namespace inertialab {
+
+AnnotationWorkspace::AnnotationWorkspace(QMainWindow* window, TimelineController* timeline,
+                                         TimelineBar* bar, QUndoStack* undo)
+    : QObject(window)
+    , window_(window)
+    , timeline_(timeline)
+    , controller_(new AnnotationController(undo, this))
+    , track_(new AnnotationTrack(bar))
+    , panel_(new AnnotationPanel(window))
+    , review_(new NearFallReviewPanel(window))
+{
+    bar->addTrack(track_);
+    connect(bar, &TimelineBar::viewChanged, track_, &AnnotationTrack::setView);
+    track_->setView(bar->view());
+    connect(timeline_, &TimelineController::cursorChanged, track_, &AnnotationTrack::setCursorTime);
+
+    AnnotationController* c = controller_;
+    connect(c, &AnnotationController::changed, this, &AnnotationWorkspace::refresh);
+    connect(c, &AnnotationController::currentChanged, this, &AnnotationWorkspace::refresh);
+    connect(c, &AnnotationController::selectionChanged, this, [this](const QString& id) {
+        track_->setSelected(id.toStdString());
+        panel_->setSelected(id.toStdString());
+        review_->setSelected(id.toStdString());
+    });
+    connect(c, &AnnotationController::markInChanged, this,
+            [this] { track_->setMarkIn(controller_->markIn()); });
+    connect(c, &AnnotationController::message, this, [this](const QString& text) {
+        panel_->setStatus(text);
+        window_->statusBar()->showMessage(text, 8000);
+    });
+    connect(c, &AnnotationController::saved, this,
+            [this](const QString& file) { panel_->setStatus(tr("Saved to %1").arg(file)); });
+
+    connect(track_, &AnnotationTrack::selectRequested, this,
+            [c](const QString& id) { c->select(id.toStdString()); });
+    connect(track_, &AnnotationTrack::seekRequested, timeline_, &TimelineController::setCursor);
+    connect(track_, &AnnotationTrack::createRequested, this,
+            [c](const QString& tier, TimeRange range) { c->create(tier.toStdString(), range); });
+    connect(track_, &AnnotationTrack::timesRequested, this,
+            [c](const QString& id, TimeRange range) { c->setTimes(id.toStdString(), range); });
+    connect(track_, &AnnotationTrack::editRequested, this, &AnnotationWorkspace::edit);
+
+    connect(panel_, &AnnotationPanel::currentTierChosen, this,
+            [c](const QString& t) { c->setCurrentTier(t.toStdString()); });
+    connect(panel_, &AnnotationPanel::currentLabelChosen, this,
+            [c](const QString& l) { c->setCurrentLabel(l.toStdString()); });
+    connect(panel_, &AnnotationPanel::newTierRequested, this,
+            [c](const QString& name) { c->addTier(name.toStdString()); });
+    connect(panel_, &AnnotationPanel::authorChanged, c, &AnnotationController::setAuthor);
+    connect(panel_, &AnnotationPanel::filterChanged, track_, &AnnotationTrack::setFilter);
+    connect(panel_, &AnnotationPanel::selectRequested, this, [this, c](const QString& id) {
+        c->select(id.toStdString());
+        if (const Annotation* a = c->set().find(id.toStdString())) {
+            timeline_->setCursor(a->begin);
+        }
+    });
+    connect(panel_, &AnnotationPanel::editRequested, this, &AnnotationWorkspace::edit);
+    connect(panel_, &AnnotationPanel::deleteRequested, this,
+            [c](const QString& id) { c->remove(id.toStdString()); });
+    connect(panel_, &AnnotationPanel::previousRequested, this, [this] { jump(false); });
+    connect(panel_, &AnnotationPanel::nextRequested, this, [this] { jump(true); });
+    connect(panel_, &AnnotationPanel::proposeRepetitionsRequested, this,
+            &AnnotationWorkspace::proposeRepetitions);
+    connect(panel_, &AnnotationPanel::importRequested, this, [this, c] {
+        const QString file = QFileDialog::getOpenFileName(
+            window_, tr("Import annotations"), {},
+            tr("Annotations (*.eaf *.csv *.json);;ELAN (*.eaf);;CSV (*.csv);;InertiaLab (*.json)"));
+        if (!file.isEmpty() && c->import(file.toStdString())) {
+            panel_->setStatus(tr("Imported %1").arg(file));
+        }
+    });
+
+    connect(review_, &NearFallReviewPanel::findRequested, this,
+            &AnnotationWorkspace::findNearFalls);
+    connect(review_, &NearFallReviewPanel::selectRequested, this, [this, c](const QString& id) {
+        c->select(id.toStdString());
+        if (const Annotation* a = c->set().find(id.toStdString())) {
+            timeline_->setCursor(a->begin);
+        }
+    });
+    connect(review_, &NearFallReviewPanel::acceptRequested, this,
+            [c](const QString& id) { c->accept(id.toStdString()); });
+    connect(review_, &NearFallReviewPanel::rejectRequested, this,
+            [c](const QString& id) { c->reject(id.toStdString()); });
+    connect(review_, &NearFallReviewPanel::editRequested, this, &AnnotationWorkspace::edit);
+    connect(&watcher_, &QFutureWatcher<Proposed>::finished, this,
+            &AnnotationWorkspace::onProposals);
+
+    addAction(tr("Mark in"), "actionMarkIn", QKeySequence(Qt::Key_I),
+              [this] { controller_->setMarkIn(timeline_->cursor()); });
+    addAction(tr("Mark out (annotate from the in point)"), "actionMarkOut", QKeySequence(Qt::Key_O),
+              [this] { controller_->markOut(timeline_->cursor()); });
+    addAction(tr("Next annotation"), "actionNextAnnotation", QKeySequence(Qt::ALT | Qt::Key_Right),
+              [this] { jump(true); });
+    addAction(tr("Previous annotation"), "actionPreviousAnnotation",
+              QKeySequence(Qt::ALT | Qt::Key_Left), [this] { jump(false); });
+    addAction(tr("Edit annotation..."), "actionEditAnnotation", QKeySequence(Qt::Key_F2), [this] {
+        if (!controller_->selected().empty()) {
+            edit(QString::fromStdString(controller_->selected()));
+        }
+    });
+    addAction(tr("Delete annotation"), "actionDeleteAnnotation", QKeySequence(Qt::Key_Delete),
+              [this] {
+                  if (!controller_->selected().empty()) {
+                      controller_->remove(controller_->selected());
+                  }
+              });
+    addAction(tr("Clear the in point and selection"), "actionClearMark",
+              QKeySequence(Qt::Key_Escape), [this] {
+                  controller_->setMarkIn(std::nullopt);
+                  controller_->select({});
+              });
+    panel_->setAuthor(controller_->author());
+    refresh();
+}
+
+AnnotationWorkspace::~AnnotationWorkspace()
+{
+    watcher_.waitForFinished();
+    // Saves what is pending while the panels it reports to may already be gone.
+    controller_->disconnect(this);
+    if (controller_->hasPendingSave()) {
+        controller_->saveNow();
+    }
+}
+
+void AnnotationWorkspace::addAction(const QString& text, const char* name, const QKeySequence& key,
+                                    const std::function<void()>& slot)
+{
+    auto* a = new QAction(text, window_);
+    a->setObjectName(name);
+    a->setShortcut(key);
+    connect(a, &QAction::triggered, this, slot);
+    window_->addAction(a);
+    actions_.push_back(a);
+}
+
+void AnnotationWorkspace::setDocument(std::shared_ptr<const SessionDocument> document)
+{
+    watcher_.waitForFinished(); // a proposal for the old session is dropped in onProposals
+    document_ = std::move(document);
+    if (!document_) {
+        controller_->close();
+        return;
+    }
+    const QString problem = controller_->open(document_->session.folder(),
+                                              document_->session.manifest().annotationsFile);
+    panel_->setStatus(problem.isEmpty()
+                          ? tr("%1 annotations, saved in %2")
+                                .arg(controller_->set().annotations().size())
+                                .arg(QString::fromStdString(controller_->file().string()))
+                          : tr("The annotations could not be read: %1").arg(problem));
+    review_->setStatus(document_->synced ? tr("Find candidates to review them here.")
+                                         : tr("Near-fall candidates need the session "
+                                              "synchronized: %1")
+                                               .arg(QString::fromStdString(document_->syncError)));
+}
+
+void AnnotationWorkspace::flush()
+{
+    controller_->saveNow();
+}
+
+void AnnotationWorkspace::refresh()
+{
+    const AnnotationSet* set = controller_->isOpen() ? &controller_->set() : nullptr;
+    track_->setCurrentTier(controller_->currentTier());
+    track_->setAnnotations(set);
+    panel_->setAnnotations(set, controller_->currentTier(), controller_->currentLabel());
+    review_->setAnnotations(set);
+    const std::string id = controller_->selected();
+    track_->setSelected(id);
+    panel_->setSelected(id);
+    review_->setSelected(id);
+    review_->findButton()->setEnabled(set != nullptr && document_ && document_->synced &&
+                                      !watcher_.isRunning());
+}
+
+void AnnotationWorkspace::edit(const QString& id)
+{
+    const Annotation* a = controller_->set().find(id.toStdString());
+    if (a == nullptr) {
+        return;
+    }
+    controller_->select(a->id);
+    AnnotationEditDialog dialog(*a, controller_->set(), window_);
+    if (dialog.exec() == QDialog::Accepted) {
+        controller_->replace(dialog.result());
+    }
+}
+
+void AnnotationWorkspace::jump(bool forward)
+{
+    const AnnotationSet& set = controller_->set();
+    const TimeNs t = timeline_->cursor();
+    const Annotation* a =
+        forward ? set.next(t, track_->filter()) : set.previous(t, track_->filter());
+    if (a == nullptr) {
+        window_->statusBar()->showMessage(forward ? tr("No annotation after the cursor")
+                                                  : tr("No annotation before the cursor"),
+                                          4000);
+        return;
+    }
+    controller_->select(a->id);
+    timeline_->setCursor(a->begin);
+}
+
+void AnnotationWorkspace::findNearFalls()
+{
+    runProposals(true);
+}
+
+void AnnotationWorkspace::proposeRepetitions()
+{
+    runProposals(false);
+}
+
+void AnnotationWorkspace::runProposals(bool nearFalls)
+{
+    if (!document_ || !document_->synced || watcher_.isRunning()) {
+        const QString why = !document_ ? tr("Open a session first.")
+                            : watcher_.isRunning()
+                                ? tr("Proposals are being made already.")
+                                : tr("Proposals need the session synchronized: %1")
+                                      .arg(QString::fromStdString(document_->syncError));
+        (nearFalls ? review_->status() : panel_->status())->setText(why);
+        emit proposalsSettled();
+        return;
+    }
+    proposingNearFalls_ = nearFalls;
+    (nearFalls ? review_->status() : panel_->status())
+        ->setText(nearFalls ? tr("Looking for near-fall candidates...")
+                            : tr("Looking for the ADL repetitions..."));
+    review_->findButton()->setEnabled(false);
+    const std::shared_ptr<const SessionDocument> doc = document_;
+    proposalFor_ = doc;
+    watcher_.setFuture(QtConcurrent::run([doc, nearFalls]() {
+        Proposed out;
+        try {
+            out.annotations = nearFalls
+                                  ? AnnotationProposals::nearFalls(
+                                        SessionNearFalls::find(doc->session, *doc->synced))
+                                  : AnnotationProposals::repetitions(doc->session, *doc->synced);
+        } catch (const Error& e) {
+            out.error = QString::fromStdString(e.what());
+        }
+        return out;
+    }));
+}
+
+void AnnotationWorkspace::onProposals()
+{
+    Proposed result = watcher_.result();
+    const bool current = proposalFor_ == document_ && document_ != nullptr;
+    proposalFor_.reset();
+    refresh();
+    if (!current) {
+        return; // made for a session no longer open
+    }
+    QLabel* status = proposingNearFalls_ ? review_->status() : panel_->status();
+    if (!result.error.isEmpty()) {
+        status->setText(tr("No proposals: %1").arg(result.error));
+    } else if (controller_->isOpen()) {
+        const std::string tier = proposingNearFalls_ ? AnnotationProposals::kNearFallTier
+                                                     : AnnotationProposals::kRepetitionTier;
+        std::size_t kept = 0;
+        if (proposingNearFalls_) {
+            // A candidate already accepted is not proposed again.
+            std::erase_if(result.annotations, [this](const Annotation& p) {
+                for (const Annotation& a : controller_->set().annotations()) {
+                    if (a.tier == AnnotationController::kReviewTier && a.begin < p.end &&
+                        p.begin < a.end) {
+                        return true;
+                    }
+                }
+                return false;
+            });
+        }
+        kept = result.annotations.size();
+        if (controller_->replaceTier(tier, std::move(result.annotations),
+                                     proposingNearFalls_ ? tr("Find near-fall candidates")
+                                                         : tr("Propose repetitions"))) {
+            status->setText(proposingNearFalls_
+                                ? tr("%1 near-fall candidates to review (tier \"%2\").")
+                                      .arg(kept)
+                                      .arg(QString::fromStdString(tier))
+                                : tr("%1 repetitions proposed in the tier \"%2\".")
+                                      .arg(kept)
+                                      .arg(QString::fromStdString(tier)));
+        }
+    }
+    emit proposalsSettled();
+}
+
+} // namespace inertialab

@@ -1,0 +1,85 @@
+#pragma once
+
+#include "app/SessionDocument.h"
+#include "core/annotate/Annotation.h"
+
+#include <QFutureWatcher>
+#include <QObject>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+class QAction;
+class QMainWindow;
+class QUndoStack;
+
+namespace inertialab {
+
+class AnnotationController;
+class AnnotationPanel;
+class AnnotationTrack;
+class NearFallReviewPanel;
+class TimelineBar;
+class TimelineController;
+
+/// Everything of annotating in the workbench, wired together: the controller (the set, undo,
+/// autosave), the track under the timeline, the Annotations and Near-fall review panels, the
+/// edit dialog, the keys (I, O, Alt+Left/Right, Del, F2, Esc) and the proposals, which run off
+/// the GUI thread.
+class AnnotationWorkspace : public QObject {
+    Q_OBJECT
+public:
+    AnnotationWorkspace(QMainWindow* window, TimelineController* timeline, TimelineBar* bar,
+                        QUndoStack* undo);
+    ~AnnotationWorkspace() override;
+
+    /// The session's annotations (a new document), or none (null).
+    void setDocument(std::shared_ptr<const SessionDocument> document);
+    /// Saves what is pending (the window closes).
+    void flush();
+
+    AnnotationController* controller() const { return controller_; }
+    AnnotationTrack* track() const { return track_; }
+    AnnotationPanel* panel() const { return panel_; }
+    NearFallReviewPanel* review() const { return review_; }
+    /// The Annotate menu's actions.
+    const std::vector<QAction*>& actions() const { return actions_; }
+
+    /// Opens the edit dialog (modal) for the annotation.
+    void edit(const QString& id);
+    void findNearFalls();
+    void proposeRepetitions();
+    /// Alt+Right, Alt+Left: the cursor to the next (previous) annotation shown, selected.
+    void jump(bool forward);
+
+signals:
+    /// A proposal run ended (found, or failed with a message in the panels).
+    void proposalsSettled();
+
+private:
+    struct Proposed {
+        std::vector<Annotation> annotations;
+        QString error;
+    };
+    void refresh();
+    void runProposals(bool nearFalls);
+    void onProposals();
+    void addAction(const QString& text, const char* name, const QKeySequence& key,
+                   const std::function<void()>& slot);
+
+    QMainWindow* window_;
+    TimelineController* timeline_;
+    AnnotationController* controller_;
+    AnnotationTrack* track_;
+    AnnotationPanel* panel_;
+    NearFallReviewPanel* review_;
+    std::vector<QAction*> actions_;
+    std::shared_ptr<const SessionDocument> document_;
+    QFutureWatcher<Proposed> watcher_;
+    bool proposingNearFalls_ = false;
+    /// The session a running proposal is for: its result is dropped for any other.
+    std::shared_ptr<const SessionDocument> proposalFor_;
+};
+
+} // namespace inertialab

@@ -1,0 +1,437 @@
+// The workbench's annotating, driven as a user would: keys, mouse drags on the track, the
+// panels' buttons and the edit dialog, on a simulated session whose near-falls are known.
+#include "app/AnnotationController.h"
+#include "app/AnnotationWorkspace.h"
+#include "app/MainWindow.h"
+#include "core/analysis/SessionNearFalls.h"
+#include "core/annotate/AnnotationFile.h"
+#include "core/annotate/AnnotationProposals.h"
+#include "core/session/Session.h"
+#include "core/simulate/SessionSimulator.h"
+#include "core/sync/SessionSynchronizer.h"
+#include "tests/support/GuiTestMain.h"
+#include "widgets/AnnotationEditDialog.h"
+#include "widgets/AnnotationPanel.h"
+#include "widgets/AnnotationTrack.h"
+#include "widgets/NearFallReviewPanel.h"
+#include "widgets/TimelineController.h"
+#include "widgets/VtkSceneWidget.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QMenu>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSurfaceFormat>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QToolButton>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+using namespace inertialab;
+
+namespace {
+
+/// Shows the window (1400 x 900, active, so that its keys work) and opens the session in it.
+void showAndOpen(MainWindow& w, const QString& folder)
+{
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QSignalSpy loaded(&w, &MainWindow::sessionLoaded);
+    w.openSession(folder);
+    QVERIFY(loaded.wait(60000));
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+}
+
+/// Presses, drags in steps and releases the left button on the track.
+void drag(AnnotationTrack* track, QPoint from, QPoint to)
+{
+    QTest::mousePress(track, Qt::LeftButton, {}, from);
+    for (int i = 1; i <= 5; ++i) {
+        QTest::mouseMove(track, from + (to - from) * i / 5);
+    }
+    QTest::mouseRelease(track, Qt::LeftButton, {}, to);
+}
+
+TimeNs seconds(double s)
+{
+    return static_cast<TimeNs>(std::llround(s * 1e9));
+}
+
+} // namespace
+
+class TstAnnotationWorkbench : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir dir_;
+    QString session_; ///< ADL 1 with 3 simulated near-falls
+
+    /// A fresh copy of the simulated session (each test edits its own).
+    QString copy(const QString& name)
+    {
+        const std::filesystem::path to = dir_.filePath(name).toStdString();
+        std::filesystem::copy(session_.toStdString(), to, std::filesystem::copy_options::recursive);
+        return QString::fromStdString(to.string());
+    }
+
+    /// A workbench with the session open, or null (the test has failed).
+    static std::unique_ptr<MainWindow> openWindow(const QString& folder)
+    {
+        auto w = std::make_unique<MainWindow>();
+        showAndOpen(*w, folder);
+        return QTest::currentTestFailed() ? nullptr : std::move(w);
+    }
+
+    static AnnotationController* controller(MainWindow& w) { return w.annotations()->controller(); }
+
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName("InertiaLabTests");
+        SimulationOptions o;
+        o.adl = 1;
+        o.seed = 4;
+        o.nearFalls = 3;
+        session_ = dir_.filePath("adl1-nf3");
+        SessionSimulator(o).write(session_.toStdString());
+    }
+
+    void markInAndOutAnnotateAndUndo()
+    {
+        const QString folder = copy("inout");
+        const auto w = openWindow(folder);
+        QVERIFY(w);
+        AnnotationController* c = controller(*w);
+        TimelineController* t = w->timeline();
+        QWidget* focus = w->sceneView();
+        focus->setFocus();
+        t->setCursor(t->range().begin + seconds(2.0));
+        QTest::keyClick(focus, Qt::Key_I);
+        QCOMPARE(*c->markIn(), t->range().begin + seconds(2.0));
+        t->setCursor(t->range().begin + seconds(4.5));
+        QTest::keyClick(focus, Qt::Key_O);
+        QCOMPARE(c->set().annotations().size(), std::size_t(1));
+        const Annotation a = c->set().annotations().front();
+        QCOMPARE(a.begin, t->range().begin + seconds(2.0));
+        QCOMPARE(a.end, t->range().begin + seconds(4.5));
+        QCOMPARE(a.tier, std::string("ADL"));
+        QCOMPARE(a.label, std::string("ADL 1"));
+        QVERIFY(!a.author.empty());
+        QVERIFY(!a.created.empty());
+        QVERIFY(!c->markIn().has_value());
+        QVERIFY(!w->annotations()->track()->barOf(a.id).isEmpty());
+        QCOMPARE(w->annotations()->panel()->table()->rowCount(), 1);
+        // Annotations save themselves: the window has nothing unsaved.
+        QVERIFY(!w->windowTitle().endsWith('*'));
+
+        // O without an in point: an instant.
+        t->setCursor(t->range().begin + seconds(6.0));
+        QTest::keyClick(focus, Qt::Key_O);
+        QCOMPARE(c->set().annotations().size(), std::size_t(2));
+        QVERIFY(c->set().annotations().back().isInstant());
+
+        QTest::keyClick(focus, Qt::Key_Z, Qt::ControlModifier);
+        QTest::keyClick(focus, Qt::Key_Z, Qt::ControlModifier);
+        QVERIFY(c->set().empty());
+        QCOMPARE(w->annotations()->panel()->table()->rowCount(), 0);
+        QTest::keyClick(focus, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        QCOMPARE(c->set().annotations().size(), std::size_t(1));
+        QCOMPARE(c->set().annotations().front(), a); // the same id, times and stamps
+
+        // Delete removes the selected one; Escape clears the selection first, then nothing.
+        c->select(a.id);
+        QTest::keyClick(focus, Qt::Key_Delete);
+        QVERIFY(c->set().empty());
+        QTest::keyClick(focus, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(c->set().annotations().size(), std::size_t(1));
+        c->select(a.id);
+        QTest::keyClick(focus, Qt::Key_Escape);
+        QVERIFY(c->selected().empty());
+        QTest::keyClick(focus, Qt::Key_Delete);
+        QCOMPARE(c->set().annotations().size(), std::size_t(1));
+    }
+
+    void dragToCreateMoveAndResize()
+    {
+        const QString folder = copy("drag");
+        const auto w = openWindow(folder);
+        QVERIFY(w);
+        AnnotationController* c = controller(*w);
+        AnnotationTrack* track = w->annotations()->track();
+        QVERIFY(track->width() > 300);
+        QCOMPARE(track->rows(), std::vector<std::string>{"ADL"}); // the current tier's row
+        const int y = AnnotationTrack::kRowHeight / 2;
+
+        drag(track, QPoint(100, y), QPoint(220, y));
+        QCOMPARE(c->set().annotations().size(), std::size_t(1));
+        Annotation a = c->set().annotations().front();
+        QCOMPARE(a.begin, track->timeAt(100));
+        QCOMPARE(a.end, track->timeAt(220));
+        QCOMPARE(c->selected(), a.id);
+
+        // Move by the middle: both ends go 50 px later.
+        drag(track, QPoint(160, y), QPoint(210, y));
+        const Annotation moved = *c->set().find(a.id);
+        QCOMPARE(moved.begin - a.begin, track->timeAt(210) - track->timeAt(160));
+        QCOMPARE(moved.end - moved.begin, a.end - a.begin);
+
+        // Resize by the end edge.
+        const QRect bar = track->barOf(a.id);
+        drag(track, QPoint(bar.right(), y), QPoint(bar.right() + 40, y));
+        const Annotation resized = *c->set().find(a.id);
+        QCOMPARE(resized.begin, moved.begin);
+        QVERIFY(resized.end > moved.end);
+
+        // A click on an empty place seeks there and selects nothing.
+        QTest::mouseClick(track, Qt::LeftButton, {}, QPoint(30, y));
+        QVERIFY(c->selected().empty());
+        QCOMPARE(w->timeline()->cursor(), track->timeAt(30));
+
+        // Three steps back: nothing; three forward: as resized.
+        w->undoStack()->undo();
+        QCOMPARE(*c->set().find(a.id), moved);
+        w->undoStack()->undo();
+        w->undoStack()->undo();
+        QVERIFY(c->set().empty());
+        w->undoStack()->redo();
+        w->undoStack()->redo();
+        w->undoStack()->redo();
+        QCOMPARE(*c->set().find(a.id), resized);
+    }
+
+    void autosavedWithinTwoSecondsAndRestored()
+    {
+        const QString folder = copy("autosave");
+        const std::filesystem::path file = AnnotationFile::pathIn(folder.toStdString());
+        AnnotationSet made;
+        {
+            const auto w = openWindow(folder);
+            QVERIFY(w);
+            AnnotationController* c = controller(*w);
+            QVERIFY(!std::filesystem::exists(file)); // opening writes nothing
+            c->setCurrentLabel("loss of balance");
+            QVERIFY(c->create("reviewer B", {seconds(1.25), seconds(3.000000007)}).has_value());
+            QElapsedTimer clock;
+            clock.start();
+            QTRY_VERIFY_WITH_TIMEOUT(std::filesystem::exists(file) && !c->hasPendingSave(), 2000);
+            QVERIFY(clock.elapsed() < 2000);
+            QCOMPARE(AnnotationFile::load(file), c->set());
+            // An edit made just before closing is not lost either.
+            QVERIFY(c->create("reviewer B", {seconds(5.0), seconds(5.0)}).has_value());
+            made = c->set();
+        }
+        MainWindow again;
+        showAndOpen(again, folder);
+        QCOMPARE(controller(again)->set(), made);
+        QCOMPARE(controller(again)->set().annotations().front().end, seconds(3.000000007));
+    }
+
+    void editDialogChangesTierLabelAndText()
+    {
+        const QString folder = copy("dialog");
+        const auto w = openWindow(folder);
+        QVERIFY(w);
+        AnnotationController* c = controller(*w);
+        const std::string id = *c->create("ADL", {seconds(2.0), seconds(3.0)});
+        const TimeNs end = c->set().find(id)->end;
+        bool sawDialog = false;
+        QTimer::singleShot(200, this, [&] {
+            auto* d = qobject_cast<AnnotationEditDialog*>(QApplication::activeModalWidget());
+            if (d == nullptr) {
+                return;
+            }
+            sawDialog = true;
+            d->tierChoice()->setCurrentText("reviewer A");
+            d->labelChoice()->setCurrentText("artefact");
+            d->beginBox()->setValue(1.5);
+            d->textEdit()->setPlainText("strap slipped, \"re-taped\"");
+            d->accept();
+        });
+        w->annotations()->edit(QString::fromStdString(id));
+        QVERIFY(sawDialog);
+        const Annotation* a = c->set().find(id);
+        QVERIFY(a != nullptr);
+        QCOMPARE(a->tier, std::string("reviewer A"));
+        QCOMPARE(a->label, std::string("artefact"));
+        QCOMPARE(a->begin, seconds(1.5));
+        QCOMPARE(a->end, end); // not touched: kept to the ns
+        QCOMPARE(a->text, std::string("strap slipped, \"re-taped\""));
+        QCOMPARE(w->annotations()->track()->rows().front(), std::string("ADL"));
+        w->undoStack()->undo();
+        QCOMPARE(c->set().find(id)->label, std::string("ADL 1"));
+    }
+
+    void nextPreviousAndFilter()
+    {
+        const QString folder = copy("jump");
+        const auto w = openWindow(folder);
+        QVERIFY(w);
+        AnnotationController* c = controller(*w);
+        TimelineController* t = w->timeline();
+        const std::string a = *c->create("ADL", {seconds(2.0), seconds(3.0)});
+        const std::string b = *c->create("notes", {seconds(5.0), seconds(5.0)});
+        const std::string d = *c->create("ADL", {seconds(8.0), seconds(9.0)});
+        t->setCursor(t->range().begin);
+        QWidget* focus = w->sceneView();
+        focus->setFocus();
+        QTest::keyClick(focus, Qt::Key_Right, Qt::AltModifier);
+        QCOMPARE(t->cursor(), seconds(2.0));
+        QCOMPARE(c->selected(), a);
+        QTest::keyClick(focus, Qt::Key_Right, Qt::AltModifier);
+        QCOMPARE(c->selected(), b);
+        QTest::keyClick(focus, Qt::Key_Right, Qt::AltModifier);
+        QCOMPARE(c->selected(), d);
+        QTest::keyClick(focus, Qt::Key_Left, Qt::AltModifier);
+        QCOMPARE(c->selected(), b);
+
+        // Only the tier "ADL": the track has its row alone, the list two rows, and the jumps
+        // skip the note.
+        AnnotationPanel* panel = w->annotations()->panel();
+        QAction* adl = nullptr;
+        for (QAction* action : panel->tierFilterButton()->menu()->actions()) {
+            if (action->text() == "ADL") {
+                adl = action;
+            }
+        }
+        QVERIFY(adl != nullptr);
+        adl->setChecked(true);
+        QCOMPARE(w->annotations()->track()->rows(), std::vector<std::string>{"ADL"});
+        QCOMPARE(panel->table()->rowCount(), 2);
+        QVERIFY(w->annotations()->track()->barOf(b).isEmpty());
+        t->setCursor(t->range().begin);
+        QTest::keyClick(focus, Qt::Key_Right, Qt::AltModifier);
+        QTest::keyClick(focus, Qt::Key_Right, Qt::AltModifier);
+        QCOMPARE(c->selected(), d);
+        // Selecting in the list moves the cursor there.
+        panel->table()->selectRow(0);
+        QCOMPARE(c->selected(), a);
+        QCOMPARE(t->cursor(), seconds(2.0));
+    }
+
+    void nearFallReviewAcceptsAndRejects()
+    {
+        const QString folder = copy("review");
+        const auto w = openWindow(folder);
+        QVERIFY(w);
+        AnnotationController* c = controller(*w);
+        NearFallReviewPanel* review = w->annotations()->review();
+        QSignalSpy settled(w->annotations(), &AnnotationWorkspace::proposalsSettled);
+        QTest::mouseClick(review->findButton(), Qt::LeftButton);
+        QVERIFY(settled.wait(30000));
+        // The simulator's three near-falls, each found, nothing else.
+        const Session session = Session::open(folder.toStdString());
+        const SynchronizedSession synced =
+            SessionSynchronizer({}, 50.0).run(SessionSynchronizer::inputsOf(session));
+        const std::vector<TimeRange> truth =
+            SessionNearFalls::truthIn(folder.toStdString(), synced);
+        QCOMPARE(truth.size(), std::size_t(3));
+        QCOMPARE(review->table()->rowCount(), 3);
+        std::vector<std::string> ids;
+        for (const Annotation& a : c->set().annotations()) {
+            QCOMPARE(a.tier, std::string(AnnotationProposals::kNearFallTier));
+            bool overlaps = false;
+            for (const TimeRange& r : truth) {
+                overlaps = overlaps || (a.begin <= r.end && r.begin <= a.end);
+            }
+            QVERIFY2(overlaps, a.id.c_str());
+            ids.push_back(a.id);
+        }
+        QVERIFY(review->table()->item(0, 2)->text().toDouble() > 0.0); // the score
+        QVERIFY(!review->table()->item(0, 3)->text().isEmpty());       // the reason
+
+        review->table()->selectRow(0);
+        QCOMPARE(c->selected(), ids[0]);
+        QCOMPARE(w->timeline()->cursor(), c->set().find(ids[0])->begin);
+        QTest::mouseClick(review->acceptButton(), Qt::LeftButton);
+        const Annotation* accepted = c->set().find(ids[0]);
+        QVERIFY(accepted != nullptr);
+        QCOMPARE(accepted->tier, std::string(AnnotationController::kReviewTier));
+        QCOMPARE(accepted->label, std::string("near-fall"));
+        QCOMPARE(review->table()->rowCount(), 2);
+
+        review->table()->selectRow(0);
+        QCOMPARE(c->selected(), ids[1]);
+        QTest::mouseClick(review->rejectButton(), Qt::LeftButton);
+        QVERIFY(c->set().find(ids[1]) == nullptr);
+        QCOMPARE(review->table()->rowCount(), 1);
+
+        // Finding again keeps the accepted one and does not propose it twice.
+        QTest::mouseClick(review->findButton(), Qt::LeftButton);
+        QVERIFY(settled.wait(30000));
+        QCOMPARE(review->table()->rowCount(), 2);
+        QVERIFY(c->set().find(ids[0]) != nullptr);
+
+        w->undoStack()->undo(); // the second search
+        w->undoStack()->undo(); // the rejection
+        QVERIFY(c->set().find(ids[1]) != nullptr);
+        w->undoStack()->undo(); // the acceptance
+        QCOMPARE(c->set().find(ids[0])->tier, std::string(AnnotationProposals::kNearFallTier));
+    }
+
+    void proposeRepetitions()
+    {
+        const QString folder = copy("repetitions");
+        const auto w = openWindow(folder);
+        QVERIFY(w);
+        QSignalSpy settled(w->annotations(), &AnnotationWorkspace::proposalsSettled);
+        QTest::mouseClick(w->annotations()->panel()->findChild<QToolButton*>("annotationPropose"),
+                          Qt::LeftButton);
+        QVERIFY(settled.wait(30000));
+        std::size_t proposed = 0;
+        for (const Annotation& a : controller(*w)->set().annotations()) {
+            proposed += a.tier == AnnotationProposals::kRepetitionTier ? 1 : 0;
+        }
+        QCOMPARE(proposed, std::size_t(5)); // the protocol's five repetitions of ADL 1
+    }
+
+    void badAnnotationFileIsNamedAndKept()
+    {
+        const QString folder = copy("bad");
+        const std::filesystem::path file = AnnotationFile::pathIn(folder.toStdString());
+        std::filesystem::create_directories(file.parent_path());
+        const std::string garbage = "{\"schema_version\": 1, \"annotations\": [ {\"id\": 3";
+        std::ofstream(file) << garbage;
+        const auto w = openWindow(folder);
+        QVERIFY(w);
+        const QString status = w->annotations()->panel()->status()->text();
+        QVERIFY2(status.contains("annotations.json"), qPrintable(status));
+        QVERIFY(!w->timeline()->range().isEmpty()); // the rest of the session works
+        QTest::qWait(AnnotationController::kAutosaveMs + 300);
+        std::ifstream in(file);
+        const std::string kept((std::istreambuf_iterator<char>(in)), {});
+        QCOMPARE(kept, garbage); // not overwritten unasked
+    }
+
+    void manifestAnnotationsAreTheStartingPoint()
+    {
+        const QString folder = copy("manifest");
+        const std::filesystem::path root = folder.toStdString();
+        std::ofstream(root / "labels.csv")
+            << "id,tier,label,begin_s,end_s,text,author,created,modified\n"
+               "x1,lab,ADL 1,1.000000000,2.500000000,from the lab,lab,,\n";
+        nlohmann::json manifest;
+        std::ifstream(root / "session.json") >> manifest;
+        manifest["annotations"] = "labels.csv";
+        std::ofstream(root / "session.json") << manifest.dump(2);
+        const auto w = openWindow(folder);
+        QVERIFY(w);
+        const AnnotationSet& set = controller(*w)->set();
+        QCOMPARE(set.annotations().size(), std::size_t(1));
+        QCOMPARE(set.annotations().front().text, std::string("from the lab"));
+        QCOMPARE(set.annotations().front().end, seconds(2.5));
+    }
+};
+
+INERTIALAB_GUI_TEST_MAIN(TstAnnotationWorkbench)
+#include "tst_annotation_workbench.moc"
