@@ -15,7 +15,7 @@ add_executable(inertialab-cli
 target_link_libraries(inertialab-cli PRIVATE inertialab_core CLI11::CLI11)
 if(INERTIALAB_BUILD_GUI)
   # render-video draws with VTK off screen (no Qt).
-  target_sources(inertialab-cli PRIVATE cli/RenderVideoCommand.cpp)
+  target_sources(inertialab-cli PRIVATE cli/RenderVideoCommand.cpp cli/ExportClipCommand.cpp)
   target_link_libraries(inertialab-cli PRIVATE inertialab_lab_scene)
   target_compile_definitions(inertialab-cli PRIVATE INERTIALAB_HAVE_LAB_SCENE)
 endif()

@@ -866,13 +866,12 @@ void MainWindow::onPoseFinished(const std::shared_ptr<const SessionPose>& pose,
         tracked[index(s)] = pose_->pose.tracked(s);
     }
     const BodyModel model(document_->session.manifest().segmentLengths);
-    std::vector<BodyAvatar::NodeBox> boxes;
-    const auto& nodes = document_->session.nodes();
-    for (std::size_t i = 0; i < nodes.size() && i < pose_->mounts.size(); ++i) {
-        const BodyLocation where = nodes[i].entry.location;
-        boxes.push_back({NodePlacement::segmentOf(where), NodePlacement::mountPoint(where, model),
-                         pose_->mounts[i], nodeColor(static_cast<int>(i))});
+    std::vector<BodyLocation> locations;
+    for (const SessionNode& node : document_->session.nodes()) {
+        locations.push_back(node.entry.location);
     }
+    const std::vector<BodyAvatar::NodeBox> boxes =
+        BodyAvatar::boxesFor(locations, model, pose_->mounts);
     if (first || !scene_->avatar()) {
         scene_->showBody(model, tracked, boxes);
     } else {

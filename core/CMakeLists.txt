@@ -80,6 +80,7 @@ add_library(inertialab_core STATIC
   sync/SlotGrid.cpp
   sync/SyncReport.cpp
   sync/ZeroErrorCompensation.cpp
+  video/ClipLayout.cpp
   video/FFmpegText.cpp
   video/FrameCounterStamp.cpp
   video/VideoFrameCache.cpp

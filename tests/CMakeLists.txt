@@ -42,6 +42,10 @@ if(INERTIALAB_BUILD_GUI)
   # render-video needs the X server xvfb-run provides.
   inertialab_add_test(tst_lab_video app/tst_lab_video.cpp LABELS cli)
   add_dependencies(tst_lab_video inertialab-cli)
+  inertialab_add_test(tst_clip_export app/tst_clip_export.cpp LABELS cli)
+  set_property(TEST tst_clip_export APPEND PROPERTY ENVIRONMENT
+    "INERTIALAB_DEMO=${INERTIALAB_DEMO_DIR}")
+  add_dependencies(tst_clip_export inertialab-cli demo_session)
   inertialab_add_test(tst_main_window app/tst_main_window.cpp LIBS inertialab_app LABELS gui)
   # Mesa's llvmpipe driver is unloaded at exit, so LeakSanitizer sees its allocations under an
   # "<unknown module>" that no suppression can name: leak checking is off for GUI processes only

@@ -3,7 +3,6 @@ add_library(inertialab_widgets STATIC
   AnnotationEditDialog.cpp
   AnnotationPanel.cpp
   AnnotationTrack.cpp
-  BodyAvatar.cpp
   IdRows.cpp
   MountingPanel.cpp
   NearFallReviewPanel.cpp
@@ -30,6 +29,12 @@ vtk_module_autoinit(TARGETS inertialab_widgets MODULES
 # ActorPose serves the widgets' avatar too.
 add_library(inertialab_lab_scene STATIC
   lab/ActorPose.cpp
+  lab/BodyAvatar.cpp
+  lab/ClipExporter.cpp
+  lab/ClipRenderer.cpp
+  lab/Rgb.cpp
+  lab/WindowPixels.cpp
+  lab/WorkbenchFloor.cpp
   lab/LabMannequin.cpp
   lab/LabSceneRenderer.cpp
 )

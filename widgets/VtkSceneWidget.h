@@ -2,7 +2,7 @@
 
 #include "core/body/BodyModel.h"
 #include "core/body/BodyPose.h"
-#include "widgets/BodyAvatar.h"
+#include "widgets/lab/BodyAvatar.h"
 
 #include <QElapsedTimer>
 #include <QImage>

@@ -27,24 +27,17 @@ std::string extensionOf(const std::filesystem::path& file)
     return e;
 }
 
-/// Replaces the annotations of `tier` with `proposals`: proposing again does not pile up.
 /// The session's videos for ELAN: relative to the .eaf, and where the timeline's zero falls in
 /// each (its offset, from processing/video-sync.json when the user changed it).
 std::vector<ElanFile::Media> mediaFor(const Session& session, const SynchronizedSession& synced,
                                       const std::filesystem::path& eaf)
 {
-    std::map<std::string, TimeNs> saved;
-    try {
-        saved = VideoSyncSettings::load(VideoSyncSettings::pathIn(session.folder())).offsets;
-    } catch (const Error&) {
-        // A bad video-sync file leaves the manifest's offsets; the workbench reports it.
-    }
     std::vector<ElanFile::Media> out;
     const std::filesystem::path eafFolder =
         std::filesystem::absolute(eaf).lexically_normal().parent_path();
-    for (const ManifestVideo& v : session.manifest().videos) {
-        const auto it = saved.find(v.file.generic_string());
-        const TimeNs offset = it != saved.end() ? it->second : v.offset;
+    for (const ManifestVideo& v :
+         VideoSyncSettings::applied(session.folder(), session.manifest().videos)) {
+        const TimeNs offset = v.offset;
         const std::filesystem::path file =
             std::filesystem::absolute(session.resolve(v.file)).lexically_normal();
         out.push_back({file.lexically_relative(eafFolder).generic_string(),

@@ -111,6 +111,22 @@ struct RenderVideoOptions {
     bool json = false;
 };
 
+struct ExportClipOptions {
+    std::filesystem::path session;
+    std::string annotation; ///< an annotation's id, or
+    std::string range;      ///< "A:B", seconds on the timeline
+    std::string tier;       ///< or every annotation of a tier (output: a folder)
+    std::filesystem::path output;
+    int width = 1280;
+    int height = 720;
+    int framesPerSecond = 30;
+    std::string layout = "grid";
+    std::vector<std::string> views;
+    std::string estimator = "smoother";
+    bool progress = false; ///< "progress DONE TOTAL" lines on stdout, for the workbench
+    bool json = false;
+};
+
 /// Each returns the process exit code; errors propagate as inertialab::Error.
 int runInspect(const InspectOptions& options);
 int runCalibrate(const CalibrateOptions& options);
@@ -125,5 +141,6 @@ int runEvaluate(const EvaluateOptions& options);
 int runSimulateDrift(const SimulateDriftOptions& options);
 /// Only in builds with the GUI (it renders with VTK).
 int runRenderVideo(const RenderVideoOptions& options);
+int runExportClip(const ExportClipOptions& options);
 
 } // namespace inertialab::cli

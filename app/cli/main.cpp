@@ -219,6 +219,39 @@ int run(int argc, char** argv)
     renderCmd->add_flag("--front-only", onlyFront, "Render the front camera only");
     renderCmd->add_flag("--side-only", onlySide, "Render the side camera only");
     renderCmd->add_flag("--json", render.json, "Print a JSON object");
+
+    ExportClipOptions clip;
+    auto* clipCmd = app.add_subcommand(
+        "export-clip", "Write an annotated clip: the videos, the avatar, a plot strip with a "
+                       "moving cursor and the label, time and subject burned in (docs/clips.md)");
+    clipCmd->add_option("SESSION", clip.session, "Session folder (or its session.json)")
+        ->required();
+    auto* byId = clipCmd->add_option("--annotation", clip.annotation, "The annotation's id");
+    auto* byRange = clipCmd->add_option("--range", clip.range, "A:B, seconds on the timeline");
+    auto* byTier = clipCmd->add_option("--tier", clip.tier,
+                                       "Every annotation of the tier, one clip each, into the "
+                                       "folder -o names");
+    byId->excludes(byRange)->excludes(byTier);
+    byRange->excludes(byTier);
+    clipCmd->add_option("-o,--output", clip.output, "The .mp4 to write (a folder with --tier)")
+        ->required();
+    clipCmd->add_option("--width", clip.width, "Picture width, pixels (even)")
+        ->capture_default_str()
+        ->check(CLI::Range(320, 3840));
+    clipCmd->add_option("--height", clip.height, "Picture height, pixels (even)")
+        ->capture_default_str()
+        ->check(CLI::Range(240, 2160));
+    clipCmd->add_option("--fps", clip.framesPerSecond, "Frames per second")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 120));
+    clipCmd->add_option("--layout", clip.layout, "grid (videos stacked beside the avatar) or row")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"grid", "row"}));
+    clipCmd->add_option("--view", clip.views, "A camera to show (front, side); default: all");
+    clipCmd->add_option("--estimator", clip.estimator, "Orientation estimator for the avatar")
+        ->capture_default_str();
+    clipCmd->add_flag("--progress", clip.progress, "Print \"progress DONE TOTAL\" per frame");
+    clipCmd->add_flag("--json", clip.json, "Print a JSON object");
 #endif
 
     CLI11_PARSE(app, argc, argv);
@@ -264,6 +297,13 @@ int run(int argc, char** argv)
             render.front = !onlySide;
             render.side = !onlyFront;
             return runRenderVideo(render);
+        }
+        if (*clipCmd) {
+            if (clip.annotation.empty() && clip.range.empty() && clip.tier.empty()) {
+                throw inertialab::Error(
+                    "export-clip needs --annotation ID, --range A:B or --tier NAME.");
+            }
+            return runExportClip(clip);
         }
 #endif
     } catch (const inertialab::Error& e) {

@@ -64,6 +64,8 @@ struct VideoReader::Impl {
     std::unique_ptr<AVPacket, PacketFree> packet{av_packet_alloc()};
     std::unique_ptr<AVFrame, FrameFree> decoded{av_frame_alloc()};
     SwsContext* sws = nullptr;
+    int outputWidth = 0; ///< 0: the video's size
+    int outputHeight = 0;
     int stream = -1;
     AVRational timeBase{1, 1};
     VideoFrameCache cache{24};
@@ -329,15 +331,16 @@ bool VideoReader::Impl::decodeNext(std::size_t target)
 
 std::shared_ptr<VideoFrame> VideoReader::Impl::toRgb(const AVFrame* f)
 {
-    sws = sws_getCachedContext(sws, f->width, f->height, static_cast<AVPixelFormat>(f->format),
-                               info.width, info.height, AV_PIX_FMT_RGB24, SWS_BILINEAR, nullptr,
-                               nullptr, nullptr);
+    const int w = outputWidth > 0 ? outputWidth : info.width;
+    const int h = outputHeight > 0 ? outputHeight : info.height;
+    sws = sws_getCachedContext(sws, f->width, f->height, static_cast<AVPixelFormat>(f->format), w,
+                               h, AV_PIX_FMT_RGB24, SWS_BILINEAR, nullptr, nullptr, nullptr);
     if (sws == nullptr) {
         fail("the video's pixel format cannot be converted for display.");
     }
-    auto out = std::make_shared<VideoFrame>(info.width, info.height);
+    auto out = std::make_shared<VideoFrame>(w, h);
     std::uint8_t* planes[4] = {out->rgb.data(), nullptr, nullptr, nullptr};
-    int strides[4] = {3 * info.width, 0, 0, 0};
+    int strides[4] = {3 * w, 0, 0, 0};
     sws_scale(sws, f->data, f->linesize, 0, f->height, planes, strides);
     return out;
 }
@@ -439,6 +442,13 @@ const std::filesystem::path& VideoReader::file() const
 const VideoInfo& VideoReader::info() const
 {
     return impl_->info;
+}
+
+void VideoReader::setOutputSize(int width, int height)
+{
+    impl_->outputWidth = std::max(0, width);
+    impl_->outputHeight = std::max(0, height);
+    impl_->cache.clear();
 }
 const std::vector<TimeNs>& VideoReader::frameTimes() const
 {

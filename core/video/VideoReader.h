@@ -52,6 +52,10 @@ public:
 
     const std::filesystem::path& file() const;
     const VideoInfo& info() const;
+    /// Frames from now on come converted to width x height (one libswscale pass from the
+    /// decoder's pixels, instead of a full-size conversion and a second scaling); 0 x 0: the
+    /// video's own size. Forgets the frames decoded so far.
+    void setOutputSize(int width, int height);
     /// Presentation time of each frame from the first frame's, ns, increasing.
     const std::vector<TimeNs>& frameTimes() const;
     /// The time after the last frame (its time plus the typical frame interval), ns.

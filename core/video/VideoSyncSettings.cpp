@@ -39,4 +39,22 @@ VideoSyncSettings VideoSyncSettings::load(const std::filesystem::path& file)
     return s;
 }
 
+std::vector<ManifestVideo> VideoSyncSettings::applied(const std::filesystem::path& sessionFolder,
+                                                      std::vector<ManifestVideo> videos)
+{
+    VideoSyncSettings saved;
+    try {
+        saved = load(pathIn(sessionFolder));
+    } catch (const Error&) {
+        return videos;
+    }
+    for (ManifestVideo& v : videos) {
+        const auto it = saved.offsets.find(v.file.generic_string());
+        if (it != saved.offsets.end()) {
+            v.offset = it->second;
+        }
+    }
+    return videos;
+}
+
 } // namespace inertialab

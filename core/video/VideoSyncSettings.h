@@ -1,10 +1,12 @@
 #pragma once
 
 #include "core/Time.h"
+#include "core/session/SessionManifest.h"
 
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace inertialab {
 
@@ -19,6 +21,10 @@ struct VideoSyncSettings {
     void save(const std::filesystem::path& file) const;
     /// No file: no offsets. Throws FormatError naming the file when it is not a video-sync file.
     static VideoSyncSettings load(const std::filesystem::path& file);
+    /// The manifest's videos with the user's offsets from the session's video-sync file; a
+    /// file that cannot be read leaves the manifest's offsets (the workbench reports it).
+    static std::vector<ManifestVideo> applied(const std::filesystem::path& sessionFolder,
+                                              std::vector<ManifestVideo> videos);
 };
 
 } // namespace inertialab

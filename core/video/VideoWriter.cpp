@@ -103,7 +103,7 @@ void VideoWriter::Impl::open()
         1, static_cast<int>(std::lround(settings.keyframeIntervalS * settings.framesPerSecond)));
     if (h264) {
         codec->pix_fmt = AV_PIX_FMT_YUV420P;
-        av_opt_set(codec->priv_data, "preset", "veryfast", 0);
+        av_opt_set(codec->priv_data, "preset", settings.preset.c_str(), 0);
         av_opt_set(codec->priv_data, "crf", std::to_string(settings.quality).c_str(), 0);
         // Written to be seeked: keyframes exactly every gop_size frames (no scene-cut keyframes),
         // so seeks cost the same everywhere, and B-frames that no picture refers to (no B-pyramid),

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 
 namespace inertialab {
 
@@ -24,6 +25,8 @@ public:
         Codec codec = Codec::H264;
         double keyframeIntervalS = 2.0; ///< a keyframe at least this often
         int quality = 20; ///< H.264: x264's CRF (lower is better); MJPEG: 2..31 qscale
+        /// H.264: x264's speed preset ("ultrafast" ... "veryslow").
+        std::string preset = "veryfast";
         /// Frames carry their own timestamps (write(frame, t)) on a 1 ms grid, instead of one
         /// frame per 1/framesPerSecond. Not for AVI, which has no timestamps.
         bool variableFrameRate = false;

@@ -10,7 +10,6 @@
 #include "core/video/VideoSyncSettings.h"
 #include "tests/support/GuiTestMain.h"
 #include "tests/support/TestSessionWriter.h"
-#include "widgets/BodyAvatar.h"
 #include "widgets/MountingPanel.h"
 #include "widgets/NodePalette.h"
 #include "widgets/SignalPlotWidget.h"
@@ -19,6 +18,7 @@
 #include "widgets/TimelineController.h"
 #include "widgets/VideoView.h"
 #include "widgets/VtkSceneWidget.h"
+#include "widgets/lab/BodyAvatar.h"
 
 #include <QComboBox>
 #include <QDir>
@@ -329,14 +329,11 @@ private slots:
         for (Segment s : kAllSegments) {
             tracked[index(s)] = pose.pose.tracked(s);
         }
-        std::vector<BodyAvatar::NodeBox> boxes;
-        const auto& nodes = w.document()->session.nodes();
-        for (std::size_t i = 0; i < nodes.size(); ++i) {
-            const BodyLocation where = nodes[i].entry.location;
-            boxes.push_back({NodePlacement::segmentOf(where),
-                             NodePlacement::mountPoint(where, model), pose.mounts[i],
-                             nodeColor(static_cast<int>(i))});
+        std::vector<BodyLocation> locations;
+        for (const SessionNode& node : w.document()->session.nodes()) {
+            locations.push_back(node.entry.location);
         }
+        const auto boxes = BodyAvatar::boxesFor(locations, model, pose.mounts);
         VtkSceneWidget view;
         view.setFixedSize(480, 360);
         view.show();

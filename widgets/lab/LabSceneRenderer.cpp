@@ -1,6 +1,7 @@
 #include "widgets/lab/LabSceneRenderer.h"
 
 #include "widgets/lab/LabMannequin.h"
+#include "widgets/lab/WindowPixels.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -158,15 +159,7 @@ VideoFrame LabSceneRenderer::render(const BodyPose& pose, const std::string& cap
     d.caption->SetInput(caption.c_str());
     d.renderer->ResetCameraClippingRange();
     d.window->Render();
-    d.window->GetPixelData(0, 0, d.width - 1, d.height - 1, 0, d.pixels);
-    VideoFrame frame(d.width, d.height);
-    const std::size_t row = static_cast<std::size_t>(d.width) * 3;
-    const unsigned char* src = d.pixels->GetPointer(0);
-    for (int y = 0; y < d.height; ++y) { // OpenGL's rows run bottom to top
-        std::memcpy(frame.rgb.data() + static_cast<std::size_t>(y) * row,
-                    src + static_cast<std::size_t>(d.height - 1 - y) * row, row);
-    }
-    return frame;
+    return windowPixels(d.window, d.pixels);
 }
 
 } // namespace inertialab

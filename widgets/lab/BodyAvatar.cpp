@@ -1,4 +1,4 @@
-#include "widgets/BodyAvatar.h"
+#include "widgets/lab/BodyAvatar.h"
 
 #include "core/body/NodePlacement.h"
 #include "widgets/lab/ActorPose.h"
@@ -235,7 +235,20 @@ void BodyAvatar::setNodes(const std::vector<NodeBox>& nodes)
     setPose(pose_);
 }
 
-void BodyAvatar::setGhost(const QColor& color, double opacity)
+std::vector<BodyAvatar::NodeBox> BodyAvatar::boxesFor(const std::vector<BodyLocation>& locations,
+                                                      const BodyModel& model,
+                                                      const std::vector<Eigen::Quaterniond>& mounts)
+{
+    std::vector<NodeBox> boxes;
+    for (std::size_t i = 0; i < locations.size() && i < mounts.size(); ++i) {
+        boxes.push_back({NodePlacement::segmentOf(locations[i]),
+                         NodePlacement::mountPoint(locations[i], model), mounts[i],
+                         nodeRgb(static_cast<int>(i))});
+    }
+    return boxes;
+}
+
+void BodyAvatar::setGhost(const Rgb& color, double opacity)
 {
     ghost_ = color;
     ghostOpacity_ = opacity;
@@ -244,29 +257,27 @@ void BodyAvatar::setGhost(const QColor& color, double opacity)
 
 void BodyAvatar::applyColours()
 {
-    auto set = [](vtkActor* a, const QColor& c, double opacity) {
+    auto set = [](vtkActor* a, const Rgb& c, double opacity) {
         a->GetProperty()->SetColor(c.redF(), c.greenF(), c.blueF());
         a->GetProperty()->SetOpacity(opacity);
     };
     for (Segment s : kAllSegments) {
         vtkActor* a = segments_[index(s)];
-        if (ghost_.isValid()) {
-            set(a, ghost_, ghostOpacity_);
+        if (ghost_) {
+            set(a, *ghost_, ghostOpacity_);
         } else if (tracked_[index(s)]) {
-            set(a, QColor(222, 206, 186), 1.0);
+            set(a, Rgb{222, 206, 186}, 1.0);
         } else {
-            set(a, QColor(140, 150, 166), 1.0); // untracked: follows its parent
+            set(a, Rgb{140, 150, 166}, 1.0); // untracked: follows its parent
         }
     }
     for (const auto& a : joints_) {
         if (a) {
-            set(a, ghost_.isValid() ? ghost_ : QColor(120, 104, 92),
-                ghost_.isValid() ? ghostOpacity_ : 1.0);
+            set(a, ghost_.value_or(Rgb{120, 104, 92}), ghost_ ? ghostOpacity_ : 1.0);
         }
     }
     for (std::size_t i = 0; i < nodeActors_.size(); ++i) {
-        set(nodeActors_[i], ghost_.isValid() ? ghost_ : nodes_[i].color,
-            ghost_.isValid() ? ghostOpacity_ : 1.0);
+        set(nodeActors_[i], ghost_.value_or(nodes_[i].color), ghost_ ? ghostOpacity_ : 1.0);
     }
 }
 

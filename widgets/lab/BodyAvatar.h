@@ -2,8 +2,9 @@
 
 #include "core/body/BodyModel.h"
 #include "core/body/BodyPose.h"
+#include "core/io/BodyLocation.h"
+#include "widgets/lab/Rgb.h"
 
-#include <QColor>
 #include <vtkSmartPointer.h>
 
 #include <array>
@@ -28,8 +29,14 @@ public:
         Segment segment = Segment::Pelvis;
         Eigen::Vector3d position = Eigen::Vector3d::Zero();        ///< segment frame, m
         Eigen::Quaterniond mount = Eigen::Quaterniond::Identity(); ///< node to segment
-        QColor color;
+        Rgb color;
     };
+
+    /// The node boxes of a session's nodes (in its order, coloured by nodeRgb) on their
+    /// segments, with the mounts the body step found.
+    static std::vector<NodeBox> boxesFor(const std::vector<BodyLocation>& locations,
+                                         const BodyModel& model,
+                                         const std::vector<Eigen::Quaterniond>& mounts);
 
     explicit BodyAvatar(BodyModel model);
     ~BodyAvatar();
@@ -44,9 +51,8 @@ public:
     /// Which segments a node drives; the others are drawn as untracked.
     void setTracked(const std::array<bool, kSegmentCount>& tracked);
     void setNodes(const std::vector<NodeBox>& nodes);
-    /// Draws every part in one colour and opacity (the ghost); an invalid colour restores the
-    /// avatar's own colours.
-    void setGhost(const QColor& color, double opacity);
+    /// Draws every part in one colour and opacity (the ghost).
+    void setGhost(const Rgb& color, double opacity);
     /// Places every part: segment orientations and the hip centre from `pose`.
     void setPose(const BodyPose& pose);
 
@@ -72,7 +78,7 @@ private:
     std::vector<NodeBox> nodes_;
     std::vector<vtkRenderer*> renderers_;
     std::array<bool, kSegmentCount> tracked_{};
-    QColor ghost_;
+    std::optional<Rgb> ghost_; ///< set: drawn as the translucent ghost
     double ghostOpacity_ = 0.35;
     bool visible_ = true;
     BodyPose pose_;

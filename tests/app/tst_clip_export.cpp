@@ -1,0 +1,181 @@
+// inertialab-cli export-clip on the demo session (which has both lab videos): ffprobe reads the
+// clip's duration and frame count back, and the video panes show the burned-in frame counter of
+// the frame the sensors' time asks for.
+#include "core/annotate/AnnotationFile.h"
+#include "core/session/Session.h"
+#include "core/sync/SessionSynchronizer.h"
+#include "core/video/ClipLayout.h"
+#include "core/video/FrameCounterStamp.h"
+#include "core/video/VideoClock.h"
+#include "core/video/VideoReader.h"
+#include "core/video/VideoScaler.h"
+#include "core/video/VideoSyncSettings.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace inertialab;
+
+namespace {
+
+struct Run {
+    int exitCode = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+Run run(const QString& program, const QStringList& args)
+{
+    QProcess p;
+    // The clip is drawn with Mesa, whose allocations LeakSanitizer cannot attribute (see
+    // tests/CMakeLists.txt); the checks on this test process stay whole.
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("ASAN_OPTIONS", "detect_leaks=0:abort_on_error=1");
+    p.setProcessEnvironment(env);
+    p.start(program, args);
+    if (!p.waitForFinished(600000)) {
+        p.kill();
+        return {};
+    }
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
+            p.readAllStandardError()};
+}
+
+Run cli(const QStringList& args)
+{
+    return run(qEnvironmentVariable("INERTIALAB_CLI"), args);
+}
+
+/// ffprobe's count of decoded frames and the stream's duration, s.
+std::pair<int, double> probe(const QString& file)
+{
+    const Run r =
+        run("ffprobe", {"-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                        "stream=nb_read_frames,duration,codec_name", "-of", "json", file});
+    const QJsonObject stream =
+        QJsonDocument::fromJson(r.out).object()["streams"].toArray().first().toObject();
+    if (stream["codec_name"].toString() != "h264") {
+        return {-1, -1.0};
+    }
+    return {stream["nb_read_frames"].toString().toInt(), stream["duration"].toString().toDouble()};
+}
+
+} // namespace
+
+class TstClipExport : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir dir_;
+    QString session_;
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY2(!qEnvironmentVariable("INERTIALAB_CLI").isEmpty(), "set INERTIALAB_CLI");
+        QVERIFY2(!qEnvironmentVariable("INERTIALAB_DEMO").isEmpty(), "set INERTIALAB_DEMO");
+        QVERIFY2(run("ffprobe", {"-version"}).exitCode == 0, "ffprobe (Debian's ffmpeg) is needed");
+        session_ = dir_.filePath("demo");
+        std::filesystem::copy(qEnvironmentVariable("INERTIALAB_DEMO").toStdString(),
+                              session_.toStdString(), std::filesystem::copy_options::recursive);
+        std::filesystem::remove_all(std::filesystem::path(session_.toStdString()) / "processing");
+    }
+
+    void rangeHasItsFramesAndTheVideosFrames()
+    {
+        const QString out = dir_.filePath("range.mp4");
+        const Run r = cli({"export-clip", session_, "--range", "20:23.5", "-o", out, "--json"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject clip =
+            QJsonDocument::fromJson(r.out).object()["clips"].toArray().first().toObject();
+        QCOMPARE(clip["frames"].toInt(), 105); // 3.5 s at 30 fps
+        const auto [frames, duration] = probe(out);
+        QCOMPARE(frames, 105);
+        QVERIFY2(std::abs(duration - 3.5) < 0.5 / 30.0, qPrintable(QString::number(duration)));
+
+        // Frame k shows the front video's frame at 20 s + k/30 on the timeline.
+        const Session session = Session::open(session_.toStdString());
+        const SynchronizedSession synced =
+            SessionSynchronizer({}, 50.0).run(SessionSynchronizer::inputsOf(session));
+        const auto videos = VideoSyncSettings::applied(session.folder(), session.manifest().videos);
+        QCOMPARE(videos.front().view, std::string("front"));
+        VideoReader source(session.resolve(videos.front().file));
+        VideoReader written(out.toStdString());
+        const ClipLayout layout = ClipLayout::make(1280, 720, 2, ClipLayout::Arrangement::Grid);
+        const PixelRect pane = layout.videos.front();
+        // The picture fills the pane's width (16:9 in a pane at least as tall).
+        const int h = (pane.width * 9 / 16) & ~1;
+        const int y0 = pane.y + (pane.height - h) / 2;
+        VideoScaler scaler;
+        for (std::size_t k : {std::size_t(0), std::size_t(31), std::size_t(104)}) {
+            const TimeNs t = 20 * kNanosPerSecond + static_cast<TimeNs>(k) * kNanosPerSecond / 30;
+            const auto expected = source.frameAt(
+                VideoClock{videos.front().offset}.videoTime(t + synced.report.commonBeginTime()));
+            QVERIFY(expected.has_value());
+            const auto frame = written.frame(k);
+            VideoFrame crop(pane.width & ~1, h);
+            for (int y = 0; y < crop.height; ++y) {
+                std::memcpy(crop.pixel(0, y), frame->pixel(pane.x, y0 + y),
+                            static_cast<std::size_t>(crop.width) * 3);
+            }
+            const auto counter = FrameCounterStamp::read(scaler.scaled(crop, 1280, 720));
+            QVERIFY2(counter.has_value(), qPrintable(QString("clip frame %1").arg(k)));
+            QCOMPARE(static_cast<std::size_t>(*counter), *expected);
+        }
+    }
+
+    void annotationsOneOrATier()
+    {
+        const std::filesystem::path csv = dir_.filePath("labels.csv").toStdString();
+        std::ofstream(csv) << "id,tier,label,begin_s,end_s,text,author,created,modified\n"
+                              "r1,review,near-fall,12.000000000,13.000000000,,t,,\n"
+                              "r2,review,recovery,30.000000000,30.000000000,,t,,\n"
+                              "n1,other,note,40.000000000,41.000000000,,t,,\n";
+        QCOMPARE(cli({"annotations", session_, "--import", QString::fromStdString(csv.string())})
+                     .exitCode,
+                 0);
+        const QString one = dir_.filePath("r1.mp4");
+        Run r = cli({"export-clip", session_, "--annotation", "r1", "-o", one, "--layout", "row",
+                     "--width", "960", "--height", "540"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QCOMPARE(probe(one).first, 30);
+        // A tier: one clip per annotation; the instant gets a second either side.
+        const QString folder = dir_.filePath("review");
+        r = cli({"export-clip", session_, "--tier", "review", "-o", folder, "--view", "side",
+                 "--json"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonArray clips = QJsonDocument::fromJson(r.out).object()["clips"].toArray();
+        QCOMPARE(clips.size(), 2);
+        QCOMPARE(probe(clips[0].toObject()["file"].toString()).first, 30);
+        QCOMPARE(probe(clips[1].toObject()["file"].toString()).first, 60);
+        QVERIFY(clips[1].toObject()["file"].toString().endsWith("r2-recovery.mp4"));
+    }
+
+    void badRequestsAreSentences()
+    {
+        const QString out = dir_.filePath("bad.mp4");
+        Run r = cli({"export-clip", session_, "--range", "90:500", "-o", out});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("not within the recording"), r.err.constData());
+        r = cli({"export-clip", session_, "--range", "5:4", "-o", out});
+        QVERIFY2(r.err.contains("ends before it begins"), r.err.constData());
+        r = cli({"export-clip", session_, "--range", "five:6", "-o", out});
+        QVERIFY2(r.err.contains("A:B in seconds"), r.err.constData());
+        r = cli({"export-clip", session_, "--annotation", "zz9", "-o", out});
+        QVERIFY2(r.err.contains("no annotation zz9"), r.err.constData());
+        r = cli({"export-clip", session_, "--range", "5:6", "--view", "top", "-o", out});
+        QVERIFY2(r.err.contains("no \"top\" video"), r.err.constData());
+        r = cli({"export-clip", session_, "-o", out});
+        QVERIFY2(r.err.contains("--annotation ID, --range A:B or --tier"), r.err.constData());
+        QVERIFY(!QFile::exists(out)); // nothing half-written is left
+    }
+};
+
+QTEST_GUILESS_MAIN(TstClipExport)
+#include "tst_clip_export.moc"

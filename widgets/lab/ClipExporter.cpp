@@ -1,0 +1,245 @@
+#include "widgets/lab/ClipExporter.h"
+
+#include "core/Error.h"
+#include "core/video/VideoClock.h"
+#include "core/video/VideoReader.h"
+#include "core/video/VideoSyncSettings.h"
+#include "core/video/VideoWriter.h"
+#include "widgets/lab/ClipRenderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <future>
+#include <memory>
+
+namespace inertialab {
+namespace {
+
+constexpr double kRadToDeg = 57.29577951308232;
+
+struct OpenVideo {
+    ManifestVideo video;
+    std::unique_ptr<VideoReader> reader;
+};
+
+/// The size a picture gets in `pane`, keeping its aspect (letterboxed), even sides.
+std::pair<int, int> fittedSize(const PixelRect& pane, int width, int height)
+{
+    const double scale = std::min(static_cast<double>(pane.width) / std::max(1, width),
+                                  static_cast<double>(pane.height) / std::max(1, height));
+    return {std::max(2, static_cast<int>(width * scale) & ~1),
+            std::max(2, static_cast<int>(height * scale) & ~1)};
+}
+
+/// `picture` (already fitted) centred in `pane` of `frame`.
+void blit(VideoFrame& frame, const PixelRect& pane, const VideoFrame& picture)
+{
+    const int w = std::min(picture.width, pane.width);
+    const int h = std::min(picture.height, pane.height);
+    const int x0 = pane.x + (pane.width - w) / 2;
+    const int y0 = pane.y + (pane.height - h) / 2;
+    for (int y = 0; y < h; ++y) {
+        std::memcpy(frame.pixel(x0, y0 + y), picture.pixel(0, y), static_cast<std::size_t>(w) * 3);
+    }
+}
+
+/// The node the plot strip shows: the trunk's (back), else the waist's, else the first.
+std::size_t plottedNode(const Session& session)
+{
+    const auto& nodes = session.nodes();
+    for (BodyLocation wanted : {BodyLocation::Back, BodyLocation::Waist}) {
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            if (nodes[i].entry.location == wanted) {
+                return i;
+            }
+        }
+    }
+    return 0;
+}
+
+} // namespace
+
+ClipExporter::ClipExporter(const Session& session, const SynchronizedSession& synced,
+                           const SessionPose& pose)
+    : session_(session)
+    , synced_(synced)
+    , pose_(pose)
+{
+}
+
+std::size_t ClipExporter::frameCount(TimeRange range, int framesPerSecond)
+{
+    return static_cast<std::size_t>(
+        std::llround(toSeconds(range.duration()) * static_cast<double>(framesPerSecond)));
+}
+
+bool ClipExporter::write(const ClipRequest& request, const std::filesystem::path& file,
+                         const Progress& progress, Timing* timing) const
+{
+    Timing spent;
+    using Clock = std::chrono::steady_clock;
+    auto since = [](Clock::time_point t) {
+        return std::chrono::duration<double>(Clock::now() - t).count();
+    };
+    const PoseTrack& track = pose_.pose;
+    if (track.size() == 0) {
+        throw Error("the session has no body to show (no pose was computed).");
+    }
+    const auto periodNs = static_cast<TimeNs>(std::llround(1e9 / track.rateHz));
+    const TimeRange recording{0, static_cast<TimeNs>(track.size() - 1) * periodNs};
+    if (request.range.begin < recording.begin || request.range.end > recording.end) {
+        throw Error("the clip " + formatTime(request.range.begin) + " - " +
+                    formatTime(request.range.end) + " is not within the recording (0:00.000 - " +
+                    formatTime(recording.end) + ").");
+    }
+    if (request.framesPerSecond < 1 || request.framesPerSecond > 120) {
+        throw Error("a clip has 1 to 120 frames per second, not " +
+                    std::to_string(request.framesPerSecond) + ".");
+    }
+    const std::size_t frames = frameCount(request.range, request.framesPerSecond);
+    if (frames < 1) {
+        throw Error("the clip " + formatTime(request.range.begin) + " - " +
+                    formatTime(request.range.end) + " is shorter than one frame.");
+    }
+
+    std::vector<OpenVideo> videos;
+    for (const ManifestVideo& v :
+         VideoSyncSettings::applied(session_.folder(), session_.manifest().videos)) {
+        if (request.views.empty() ||
+            std::find(request.views.begin(), request.views.end(), v.view) != request.views.end()) {
+            OpenVideo o;
+            o.video = v;
+            o.reader = std::make_unique<VideoReader>(session_.resolve(v.file));
+            videos.push_back(std::move(o));
+        }
+    }
+    for (const std::string& view : request.views) {
+        if (std::none_of(videos.begin(), videos.end(),
+                         [&](const OpenVideo& o) { return o.video.view == view; })) {
+            throw Error("the session has no \"" + view + "\" video.");
+        }
+    }
+
+    const ClipLayout layout = ClipLayout::make(
+        request.width, request.height, static_cast<int>(videos.size()), request.arrangement);
+    for (std::size_t v = 0; v < videos.size(); ++v) {
+        const VideoInfo& info = videos[v].reader->info();
+        const auto [w, h] = fittedSize(layout.videos[v], info.width, info.height);
+        videos[v].reader->setOutputSize(w, h); // decoded straight to the pane's size
+    }
+    std::vector<BodyLocation> locations;
+    for (const SessionNode& n : session_.nodes()) {
+        locations.push_back(n.entry.location);
+    }
+    const BodyModel model(session_.manifest().segmentLengths);
+    std::array<bool, kSegmentCount> tracked{};
+    for (Segment s : kAllSegments) {
+        tracked[index(s)] = track.tracked(s);
+    }
+    ClipRenderer renderer(model, tracked, BodyAvatar::boxesFor(locations, model, pose_.mounts),
+                          layout, request.width, request.height);
+
+    // The plot strip: the trunk node's angular velocity over the clip, deg/s.
+    const std::size_t node = plottedNode(session_);
+    const CalibratedStream& stream = synced_.nodes.at(node).stream;
+    std::vector<ClipRenderer::Series> series(3);
+    const std::array<Rgb, 3> axisColors = {Rgb{230, 80, 70}, Rgb{90, 190, 90}, Rgb{80, 140, 230}};
+    double low = -1.0;
+    double high = 1.0;
+    for (std::size_t i = 0; i < stream.time.size(); ++i) {
+        if (stream.time[i] < request.range.begin || stream.time[i] > request.range.end) {
+            continue;
+        }
+        for (int a = 0; a < 3; ++a) {
+            const double v = stream.gyr[i][a] * kRadToDeg;
+            series[static_cast<std::size_t>(a)].values.push_back(v);
+            low = std::min(low, v);
+            high = std::max(high, v);
+        }
+    }
+    for (int a = 0; a < 3; ++a) {
+        series[static_cast<std::size_t>(a)].color = axisColors[static_cast<std::size_t>(a)];
+    }
+    const std::string subject = session_.manifest().subjectId;
+    renderer.setBackground(
+        request.label + "    " + formatTime(request.range.begin) + " - " +
+            formatTime(request.range.end) + "    subject " + subject,
+        series, low, high,
+        toLabel(session_.nodes()[node].entry.location) + ": angular velocity x, y, z (deg/s), " +
+            std::to_string(std::lround(low)) + " to " + std::to_string(std::lround(high)));
+
+    VideoWriter::Settings settings;
+    settings.width = request.width;
+    settings.height = request.height;
+    settings.framesPerSecond = request.framesPerSecond;
+    settings.preset = "superfast"; // a review clip: speed over the last few per cent of size
+    VideoWriter writer(file, settings);
+    const TimeNs origin = synced_.report.commonBeginTime();
+    // Exact to the ns: frame k shows k / fps seconds after the begin.
+    auto timeOf = [&](std::size_t k) {
+        return request.range.begin +
+               static_cast<TimeNs>(k) * kNanosPerSecond / request.framesPerSecond;
+    };
+    // Three stages on their own threads, a frame apart: the videos of frame k+1 decode and the
+    // frame k-1 encodes while frame k renders (VTK stays on this thread, which owns its GL
+    // context). Each reader and the writer are used by one thread at a time.
+    using Pictures = std::vector<std::shared_ptr<const VideoFrame>>;
+    auto decodeAt = [&](std::size_t k) {
+        Pictures out(videos.size());
+        for (std::size_t v = 0; v < videos.size(); ++v) {
+            OpenVideo& o = videos[v];
+            if (const auto at =
+                    o.reader->frameAt(VideoClock{o.video.offset}.videoTime(timeOf(k) + origin))) {
+                out[v] = o.reader->frame(*at);
+            }
+        }
+        return out;
+    };
+    std::future<Pictures> decoded = std::async(std::launch::async, decodeAt, 0);
+    std::future<void> encoded;
+    for (std::size_t k = 0; k < frames; ++k) {
+        if (progress && !progress(k, frames)) {
+            return false; // the writer, destroyed unfinished, leaves nothing behind
+        }
+        const TimeNs t = timeOf(k);
+        const auto poseIndex = static_cast<std::size_t>(std::clamp<TimeNs>(
+            (t + periodNs / 2) / periodNs, 0, static_cast<TimeNs>(track.size()) - 1));
+        auto clock = Clock::now();
+        auto frame = std::make_shared<VideoFrame>(renderer.render(
+            track.poses[poseIndex], formatTime(t),
+            static_cast<double>(k) / static_cast<double>(std::max<std::size_t>(1, frames - 1))));
+        spent.renderS += since(clock);
+        clock = Clock::now();
+        const Pictures pictures = decoded.get();
+        spent.decodeWaitS += since(clock);
+        if (k + 1 < frames) {
+            decoded = std::async(std::launch::async, decodeAt, k + 1);
+        }
+        for (std::size_t v = 0; v < videos.size(); ++v) {
+            if (pictures[v]) {
+                blit(*frame, layout.videos[v], *pictures[v]);
+            }
+        }
+        clock = Clock::now();
+        if (encoded.valid()) {
+            encoded.get(); // the previous frame's, and what it threw
+        }
+        spent.encodeWaitS += since(clock);
+        encoded = std::async(std::launch::async, [&writer, frame] { writer.write(*frame); });
+    }
+    if (encoded.valid()) {
+        encoded.get();
+    }
+    if (progress) {
+        progress(frames, frames);
+    }
+    writer.finish();
+    if (timing != nullptr) {
+        *timing = spent;
+    }
+    return true;
+}
+
+} // namespace inertialab

@@ -1,0 +1,62 @@
+#pragma once
+
+#include "core/Time.h"
+#include "core/body/SessionPose.h"
+#include "core/session/Session.h"
+#include "core/sync/SessionSynchronizer.h"
+#include "core/video/ClipLayout.h"
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace inertialab {
+
+/// What one exported clip shows.
+struct ClipRequest {
+    TimeRange range;   ///< on the timeline, ns
+    std::string label; ///< burned into the header (the annotation's label, or a range's name)
+    int width = 1280;
+    int height = 720;
+    int framesPerSecond = 30;
+    ClipLayout::Arrangement arrangement = ClipLayout::Arrangement::Grid;
+    /// The cameras to show, by their view ("front", "side"); empty: all the session has.
+    std::vector<std::string> views;
+};
+
+/// Writes annotated clips of a session as H.264 MP4 (docs/clips.md): per frame, the avatar
+/// (ClipRenderer), the session's videos at that moment (their offsets from the manifest or
+/// processing/video-sync.json), the plot strip of the trunk's angular velocity with a moving
+/// cursor, and the header with the label, the time and the subject id. Frame k shows the
+/// timeline time range.begin + k / fps; the clip has round(duration x fps) frames.
+class ClipExporter {
+public:
+    /// false: stop (the clip is then not written).
+    using Progress = std::function<bool(std::size_t done, std::size_t total)>;
+
+    ClipExporter(const Session& session, const SynchronizedSession& synced,
+                 const SessionPose& pose);
+
+    static std::size_t frameCount(TimeRange range, int framesPerSecond);
+    /// Where the time went, s: rendering (this thread), waiting for the videos' decoding and
+    /// for the encoder (their own threads).
+    struct Timing {
+        double renderS = 0.0;
+        double decodeWaitS = 0.0;
+        double encodeWaitS = 0.0;
+    };
+
+    /// Throws Error for a range outside the recording or shorter than a frame, an unknown
+    /// view, or a file that cannot be written; returns false when `progress` stopped it (no
+    /// file is left behind).
+    bool write(const ClipRequest& request, const std::filesystem::path& file,
+               const Progress& progress = {}, Timing* timing = nullptr) const;
+
+private:
+    const Session& session_;
+    const SynchronizedSession& synced_;
+    const SessionPose& pose_;
+};
+
+} // namespace inertialab

@@ -1,0 +1,190 @@
+#include "widgets/lab/ClipRenderer.h"
+
+#include "widgets/lab/WindowPixels.h"
+#include "widgets/lab/WorkbenchFloor.h"
+
+#include <vtkActor2D.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <cstring>
+
+namespace inertialab {
+namespace {
+
+/// A VTK viewport (0..1, from the bottom-left) for a pixel rectangle (from the top-left).
+void setViewport(vtkRenderer* r, const PixelRect& p, int width, int height)
+{
+    r->SetViewport(
+        static_cast<double>(p.x) / width, 1.0 - static_cast<double>(p.y + p.height) / height,
+        static_cast<double>(p.x + p.width) / width, 1.0 - static_cast<double>(p.y) / height);
+}
+
+vtkSmartPointer<vtkActor2D> lineActor(vtkPolyData* lines, const Rgb& c, float width)
+{
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper2D>::New();
+    mapper->SetInputData(lines);
+    auto actor = vtkSmartPointer<vtkActor2D>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(c.redF(), c.greenF(), c.blueF());
+    actor->GetProperty()->SetLineWidth(width);
+    return actor;
+}
+
+} // namespace
+
+struct ClipRenderer::Impl {
+    int width;
+    int height;
+    ClipLayout layout;
+    /// The avatar's pane: rendered every frame.
+    vtkSmartPointer<vtkRenderWindow> window = vtkSmartPointer<vtkRenderWindow>::New();
+    vtkSmartPointer<vtkRenderer> scene = vtkSmartPointer<vtkRenderer>::New();
+    vtkSmartPointer<vtkTextActor> time = vtkSmartPointer<vtkTextActor>::New();
+    BodyAvatar avatar; ///< after the renderer: it leaves it as it is destroyed
+    vtkSmartPointer<vtkUnsignedCharArray> pixels = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    VideoFrame background; ///< the header and the strip, drawn once
+
+    Impl(const BodyModel& model, ClipLayout l, int w, int h)
+        : width(w)
+        , height(h)
+        , layout(std::move(l))
+        , avatar(model)
+        , background(w, h)
+    {
+    }
+
+    /// x of the strip at `progress` of the clip, pixels.
+    double plotX(double progress) const
+    {
+        const double left = layout.plot.x + 8.0;
+        const double right = layout.plot.x + layout.plot.width - 8.0;
+        return left + std::clamp(progress, 0.0, 1.0) * (right - left);
+    }
+};
+
+ClipRenderer::ClipRenderer(const BodyModel& model, const std::array<bool, kSegmentCount>& tracked,
+                           const std::vector<BodyAvatar::NodeBox>& nodes, ClipLayout layout,
+                           int width, int height)
+    : impl_(std::make_unique<Impl>(model, std::move(layout), width, height))
+{
+    Impl& d = *impl_;
+    d.window->SetOffScreenRendering(1);
+    d.window->SetSize(d.layout.avatar.width, d.layout.avatar.height);
+    d.window->SetMultiSamples(0);
+    d.window->AddRenderer(d.scene);
+    addWorkbenchFloor(d.scene);
+    d.avatar.setTracked(tracked);
+    d.avatar.setNodes(nodes);
+    d.avatar.addTo(d.scene);
+    d.time->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
+    d.time->GetTextProperty()->SetFontFamilyToArial();
+    d.time->GetTextProperty()->BoldOn();
+    d.time->GetTextProperty()->SetFontSize(std::max(10, d.layout.header.height * 11 / 20));
+    d.time->GetTextProperty()->SetVerticalJustificationToTop();
+    d.time->SetPosition(10.0, d.layout.avatar.height - 8.0);
+    d.scene->AddActor2D(d.time);
+    setBackground({}, {}, 0.0, 1.0, {});
+}
+
+ClipRenderer::~ClipRenderer() = default;
+
+void ClipRenderer::setBackground(const std::string& header, const std::vector<Series>& series,
+                                 double low, double high, const std::string& caption)
+{
+    Impl& d = *impl_;
+    auto window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetOffScreenRendering(1);
+    window->SetSize(d.width, d.height);
+    window->SetMultiSamples(0);
+    auto r = vtkSmartPointer<vtkRenderer>::New();
+    r->SetBackground(0.11, 0.11, 0.12);
+    window->AddRenderer(r);
+    auto text = [&](const std::string& s, int size, double x, double y, double gray, bool bold) {
+        auto t = vtkSmartPointer<vtkTextActor>::New();
+        t->SetInput(s.c_str());
+        t->GetTextProperty()->SetColor(gray, gray, gray);
+        t->GetTextProperty()->SetFontFamilyToArial();
+        t->GetTextProperty()->SetFontSize(size);
+        t->GetTextProperty()->SetBold(bold ? 1 : 0);
+        t->GetTextProperty()->SetVerticalJustificationToCentered();
+        t->SetPosition(x, y);
+        r->AddActor2D(t);
+    };
+    const PixelRect& h = d.layout.header;
+    const PixelRect& p = d.layout.plot;
+    text(header, std::max(10, h.height * 11 / 20), h.x + 10.0, d.height - h.y - h.height / 2.0, 1.0,
+         true);
+    text(caption, std::max(9, p.height / 8), p.x + 10.0, d.height - p.y - p.height / 8.0, 0.76,
+         false);
+    // Display coordinates run from the bottom; the curves keep clear of the caption.
+    const double bottom = d.height - (p.y + p.height) + 6.0;
+    const double top = d.height - p.y - p.height / 4.0;
+    const double span = high > low ? high - low : 1.0;
+    for (const Series& s : series) {
+        const auto n = static_cast<vtkIdType>(s.values.size());
+        if (n < 2) {
+            continue;
+        }
+        auto points = vtkSmartPointer<vtkPoints>::New();
+        auto lines = vtkSmartPointer<vtkCellArray>::New();
+        lines->InsertNextCell(n);
+        for (vtkIdType i = 0; i < n; ++i) {
+            const double f = static_cast<double>(i) / static_cast<double>(n - 1);
+            const double v =
+                std::clamp((s.values[static_cast<std::size_t>(i)] - low) / span, 0.0, 1.0);
+            lines->InsertCellPoint(
+                points->InsertNextPoint(d.plotX(f), bottom + v * (top - bottom), 0.0));
+        }
+        auto poly = vtkSmartPointer<vtkPolyData>::New();
+        poly->SetPoints(points);
+        poly->SetLines(lines);
+        r->AddActor2D(lineActor(poly, s.color, 1.5F));
+    }
+    window->Render();
+    auto scratch = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    d.background = windowPixels(window, scratch);
+}
+
+VideoFrame ClipRenderer::render(const BodyPose& pose, const std::string& time, double progress)
+{
+    Impl& d = *impl_;
+    d.avatar.setPose(pose);
+    // The workbench's three-quarter view, following the hip (VtkSceneWidget's Follow).
+    const Eigen::Vector3d hip = d.avatar.segmentOrigin(Segment::Pelvis);
+    const Eigen::Vector3d look(hip.x(), hip.y(), 0.85);
+    vtkCamera* camera = d.scene->GetActiveCamera();
+    camera->SetFocalPoint(look.x(), look.y(), look.z());
+    camera->SetPosition(look.x() + 2.9, look.y() - 2.5, look.z() + 0.9);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    camera->SetViewAngle(40.0);
+    d.scene->ResetCameraClippingRange();
+    d.time->SetInput(time.c_str());
+    d.window->Render();
+    const VideoFrame pane = windowPixels(d.window, d.pixels);
+    VideoFrame frame = d.background;
+    const PixelRect& a = d.layout.avatar;
+    for (int y = 0; y < pane.height && y < a.height; ++y) {
+        std::memcpy(frame.pixel(a.x, a.y + y), pane.pixel(0, y),
+                    static_cast<std::size_t>(std::min(pane.width, a.width)) * 3);
+    }
+    // The cursor: a white line 2 px wide across the strip.
+    const PixelRect& p = d.layout.plot;
+    const int x = std::clamp(static_cast<int>(d.plotX(progress)), p.x, p.x + p.width - 2);
+    for (int y = p.y; y < p.y + p.height; ++y) {
+        std::memset(frame.pixel(x, y), 255, 6);
+    }
+    return frame;
+}
+
+} // namespace inertialab

@@ -1,0 +1,49 @@
+#pragma once
+
+#include "core/body/BodyModel.h"
+#include "core/body/BodyPose.h"
+#include "core/video/ClipLayout.h"
+#include "core/video/VideoFrame.h"
+#include "widgets/lab/BodyAvatar.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace inertialab {
+
+/// Draws an exported clip's frames off screen with VTK (no Qt): the workbench's avatar
+/// (BodyAvatar, from the three-quarter view, following the hip) with the frame's time in its
+/// pane, the header text, and the plot strip (signals over the whole clip, a cursor line at the
+/// frame's time). The video panes are left dark for the caller to fill. The header and the
+/// strip are drawn once (setBackground); a frame renders only the avatar's pane, which under
+/// Mesa's software renderer is what a frame costs. Needs a display, as all VTK rendering here
+/// (xvfb-run provides one).
+class ClipRenderer {
+public:
+    struct Series {
+        std::vector<double> values; ///< evenly spaced over the clip
+        Rgb color;
+    };
+
+    ClipRenderer(const BodyModel& model, const std::array<bool, kSegmentCount>& tracked,
+                 const std::vector<BodyAvatar::NodeBox>& nodes, ClipLayout layout, int width,
+                 int height);
+    ~ClipRenderer();
+    ClipRenderer(const ClipRenderer&) = delete;
+    ClipRenderer& operator=(const ClipRenderer&) = delete;
+
+    /// What stays the same through the clip: the header, and the strip's curves (scaled
+    /// together into [low, high]) with their caption.
+    void setBackground(const std::string& header, const std::vector<Series>& series, double low,
+                       double high, const std::string& caption);
+    /// One frame: the avatar at `pose` with `time` written in its pane, the cursor at
+    /// `progress` (0..1) of the clip.
+    VideoFrame render(const BodyPose& pose, const std::string& time, double progress);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace inertialab
