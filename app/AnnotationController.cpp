@@ -5,6 +5,7 @@
 #include "core/annotate/AnnotationFile.h"
 #include "core/annotate/AnnotationImport.h"
 
+#include <QDateTime>
 #include <QSettings>
 #include <QUndoStack>
 
@@ -36,9 +37,13 @@ QString AnnotationController::open(const std::filesystem::path& sessionFolder,
     file_ = AnnotationFile::pathIn(sessionFolder);
     AnnotationSet set;
     QString problem;
+    unreadable_ = false;
     try {
-        if (std::filesystem::exists(file_)) {
+        std::error_code ec;
+        if (std::filesystem::exists(file_, ec)) {
+            unreadable_ = true; // until it has been read
             set = AnnotationFile::load(file_);
+            unreadable_ = false;
         } else if (manifestFile) {
             AnnotationImport::read(
                 manifestFile->is_absolute() ? *manifestFile : sessionFolder / *manifestFile, set);
@@ -54,6 +59,9 @@ QString AnnotationController::open(const std::filesystem::path& sessionFolder,
     if (!set_.tiers().empty()) {
         currentTier_ = set_.tiers().front();
     }
+    if (!set_.vocabulary().contains(currentLabel_) && !set_.vocabulary().entries().empty()) {
+        currentLabel_ = set_.vocabulary().entries().front().value;
+    }
     emit changed();
     emit selectionChanged({});
     emit markInChanged();
@@ -63,8 +71,19 @@ QString AnnotationController::open(const std::filesystem::path& sessionFolder,
 
 void AnnotationController::close()
 {
-    if (dirty_) {
-        saveNow();
+    if (dirty_ && !saveNow() && !file_.empty()) {
+        // Not lost: a copy where it can be written, named in the message.
+        recovery_ = std::filesystem::temp_directory_path() /
+                    ("inertialab-annotations-" +
+                     std::to_string(QDateTime::currentSecsSinceEpoch()) + ".json");
+        try {
+            AnnotationFile::save(set_, recovery_);
+            emit message(tr("The annotations could not be saved in the session; they were "
+                            "written to %1.")
+                             .arg(QString::fromStdString(recovery_.string())));
+        } catch (const Error& e) {
+            emit message(tr("The annotations could not be saved: %1").arg(e.what()));
+        }
     }
     autosave_.stop();
     file_.clear();
@@ -78,14 +97,27 @@ void AnnotationController::close()
 bool AnnotationController::saveNow()
 {
     autosave_.stop();
+    if (!dirty_) {
+        return true; // nothing waits: an unread file on disk is left as it is
+    }
     if (file_.empty()) {
         return false;
     }
     try {
+        if (unreadable_) {
+            // The file that could not be read is kept beside, never overwritten.
+            std::filesystem::path aside = file_;
+            aside += ".unreadable-" + std::to_string(QDateTime::currentSecsSinceEpoch());
+            std::filesystem::rename(file_, aside);
+            unreadable_ = false;
+            emit message(tr("The annotation file that could not be read was kept as %1.")
+                             .arg(QString::fromStdString(aside.string())));
+        }
         AnnotationFile::save(set_, file_);
-    } catch (const Error& e) {
+    } catch (const std::exception& e) {
         emit message(tr("The annotations were not saved: %1").arg(e.what()));
-        return false; // dirty_ stays: the next edit tries again
+        autosave_.start(5 * kAutosaveMs); // dirty_ stays: tried again
+        return false;
     }
     dirty_ = false;
     emit saved(QString::fromStdString(file_.string()));
@@ -147,7 +179,10 @@ void AnnotationController::stamp(Annotation& a, bool isNew) const
 
 void AnnotationController::apply(const AnnotationSet& set)
 {
+    // Ids are never given out twice, not even after an undo took an annotation back.
+    const long nextId = set_.nextIdNumber();
     set_ = set;
+    set_.reserveIdsBelow(nextId);
     if (!selected_.empty() && set_.find(selected_) == nullptr) {
         selected_.clear();
         emit selectionChanged({});

@@ -34,9 +34,8 @@ public:
 
     /// Saves what is pending, then reads the session's annotations; when it has none yet and
     /// its manifest names an annotations file (.json, .csv, .eaf), that is the starting point.
-    /// Returns a sentence when something could not be read (the set then starts from what
-    /// could); autosaving then waits for the first edit, so a bad file is never overwritten
-    /// unasked.
+    /// Returns a sentence when something could not be read: the set then starts empty, and the
+    /// unreadable file is kept aside (renamed, see message()) before the first save.
     QString open(const std::filesystem::path& sessionFolder,
                  const std::optional<std::filesystem::path>& manifestFile);
     /// Saves what is pending and forgets the session.
@@ -46,8 +45,12 @@ public:
     const std::filesystem::path& file() const { return file_; }
     /// True while an edit waits for the autosave.
     bool hasPendingSave() const { return dirty_; }
-    /// Saves now; false (and message()) when the file cannot be written.
+    /// Saves now if an edit waits; false (and message()) when the file cannot be written
+    /// (tried again every few seconds while edits wait).
     bool saveNow();
+    /// Where the unsaved edits went when a save failed as the session closed (a copy in the
+    /// temporary folder); empty otherwise.
+    const std::filesystem::path& recoveryFile() const { return recovery_; }
 
     QString author() const { return author_; }
     void setAuthor(const QString& author);
@@ -105,6 +108,8 @@ private:
     AnnotationSet set_;
     std::filesystem::path file_;
     bool dirty_ = false;
+    bool unreadable_ = false; ///< the file on disk could not be read: keep it before saving
+    std::filesystem::path recovery_;
     QTimer autosave_;
     QString author_;
     std::string currentTier_ = "ADL";

@@ -15,9 +15,12 @@
 #include <QFileDialog>
 #include <QLabel>
 #include <QMainWindow>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QStatusBar>
 #include <QtConcurrent/QtConcurrentRun>
+
+#include <algorithm>
 
 namespace inertialab {
 
@@ -59,7 +62,13 @@ AnnotationWorkspace::AnnotationWorkspace(QMainWindow* window, TimelineController
     connect(track_, &AnnotationTrack::createRequested, this,
             [c](const QString& tier, TimeRange range) { c->create(tier.toStdString(), range); });
     connect(track_, &AnnotationTrack::timesRequested, this,
-            [c](const QString& id, TimeRange range) { c->setTimes(id.toStdString(), range); });
+            [this, c](const QString& id, TimeRange range) {
+                // Moved as a whole, it stays on the timeline with its length.
+                const TimeRange all = timeline_->range();
+                const TimeNs length = std::min(range.duration(), all.duration());
+                const TimeNs begin = std::clamp(range.begin, all.begin, all.end - length);
+                c->setTimes(id.toStdString(), {begin, begin + length});
+            });
     connect(track_, &AnnotationTrack::editRequested, this, &AnnotationWorkspace::edit);
 
     connect(panel_, &AnnotationPanel::currentTierChosen, this,
@@ -69,7 +78,15 @@ AnnotationWorkspace::AnnotationWorkspace(QMainWindow* window, TimelineController
     connect(panel_, &AnnotationPanel::newTierRequested, this,
             [c](const QString& name) { c->addTier(name.toStdString()); });
     connect(panel_, &AnnotationPanel::authorChanged, c, &AnnotationController::setAuthor);
-    connect(panel_, &AnnotationPanel::filterChanged, track_, &AnnotationTrack::setFilter);
+    connect(panel_, &AnnotationPanel::filterChanged, this,
+            [this, c](const AnnotationFilter& filter) {
+                track_->setFilter(filter);
+                // Del and F2 act on the selection: never on one the filter hides.
+                const Annotation* a = c->set().find(c->selected());
+                if (a != nullptr && !filter.accepts(*a)) {
+                    c->select({});
+                }
+            });
     connect(panel_, &AnnotationPanel::selectRequested, this, [this, c](const QString& id) {
         c->select(id.toStdString());
         if (const Annotation* a = c->set().find(id.toStdString())) {
@@ -141,6 +158,9 @@ AnnotationWorkspace::~AnnotationWorkspace()
     watcher_.waitForFinished();
     // Saves what is pending while the panels it reports to may already be gone.
     controller_->disconnect(this);
+    track_->setAnnotations(nullptr);
+    panel_->setAnnotations(nullptr, {}, {});
+    review_->setAnnotations(nullptr);
     if (controller_->hasPendingSave()) {
         controller_->saveNow();
     }
@@ -159,8 +179,10 @@ void AnnotationWorkspace::addAction(const QString& text, const char* name, const
 
 void AnnotationWorkspace::setDocument(std::shared_ptr<const SessionDocument> document)
 {
-    watcher_.waitForFinished(); // a proposal for the old session is dropped in onProposals
+    // A proposal still running for the old session is dropped when it ends (onProposals).
     document_ = std::move(document);
+    panel_->setFilter({});
+    track_->setFilter({});
     if (!document_) {
         controller_->close();
         return;
@@ -172,15 +194,25 @@ void AnnotationWorkspace::setDocument(std::shared_ptr<const SessionDocument> doc
                                 .arg(controller_->set().annotations().size())
                                 .arg(QString::fromStdString(controller_->file().string()))
                           : tr("The annotations could not be read: %1").arg(problem));
+    if (!problem.isEmpty()) {
+        // Not modal: batch modes (--screenshot) must not wait for a click.
+        auto* box = new QMessageBox(QMessageBox::Warning, tr("Annotations not read"),
+                                    tr("%1\n\nThe session opens without them; the file is kept "
+                                       "aside (renamed) before annotations are saved.")
+                                        .arg(problem),
+                                    QMessageBox::Ok, window_);
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->open();
+    }
     review_->setStatus(document_->synced ? tr("Find candidates to review them here.")
                                          : tr("Near-fall candidates need the session "
                                               "synchronized: %1")
                                                .arg(QString::fromStdString(document_->syncError)));
 }
 
-void AnnotationWorkspace::flush()
+bool AnnotationWorkspace::flush()
 {
-    controller_->saveNow();
+    return controller_->saveNow();
 }
 
 void AnnotationWorkspace::refresh()
@@ -213,18 +245,37 @@ void AnnotationWorkspace::edit(const QString& id)
 
 void AnnotationWorkspace::jump(bool forward)
 {
-    const AnnotationSet& set = controller_->set();
+    const std::vector<const Annotation*> shown = controller_->set().matching(track_->filter());
     const TimeNs t = timeline_->cursor();
-    const Annotation* a =
-        forward ? set.next(t, track_->filter()) : set.previous(t, track_->filter());
-    if (a == nullptr) {
+    // From the selection when the cursor is at it, so that annotations beginning together
+    // are visited one by one; else from the cursor.
+    const auto selected = std::find_if(shown.begin(), shown.end(), [&](const Annotation* a) {
+        return a->id == controller_->selected() && a->begin == t;
+    });
+    const Annotation* to = nullptr;
+    if (selected != shown.end()) {
+        const auto i = selected - shown.begin();
+        const auto j = forward ? i + 1 : i - 1;
+        if (j >= 0 && j < static_cast<std::ptrdiff_t>(shown.size())) {
+            to = shown[static_cast<std::size_t>(j)];
+        }
+    } else if (forward) {
+        const auto it = std::find_if(shown.begin(), shown.end(),
+                                     [&](const Annotation* a) { return a->begin > t; });
+        to = it != shown.end() ? *it : nullptr;
+    } else {
+        const auto it = std::find_if(shown.rbegin(), shown.rend(),
+                                     [&](const Annotation* a) { return a->begin < t; });
+        to = it != shown.rend() ? *it : nullptr;
+    }
+    if (to == nullptr) {
         window_->statusBar()->showMessage(forward ? tr("No annotation after the cursor")
                                                   : tr("No annotation before the cursor"),
                                           4000);
         return;
     }
-    controller_->select(a->id);
-    timeline_->setCursor(a->begin);
+    controller_->select(to->id);
+    timeline_->setCursor(to->begin);
 }
 
 void AnnotationWorkspace::findNearFalls()

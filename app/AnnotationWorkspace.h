@@ -36,8 +36,8 @@ public:
 
     /// The session's annotations (a new document), or none (null).
     void setDocument(std::shared_ptr<const SessionDocument> document);
-    /// Saves what is pending (the window closes).
-    void flush();
+    /// Saves what is pending (the window closes); false when it could not be.
+    bool flush();
 
     AnnotationController* controller() const { return controller_; }
     AnnotationTrack* track() const { return track_; }

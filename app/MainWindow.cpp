@@ -1,5 +1,6 @@
 #include "app/MainWindow.h"
 
+#include "app/AnnotationController.h"
 #include "app/AnnotationWorkspace.h"
 #include "app/ComparisonJob.h"
 #include "app/MountingEditCommand.h"
@@ -820,7 +821,21 @@ void MainWindow::rememberSavedSettings()
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
-    annotations_->flush();
+    while (!annotations_->flush()) {
+        const auto answer = QMessageBox::question(
+            this, tr("Annotations not saved"),
+            tr("The annotations could not be saved (%1). Try again, close without them, or "
+               "keep the window open?")
+                .arg(QString::fromStdString(annotations_->controller()->file().string())),
+            QMessageBox::Retry | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Retry);
+        if (answer == QMessageBox::Cancel) {
+            event->ignore();
+            return;
+        }
+        if (answer == QMessageBox::Discard) {
+            break;
+        }
+    }
     if (hasUnsavedSettings()) {
         const auto answer = QMessageBox::question(
             this, tr("Unsaved processing settings"),

@@ -15,6 +15,8 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace inertialab {
 namespace {
 
@@ -71,7 +73,7 @@ AnnotationPanel::AnnotationPanel(QWidget* parent)
     auto* next =
         button(this, "annotationNext", tr("Next >"), tr("The next annotation shown (Alt+Right)"));
     auto* edit = button(this, "annotationEdit", tr("Edit..."),
-                        tr("Change the selected annotation's tier, label, times or text (Enter)"));
+                        tr("Change the selected annotation's tier, label, times or text (F2)"));
     auto* remove =
         button(this, "annotationDelete", tr("Delete"), tr("Delete the selected annotation (Del)"));
     auto* propose = button(this, "annotationPropose", tr("Propose repetitions"),
@@ -211,8 +213,27 @@ void AnnotationPanel::setAnnotations(const AnnotationSet* set, const std::string
         tier_->setCurrentText(QString::fromStdString(currentTier));
         label_->setCurrentText(QString::fromStdString(currentLabel));
     }
+    // Filter entries the set no longer has could never be unticked: they go.
+    bool pruned = false;
+    auto prune = [&](std::set<std::string>& chosen, auto has) {
+        for (auto it = chosen.begin(); it != chosen.end();) {
+            if (set == nullptr || !has(*it)) {
+                it = chosen.erase(it);
+                pruned = true;
+            } else {
+                ++it;
+            }
+        }
+    };
+    prune(filter_.tiers, [set](const std::string& t) {
+        return std::find(set->tiers().begin(), set->tiers().end(), t) != set->tiers().end();
+    });
+    prune(filter_.labels, [set](const std::string& l) { return set->vocabulary().contains(l); });
     fillFilterMenus();
     fillTable();
+    if (pruned) {
+        emit filterChanged(filter_);
+    }
 }
 
 void AnnotationPanel::fillFilterMenus()

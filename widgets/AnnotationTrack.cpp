@@ -22,6 +22,8 @@ AnnotationTrack::AnnotationTrack(QWidget* parent)
 {
     setObjectName("annotationTrack");
     setMouseTracking(true);
+    // A click takes the keys from a text field, so that I, O and Del act on annotations.
+    setFocusPolicy(Qt::ClickFocus);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     updateHeight();
 }
@@ -202,12 +204,16 @@ const Annotation* AnnotationTrack::hit(QPointF p, Grip* grip) const
         if (p.x() < r.left() - kGripPx || p.x() > r.right() + kGripPx) {
             continue;
         }
-        // An instant only moves; an interval resizes by its edges and moves by the rest.
+        // An instant only moves; an interval resizes by the nearer edge within the grip, and
+        // moves by its middle third when it is too narrow for both.
+        const double toBegin = std::abs(p.x() - r.left());
+        const double toEnd = std::abs(p.x() - r.right());
+        const bool middle = std::abs(p.x() - r.center().x()) <= r.width() / 6.0;
         const bool inside = a.isInstant() || r.contains(QPointF(p.x(), r.center().y()));
-        if (!a.isInstant() && std::abs(p.x() - r.left()) <= kGripPx) {
-            *grip = Grip::Begin;
-        } else if (!a.isInstant() && std::abs(p.x() - r.right()) <= kGripPx) {
-            *grip = Grip::End;
+        if (a.isInstant() || (r.width() < 4 * kGripPx && middle)) {
+            *grip = Grip::Move;
+        } else if (std::min(toBegin, toEnd) <= kGripPx) {
+            *grip = toBegin <= toEnd ? Grip::Begin : Grip::End;
         } else if (inside) {
             *grip = Grip::Move;
         } else {
@@ -329,6 +335,11 @@ void AnnotationTrack::mouseMoveEvent(QMouseEvent* event)
         QWidget::setCursor(grip == Grip::Begin || grip == Grip::End ? Qt::SizeHorCursor
                            : grip == Grip::Move                     ? Qt::OpenHandCursor
                                                                     : Qt::ArrowCursor);
+        return;
+    }
+    if ((event->buttons() & Qt::LeftButton) == 0) {
+        drag_ = {}; // the release went elsewhere (a popup, another window)
+        update();
         return;
     }
     if (!drag_.moved && std::abs(p.x() - drag_.pressX) < kDragPx) {

@@ -67,6 +67,11 @@ VtkSceneWidget::VtkSceneWidget(QWidget* parent)
 
 VtkSceneWidget::~VtkSceneWidget()
 {
+    // The GL window outlives this widget's part until its container goes: no more calls here.
+    gl_->onInitialize = nullptr;
+    gl_->onPaint = nullptr;
+    gl_->onResize = nullptr;
+    gl_->onInput = nullptr;
     gl_->makeCurrent(); // does nothing if the window never had a context
     avatar_.reset();
     ghost_.reset();
@@ -280,7 +285,12 @@ void VtkSceneWidget::handleInput(QEvent* event)
     const auto button = mouse != nullptr ? mouse->button() : Qt::NoButton;
     switch (event->type()) {
     case QEvent::MouseButtonPress:
-        setFocus(Qt::MouseFocusReason); // the arrows and Space then move the timeline
+        // The GL window takes no focus itself: the window and this widget take it, so that
+        // the arrows and Space then move the timeline.
+        if (!window()->isActiveWindow()) {
+            window()->activateWindow();
+        }
+        setFocus(Qt::MouseFocusReason);
         forwardMouse(mouse, button == Qt::LeftButton     ? vtkCommand::LeftButtonPressEvent
                             : button == Qt::MiddleButton ? vtkCommand::MiddleButtonPressEvent
                             : button == Qt::RightButton  ? vtkCommand::RightButtonPressEvent
@@ -292,7 +302,13 @@ void VtkSceneWidget::handleInput(QEvent* event)
                             : button == Qt::RightButton  ? vtkCommand::RightButtonReleaseEvent
                                                          : vtkCommand::NoEvent);
         break;
-    case QEvent::MouseMove: forwardMouse(mouse, vtkCommand::MouseMoveEvent); break;
+    case QEvent::MouseMove:
+        // Only drags turn the camera; a hover must not redraw the scene (the GL window gets
+        // every move, and a software-rendered frame costs the videos theirs).
+        if (mouse->buttons() != Qt::NoButton) {
+            forwardMouse(mouse, vtkCommand::MouseMoveEvent);
+        }
+        break;
     case QEvent::Wheel: {
         const auto* wheel = static_cast<const QWheelEvent*>(event);
         const qreal ratio = gl_->devicePixelRatio();

@@ -56,6 +56,8 @@ public:
     /// The scene as drawn now, in device pixels (for screenshots and tests: a native window
     /// is not part of QWidget::grab()); empty before the view was first shown.
     QImage grabFramebuffer();
+    /// The native window the scene is drawn in (input arrives there).
+    SceneGlWindow* glWindow() const { return gl_; }
 
     /// Renders so far, and how long the last took (the playback benchmark reports them).
     std::size_t renderCount() const { return renders_; }

@@ -20,7 +20,8 @@ void AnnotationImport::read(const std::filesystem::path& file, AnnotationSet& in
     } else if (e == ".csv") {
         AnnotationCsv::read(file, into);
     } else if (e == ".json") {
-        if (!std::filesystem::exists(file)) {
+        std::error_code ec;
+        if (!std::filesystem::exists(file, ec)) {
             throw Error("the annotation file " + file.string() + " does not exist.");
         }
         const AnnotationSet read = AnnotationFile::load(file);

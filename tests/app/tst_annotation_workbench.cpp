@@ -14,6 +14,7 @@
 #include "widgets/AnnotationPanel.h"
 #include "widgets/AnnotationTrack.h"
 #include "widgets/NearFallReviewPanel.h"
+#include "widgets/SceneGlWindow.h"
 #include "widgets/TimelineController.h"
 #include "widgets/VtkSceneWidget.h"
 
@@ -33,6 +34,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -246,9 +248,22 @@ private slots:
         const std::string id = *c->create("ADL", {seconds(2.0), seconds(3.0)});
         const TimeNs end = c->set().find(id)->end;
         bool sawDialog = false;
-        QTimer::singleShot(200, this, [&] {
-            auto* d = qobject_cast<AnnotationEditDialog*>(QApplication::activeModalWidget());
+        // Looks for the dialog until it is up (or gives up after 10 s, so a missing dialog
+        // fails the test instead of hanging it).
+        QObject guard; // its timers end with the test
+        std::function<void(int)> answer;
+        answer = [&](int tries) {
+            AnnotationEditDialog* d = nullptr;
+            for (QWidget* top : QApplication::topLevelWidgets()) {
+                if (auto* found = qobject_cast<AnnotationEditDialog*>(top);
+                    found != nullptr && found->isVisible()) {
+                    d = found;
+                }
+            }
             if (d == nullptr) {
+                if (tries < 100) {
+                    QTimer::singleShot(100, &guard, [&answer, tries] { answer(tries + 1); });
+                }
                 return;
             }
             sawDialog = true;
@@ -257,7 +272,8 @@ private slots:
             d->beginBox()->setValue(1.5);
             d->textEdit()->setPlainText("strap slipped, \"re-taped\"");
             d->accept();
-        });
+        };
+        QTimer::singleShot(100, &guard, [&answer] { answer(0); });
         w->annotations()->edit(QString::fromStdString(id));
         QVERIFY(sawDialog);
         const Annotation* a = c->set().find(id);
@@ -402,15 +418,52 @@ private slots:
         std::filesystem::create_directories(file.parent_path());
         const std::string garbage = "{\"schema_version\": 1, \"annotations\": [ {\"id\": 3";
         std::ofstream(file) << garbage;
+        auto contentOf = [](const std::filesystem::path& f) {
+            std::ifstream in(f);
+            return std::string((std::istreambuf_iterator<char>(in)), {});
+        };
+        {
+            const auto w = openWindow(folder);
+            QVERIFY(w);
+            const QString status = w->annotations()->panel()->status()->text();
+            QVERIFY2(status.contains("annotations.json"), qPrintable(status));
+            QVERIFY(!w->timeline()->range().isEmpty()); // the rest of the session works
+            QTest::qWait(AnnotationController::kAutosaveMs + 300);
+            QCOMPARE(contentOf(file), garbage); // not touched without an edit
+            w->close();                         // closing writes nothing either
+            QCOMPARE(contentOf(file), garbage);
+        }
         const auto w = openWindow(folder);
         QVERIFY(w);
-        const QString status = w->annotations()->panel()->status()->text();
-        QVERIFY2(status.contains("annotations.json"), qPrintable(status));
-        QVERIFY(!w->timeline()->range().isEmpty()); // the rest of the session works
-        QTest::qWait(AnnotationController::kAutosaveMs + 300);
-        std::ifstream in(file);
-        const std::string kept((std::istreambuf_iterator<char>(in)), {});
-        QCOMPARE(kept, garbage); // not overwritten unasked
+        AnnotationController* c = controller(*w);
+        QVERIFY(c->create("ADL", {seconds(1.0), seconds(2.0)}).has_value());
+        QTRY_VERIFY_WITH_TIMEOUT(!c->hasPendingSave(), 3000);
+        // The unreadable file was kept beside the new one, whole.
+        std::vector<std::filesystem::path> aside;
+        for (const auto& e : std::filesystem::directory_iterator(file.parent_path())) {
+            if (e.path().filename().string().rfind("annotations.json.unreadable-", 0) == 0) {
+                aside.push_back(e.path());
+            }
+        }
+        QCOMPARE(aside.size(), std::size_t(1));
+        QCOMPARE(contentOf(aside.front()), garbage);
+        QCOMPARE(AnnotationFile::load(file), c->set());
+    }
+
+    void hoveringTheSceneDoesNotRedrawIt()
+    {
+        const QString folder = copy("hover");
+        const auto w = openWindow(folder);
+        QVERIFY(w);
+        QWindow* gl = w->sceneView()->glWindow();
+        QTest::mouseMove(gl, QPoint(50, 50));
+        QTest::qWait(300);
+        const std::size_t before = w->sceneView()->renderCount();
+        for (int i = 0; i < 20; ++i) {
+            QTest::mouseMove(gl, QPoint(60 + 5 * i, 80 + 3 * i));
+        }
+        QTest::qWait(300);
+        QCOMPARE(w->sceneView()->renderCount(), before);
     }
 
     void manifestAnnotationsAreTheStartingPoint()
