@@ -1,6 +1,7 @@
 #include "app/AnnotationWorkspace.h"
 
 #include "app/AnnotationController.h"
+#include "app/ClipExportDialog.h"
 #include "core/Error.h"
 #include "core/analysis/SessionNearFalls.h"
 #include "core/annotate/AnnotationProposals.h"
@@ -29,6 +30,7 @@ AnnotationWorkspace::AnnotationWorkspace(QMainWindow* window, TimelineController
     : QObject(window)
     , window_(window)
     , timeline_(timeline)
+    , bar_(bar)
     , controller_(new AnnotationController(undo, this))
     , track_(new AnnotationTrack(bar))
     , panel_(new AnnotationPanel(window))
@@ -100,6 +102,7 @@ AnnotationWorkspace::AnnotationWorkspace(QMainWindow* window, TimelineController
     connect(panel_, &AnnotationPanel::nextRequested, this, [this] { jump(true); });
     connect(panel_, &AnnotationPanel::proposeRepetitionsRequested, this,
             &AnnotationWorkspace::proposeRepetitions);
+    connect(panel_, &AnnotationPanel::exportRequested, this, [this] { exportClip(); });
     connect(panel_, &AnnotationPanel::importRequested, this, [this, c] {
         const QString file = QFileDialog::getOpenFileName(
             window_, tr("Import annotations"), {},
@@ -144,6 +147,8 @@ AnnotationWorkspace::AnnotationWorkspace(QMainWindow* window, TimelineController
                       controller_->remove(controller_->selected());
                   }
               });
+    addAction(tr("Export clip..."), "actionExportClip", QKeySequence(Qt::CTRL | Qt::Key_E),
+              [this] { exportClip(); });
     addAction(tr("Clear the in point and selection"), "actionClearMark",
               QKeySequence(Qt::Key_Escape), [this] {
                   controller_->setMarkIn(std::nullopt);
@@ -276,6 +281,30 @@ void AnnotationWorkspace::jump(bool forward)
     }
     controller_->select(to->id);
     timeline_->setCursor(to->begin);
+}
+
+ClipExportDialog* AnnotationWorkspace::exportClip()
+{
+    if (!document_) {
+        window_->statusBar()->showMessage(tr("Open a session to export clips of it."), 4000);
+        return nullptr;
+    }
+    controller_->saveNow(); // the tool reads the annotations from the session
+    ClipExportDialog::Setup setup;
+    setup.sessionFolder = QString::fromStdString(document_->session.folder().string());
+    setup.annotations = &controller_->set();
+    setup.selected = controller_->selected();
+    setup.range = bar_->view();
+    setup.recording = timeline_->range();
+    for (const ManifestVideo& v : document_->session.manifest().videos) {
+        setup.views << QString::fromStdString(v.view);
+    }
+    setup.estimator = estimator_;
+    auto* dialog = new ClipExportDialog(setup, window_);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &ClipExportDialog::aboutToStart, controller_, &AnnotationController::saveNow);
+    dialog->show();
+    return dialog;
 }
 
 void AnnotationWorkspace::findNearFalls()

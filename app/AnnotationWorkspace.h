@@ -17,6 +17,7 @@ class QUndoStack;
 namespace inertialab {
 
 class AnnotationController;
+class ClipExportDialog;
 class AnnotationPanel;
 class AnnotationTrack;
 class NearFallReviewPanel;
@@ -52,6 +53,11 @@ public:
     void proposeRepetitions();
     /// Alt+Right, Alt+Left: the cursor to the next (previous) annotation shown, selected.
     void jump(bool forward);
+    /// Ctrl+E: the clip export dialog (not modal) for the selection, a tier or the visible
+    /// range; null without a session.
+    ClipExportDialog* exportClip();
+    /// The estimator the avatar was computed with, which clips use too.
+    void setEstimator(const QString& id) { estimator_ = id; }
 
 signals:
     /// A proposal run ended (found, or failed with a message in the panels).
@@ -70,6 +76,8 @@ private:
 
     QMainWindow* window_;
     TimelineController* timeline_;
+    TimelineBar* bar_;
+    QString estimator_;
     AnnotationController* controller_;
     AnnotationTrack* track_;
     AnnotationPanel* panel_;

@@ -25,6 +25,7 @@ if(INERTIALAB_BUILD_GUI)
   add_library(inertialab_app STATIC
     AnnotationController.cpp
     AnnotationWorkspace.cpp
+    ClipExportDialog.cpp
     ComparisonJob.cpp
     MainWindow.cpp
     MountingEditCommand.cpp

@@ -876,6 +876,7 @@ void MainWindow::onPoseFinished(const std::shared_ptr<const SessionPose>& pose,
     const bool first = !pose_;
     pose_ = pose;
     poseEstimator_ = estimator;
+    annotations_->setEstimator(estimator);
     std::array<bool, kSegmentCount> tracked{};
     for (Segment s : kAllSegments) {
         tracked[index(s)] = pose_->pose.tracked(s);

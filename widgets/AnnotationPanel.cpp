@@ -79,6 +79,9 @@ AnnotationPanel::AnnotationPanel(QWidget* parent)
     auto* propose = button(this, "annotationPropose", tr("Propose repetitions"),
                            tr("An interval per ADL repetition, found from the rests between "
                               "them, in the tier \"ADL (proposed)\""));
+    auto* exportClip = button(this, "annotationExportClip", tr("Export clip..."),
+                              tr("An MP4 of the selected annotation, a tier or a range: videos, "
+                                 "avatar, signals and label (Ctrl+E)"));
     auto* import = button(this, "annotationImport", tr("Import..."),
                           tr("Add annotations from an ELAN .eaf, a .csv or an annotations.json"));
     tierFilter_->setPopupMode(QToolButton::InstantPopup);
@@ -105,6 +108,7 @@ AnnotationPanel::AnnotationPanel(QWidget* parent)
     top->addWidget(remove);
     top->addWidget(propose);
     top->addWidget(import);
+    top->addWidget(exportClip);
 
     table_->setObjectName("annotationTable");
     table_->setHorizontalHeaderLabels({tr("Tier"), tr("Label"), tr("Begin"), tr("End"),
@@ -152,6 +156,7 @@ AnnotationPanel::AnnotationPanel(QWidget* parent)
     });
     connect(propose, &QToolButton::clicked, this, &AnnotationPanel::proposeRepetitionsRequested);
     connect(import, &QToolButton::clicked, this, &AnnotationPanel::importRequested);
+    connect(exportClip, &QToolButton::clicked, this, &AnnotationPanel::exportRequested);
     connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {
         if (!filling_) {
             emit selectRequested(selectedId());

@@ -53,6 +53,7 @@ signals:
     void nextRequested();
     void proposeRepetitionsRequested();
     void importRequested();
+    void exportRequested();
 
 private:
     void fillTable();

@@ -209,12 +209,12 @@ const Annotation* AnnotationTrack::hit(QPointF p, Grip* grip) const
         const double toBegin = std::abs(p.x() - r.left());
         const double toEnd = std::abs(p.x() - r.right());
         const bool middle = std::abs(p.x() - r.center().x()) <= r.width() / 6.0;
-        const bool inside = a.isInstant() || r.contains(QPointF(p.x(), r.center().y()));
-        if (a.isInstant() || (r.width() < 4 * kGripPx && middle)) {
-            *grip = Grip::Move;
-        } else if (std::min(toBegin, toEnd) <= kGripPx) {
+        const bool inside = r.contains(QPointF(p.x(), r.center().y()));
+        const bool byEdge = !a.isInstant() && !(r.width() < 4 * kGripPx && middle) &&
+                            std::min(toBegin, toEnd) <= kGripPx;
+        if (byEdge) {
             *grip = toBegin <= toEnd ? Grip::Begin : Grip::End;
-        } else if (inside) {
+        } else if (a.isInstant() || inside || middle) {
             *grip = Grip::Move;
         } else {
             continue;

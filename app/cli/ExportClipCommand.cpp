@@ -10,11 +10,21 @@
 
 #include <charconv>
 #include <chrono>
+#include <csignal>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 namespace inertialab::cli {
 namespace {
+
+/// Set by SIGTERM or SIGINT (the workbench's Cancel, Ctrl+C): the clip being written stops
+/// and leaves nothing behind.
+volatile std::sig_atomic_t stopRequested = 0;
+
+extern "C" void requestStop(int /*signal*/)
+{
+    stopRequested = 1;
+}
 
 struct Clip {
     ClipRequest request;
@@ -124,6 +134,8 @@ int runExportClip(const ExportClipOptions& options)
         }
     }
 
+    std::signal(SIGTERM, requestStop);
+    std::signal(SIGINT, requestStop);
     const ClipExporter exporter(session, synced, pose);
     std::size_t total = 0;
     for (const Clip& c : clips) {
@@ -134,15 +146,20 @@ int runExportClip(const ExportClipOptions& options)
     for (const Clip& c : clips) {
         const auto start = std::chrono::steady_clock::now();
         ClipExporter::Timing timing;
-        exporter.write(
+        const bool complete = exporter.write(
             c.request, c.file,
             [&](std::size_t done, std::size_t) {
                 if (options.progress) {
                     std::cout << "progress " << before + done << ' ' << total << std::endl;
                 }
-                return true;
+                return stopRequested == 0;
             },
             &timing);
+        if (!complete) {
+            std::cerr << "export-clip: stopped; " << c.file.generic_string()
+                      << " was not written.\n";
+            return 130;
+        }
         const double took =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const std::size_t frames =

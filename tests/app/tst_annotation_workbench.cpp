@@ -2,6 +2,7 @@
 // panels' buttons and the edit dialog, on a simulated session whose near-falls are known.
 #include "app/AnnotationController.h"
 #include "app/AnnotationWorkspace.h"
+#include "app/ClipExportDialog.h"
 #include "app/MainWindow.h"
 #include "core/analysis/SessionNearFalls.h"
 #include "core/annotate/AnnotationFile.h"
@@ -9,6 +10,7 @@
 #include "core/session/Session.h"
 #include "core/simulate/SessionSimulator.h"
 #include "core/sync/SessionSynchronizer.h"
+#include "core/video/VideoReader.h"
 #include "tests/support/GuiTestMain.h"
 #include "widgets/AnnotationEditDialog.h"
 #include "widgets/AnnotationPanel.h"
@@ -19,11 +21,15 @@
 #include "widgets/VtkSceneWidget.h"
 
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QPlainTextEdit>
+#include <QProgressBar>
 #include <QPushButton>
+#include <QRadioButton>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QTableWidget>
@@ -464,6 +470,49 @@ private slots:
         }
         QTest::qWait(300);
         QCOMPARE(w->sceneView()->renderCount(), before);
+    }
+
+    void exportAClipAndCancelAnother()
+    {
+        const QString folder = copy("clip");
+        const auto w = openWindow(folder);
+        QVERIFY(w);
+        QSignalSpy posed(w.get(), &MainWindow::poseSettled);
+        if (!w->isPoseSettled()) {
+            QVERIFY(posed.wait(120000));
+        }
+        AnnotationController* c = controller(*w);
+        QVERIFY(c->create("ADL", {seconds(2.0), seconds(3.5)}).has_value());
+        ClipExportDialog* d = w->annotations()->exportClip();
+        QVERIFY(d != nullptr);
+        const QString out = dir_.filePath("from-the-workbench.mp4");
+        d->outputEdit()->setText(out);
+        QVERIFY(d->arguments().contains("--annotation"));
+        if (qEnvironmentVariableIsSet("INERTIALAB_TEST_SHOTS")) {
+            w->annotations()->panel()->parentWidget()->raise();
+            w->grab().save(qEnvironmentVariable("INERTIALAB_TEST_SHOTS") + "/annotating.png");
+            d->grab().save(qEnvironmentVariable("INERTIALAB_TEST_SHOTS") + "/clip-dialog.png");
+        }
+        QVERIFY(d->arguments().contains("smoother")); // the workbench's estimator
+        QSignalSpy done(d, &ClipExportDialog::finished);
+        QTest::mouseClick(d->exportButton(), Qt::LeftButton);
+        QVERIFY(done.wait(180000));
+        QVERIFY2(done.takeFirst().at(0).toBool(), qPrintable(d->status()->text()));
+        QCOMPARE(VideoReader(out.toStdString()).info().frames, std::size_t(45)); // 1.5 s, 30 fps
+
+        // Cancel stops the tool between frames; nothing is left behind.
+        const QString longer = dir_.filePath("cancelled/long.mp4");
+        d->rangeChoice()->setChecked(true);
+        d->fromBox()->setValue(0.0);
+        d->toBox()->setValue(60.0);
+        d->outputEdit()->setText(longer);
+        d->start();
+        QTRY_VERIFY_WITH_TIMEOUT(d->progress()->value() > 5, 120000);
+        d->cancel();
+        QVERIFY(done.wait(30000));
+        QVERIFY(!done.takeFirst().at(0).toBool());
+        QVERIFY(QDir(dir_.filePath("cancelled")).entryList(QDir::Files).isEmpty());
+        QVERIFY2(d->status()->text().contains("Cancelled"), qPrintable(d->status()->text()));
     }
 
     void manifestAnnotationsAreTheStartingPoint()

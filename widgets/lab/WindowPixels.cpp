@@ -18,9 +18,10 @@ VideoFrame windowPixels(vtkRenderWindow* window, vtkUnsignedCharArray* scratch)
     VideoFrame frame(width, height);
     const unsigned char* src = scratch->GetPointer(0);
     for (int y = 0; y < height; ++y) { // OpenGL's rows run bottom to top
-        const unsigned char* in = src + static_cast<std::size_t>(height - 1 - y) * width * 4;
-        std::uint8_t* out = frame.rgb.data() + static_cast<std::size_t>(y) * width * 3;
-        for (int x = 0; x < width; ++x) {
+        const auto w = static_cast<std::size_t>(width);
+        const unsigned char* in = src + static_cast<std::size_t>(height - 1 - y) * w * 4;
+        std::uint8_t* out = frame.rgb.data() + static_cast<std::size_t>(y) * w * 3;
+        for (std::size_t x = 0; x < w; ++x) {
             out[3 * x] = in[4 * x];
             out[3 * x + 1] = in[4 * x + 1];
             out[3 * x + 2] = in[4 * x + 2];

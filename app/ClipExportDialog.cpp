@@ -1,0 +1,274 @@
+#include "app/ClipExportDialog.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace inertialab {
+
+ClipExportDialog::ClipExportDialog(const Setup& setup, QWidget* parent)
+    : QDialog(parent)
+    , setup_(setup)
+    , byAnnotation_(new QRadioButton(this))
+    , byTier_(new QRadioButton(tr("Every annotation of the tier"), this))
+    , byRange_(new QRadioButton(tr("The range"), this))
+    , tier_(new QComboBox(this))
+    , from_(new QDoubleSpinBox(this))
+    , to_(new QDoubleSpinBox(this))
+    , size_(new QComboBox(this))
+    , layout_(new QComboBox(this))
+    , output_(new QLineEdit(this))
+    , progress_(new QProgressBar(this))
+    , status_(new QLabel(this))
+    , export_(new QPushButton(tr("Export"), this))
+    , close_(new QPushButton(tr("Close"), this))
+{
+    setWindowTitle(tr("Export clip"));
+    setObjectName("clipExportDialog");
+    const Annotation* selected =
+        setup.annotations != nullptr ? setup.annotations->find(setup.selected) : nullptr;
+    byAnnotation_->setText(selected != nullptr
+                               ? tr("The selected annotation: %1, %2 - %3")
+                                     .arg(QString::fromStdString(selected->label),
+                                          QString::fromStdString(formatTime(selected->begin)),
+                                          QString::fromStdString(formatTime(selected->end)))
+                               : tr("The selected annotation (none is selected)"));
+    byAnnotation_->setEnabled(selected != nullptr);
+    if (setup.annotations != nullptr) {
+        for (const std::string& t : setup.annotations->tiers()) {
+            tier_->addItem(QString::fromStdString(t));
+        }
+    }
+    byTier_->setEnabled(tier_->count() > 0);
+    for (QDoubleSpinBox* box : {from_, to_}) {
+        box->setDecimals(2);
+        box->setSuffix(QStringLiteral(" s"));
+        box->setRange(toSeconds(setup.recording.begin), toSeconds(setup.recording.end));
+    }
+    from_->setValue(toSeconds(setup.range.begin));
+    to_->setValue(toSeconds(setup.range.end));
+    (selected != nullptr ? byAnnotation_ : byRange_)->setChecked(true);
+    size_->addItem(QStringLiteral("1280 x 720"), QSize(1280, 720));
+    size_->addItem(QStringLiteral("1920 x 1080"), QSize(1920, 1080));
+    size_->addItem(QStringLiteral("960 x 540"), QSize(960, 540));
+    layout_->addItem(tr("Videos stacked beside the avatar"), "grid");
+    layout_->addItem(tr("Avatar and videos in a row"), "row");
+    auto* viewsRow = new QHBoxLayout;
+    for (const QString& v : setup.views) {
+        auto* box = new QCheckBox(v, this);
+        box->setChecked(true);
+        views_.push_back(box);
+        viewsRow->addWidget(box);
+    }
+    if (setup.views.isEmpty()) {
+        viewsRow->addWidget(new QLabel(tr("the session has no videos"), this));
+    }
+    viewsRow->addStretch(1);
+    auto* browse = new QToolButton(this);
+    browse->setText(tr("..."));
+    auto* outputRow = new QHBoxLayout;
+    outputRow->addWidget(output_, 1);
+    outputRow->addWidget(browse);
+    auto* rangeRow = new QHBoxLayout;
+    rangeRow->addWidget(byRange_);
+    rangeRow->addWidget(from_);
+    rangeRow->addWidget(new QLabel(tr("to"), this));
+    rangeRow->addWidget(to_);
+    rangeRow->addStretch(1);
+    auto* tierRow = new QHBoxLayout;
+    tierRow->addWidget(byTier_);
+    tierRow->addWidget(tier_, 1);
+    progress_->setVisible(false);
+    status_->setWordWrap(true);
+    status_->setObjectName("clipExportStatus");
+
+    auto* form = new QFormLayout;
+    form->addRow(tr("Size"), size_);
+    form->addRow(tr("Layout"), layout_);
+    form->addRow(tr("Cameras"), viewsRow);
+    form->addRow(tr("Save to"), outputRow);
+    auto* buttons = new QDialogButtonBox(this);
+    buttons->addButton(export_, QDialogButtonBox::AcceptRole);
+    buttons->addButton(close_, QDialogButtonBox::RejectRole);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(byAnnotation_);
+    layout->addLayout(tierRow);
+    layout->addLayout(rangeRow);
+    layout->addLayout(form);
+    layout->addWidget(progress_);
+    layout->addWidget(status_);
+    layout->addWidget(buttons);
+
+    const QString folder = setup.sessionFolder + "/clips";
+    output_->setText(folder + "/" +
+                     (selected != nullptr ? QString::fromStdString(selected->id) : "clip") +
+                     ".mp4");
+    connect(browse, &QToolButton::clicked, this, [this] {
+        const QString chosen =
+            byTier_->isChecked()
+                ? QFileDialog::getExistingDirectory(this, tr("Folder for the clips"),
+                                                    output_->text())
+                : QFileDialog::getSaveFileName(this, tr("Save the clip"), output_->text(),
+                                               tr("MP4 video (*.mp4)"));
+        if (!chosen.isEmpty()) {
+            output_->setText(chosen);
+        }
+    });
+    for (QRadioButton* b : {byAnnotation_, byTier_, byRange_}) {
+        connect(b, &QRadioButton::toggled, this, &ClipExportDialog::updateChoices);
+    }
+    connect(export_, &QPushButton::clicked, this, &ClipExportDialog::start);
+    connect(close_, &QPushButton::clicked, this, &ClipExportDialog::reject);
+    connect(&process_, &QProcess::readyReadStandardOutput, this, &ClipExportDialog::readProgress);
+    connect(&process_, &QProcess::finished, this, &ClipExportDialog::onFinished);
+    updateChoices();
+}
+
+ClipExportDialog::~ClipExportDialog()
+{
+    if (isRunning()) {
+        process_.terminate();
+        process_.waitForFinished(5000);
+    }
+}
+
+QString ClipExportDialog::cli()
+{
+    const QString set = qEnvironmentVariable("INERTIALAB_CLI");
+    return !set.isEmpty() ? set : QCoreApplication::applicationDirPath() + "/inertialab-cli";
+}
+
+void ClipExportDialog::updateChoices()
+{
+    tier_->setEnabled(byTier_->isChecked());
+    from_->setEnabled(byRange_->isChecked());
+    to_->setEnabled(byRange_->isChecked());
+    // A tier writes a folder of clips; the others one file.
+    QString out = output_->text();
+    if (byTier_->isChecked() && out.endsWith(".mp4")) {
+        output_->setText(QFileInfo(out).absolutePath());
+    } else if (!byTier_->isChecked() && !out.endsWith(".mp4")) {
+        output_->setText(out + "/clip.mp4");
+    }
+}
+
+QStringList ClipExportDialog::arguments() const
+{
+    const QSize size = size_->currentData().toSize();
+    QStringList args = {"export-clip", setup_.sessionFolder};
+    if (byAnnotation_->isChecked()) {
+        args << "--annotation" << QString::fromStdString(setup_.selected);
+    } else if (byTier_->isChecked()) {
+        args << "--tier" << tier_->currentText();
+    } else {
+        args << "--range"
+             << QStringLiteral("%1:%2").arg(from_->value(), 0, 'f', 3).arg(to_->value(), 0, 'f', 3);
+    }
+    args << "-o" << output_->text() << "--width" << QString::number(size.width()) << "--height"
+         << QString::number(size.height()) << "--layout" << layout_->currentData().toString()
+         << "--progress";
+    if (!setup_.estimator.isEmpty()) {
+        args << "--estimator" << setup_.estimator;
+    }
+    const bool some = std::any_of(views_.begin(), views_.end(),
+                                  [](const QCheckBox* b) { return !b->isChecked(); });
+    for (const QCheckBox* b : views_) {
+        if (some && b->isChecked()) {
+            args << "--view" << b->text();
+        }
+    }
+    if (some && std::none_of(views_.begin(), views_.end(),
+                             [](const QCheckBox* b) { return b->isChecked(); })) {
+        args << "--view"
+             << "none"; // refused by the tool with a sentence: no camera chosen
+    }
+    return args;
+}
+
+void ClipExportDialog::start()
+{
+    if (isRunning()) {
+        return;
+    }
+    emit aboutToStart();
+    const QString out = output_->text();
+    QDir().mkpath(byTier_->isChecked() ? out : QFileInfo(out).absolutePath());
+    cancelled_ = false;
+    progress_->setRange(0, 0);
+    progress_->setVisible(true);
+    status_->setText(tr("Computing the body..."));
+    export_->setEnabled(false);
+    close_->setText(tr("Cancel"));
+    process_.setProcessChannelMode(QProcess::SeparateChannels);
+    process_.start(cli(), arguments());
+}
+
+void ClipExportDialog::cancel()
+{
+    if (isRunning()) {
+        cancelled_ = true;
+        status_->setText(tr("Stopping..."));
+        process_.terminate(); // the tool stops between frames and removes its unfinished file
+    }
+}
+
+void ClipExportDialog::reject()
+{
+    if (isRunning()) {
+        cancel();
+        return;
+    }
+    QDialog::reject();
+}
+
+void ClipExportDialog::readProgress()
+{
+    while (process_.canReadLine()) {
+        const QString line = QString::fromUtf8(process_.readLine()).trimmed();
+        const QStringList parts = line.split(' ');
+        if (parts.size() == 3 && parts[0] == "progress") {
+            progress_->setRange(0, parts[2].toInt());
+            progress_->setValue(parts[1].toInt());
+            status_->setText(tr("Frame %1 of %2").arg(parts[1], parts[2]));
+        } else if (line.startsWith("Wrote ")) {
+            status_->setText(line);
+        }
+    }
+}
+
+void ClipExportDialog::onFinished(int exitCode, QProcess::ExitStatus status)
+{
+    readProgress();
+    progress_->setVisible(false);
+    export_->setEnabled(true);
+    close_->setText(tr("Close"));
+    const bool written = status == QProcess::NormalExit && exitCode == 0;
+    if (cancelled_) {
+        status_->setText(tr("Cancelled; nothing was written."));
+    } else if (!written) {
+        const QString why = QString::fromUtf8(process_.readAllStandardError()).trimmed();
+        status_->setText(why.isEmpty() ? tr("The export failed (exit code %1).").arg(exitCode)
+                                       : why);
+    } else {
+        status_->setText(tr("Written to %1").arg(output_->text()));
+    }
+    emit finished(written && !cancelled_);
+}
+
+} // namespace inertialab
