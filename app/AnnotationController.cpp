@@ -81,7 +81,7 @@ void AnnotationController::close()
             emit message(tr("The annotations could not be saved in the session; they were "
                             "written to %1.")
                              .arg(QString::fromStdString(recovery_.string())));
-        } catch (const Error& e) {
+        } catch (const std::exception& e) {
             emit message(tr("The annotations could not be saved: %1").arg(e.what()));
         }
     }
@@ -189,7 +189,8 @@ void AnnotationController::apply(const AnnotationSet& set)
     }
     dirty_ = true;
     if (!autosave_.isActive()) {
-        autosave_.start(); // not restarted by later edits: saved within a second of the first
+        // Not restarted by later edits: saved within a second of the first.
+        autosave_.start(kAutosaveMs);
     }
     emit changed();
 }
@@ -288,6 +289,28 @@ bool AnnotationController::import(const std::filesystem::path& file)
 {
     return attempt(tr("Import %1").arg(QString::fromStdString(file.filename().string())),
                    [&](AnnotationSet& s) { AnnotationImport::read(file, s); });
+}
+
+bool AnnotationController::moveTier(const std::string& from, const std::string& to)
+{
+    std::vector<Annotation> moved;
+    for (const Annotation& a : set_.annotations()) {
+        if (a.tier == from) {
+            moved.push_back(a);
+        }
+    }
+    if (moved.empty() || from == to) {
+        return false;
+    }
+    return attempt(tr("Accept the tier %1").arg(QString::fromStdString(from)),
+                   [&](AnnotationSet& s) {
+                       for (Annotation& a : moved) {
+                           a.tier = to;
+                           stamp(a, false);
+                           s.update(a);
+                       }
+                       s.removeTier(from);
+                   });
 }
 
 bool AnnotationController::accept(const std::string& id)

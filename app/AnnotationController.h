@@ -81,6 +81,9 @@ public:
                      const QString& what);
     /// Adds everything the file holds (AnnotationImport) as one step.
     bool import(const std::filesystem::path& file);
+    /// Every annotation of `from` moves to the tier `to` (made when new) as one step, by the
+    /// author; `from` goes. Accepting the proposed ADL repetitions.
+    bool moveTier(const std::string& from, const std::string& to);
     /// A near-fall candidate becomes a near-fall annotation in kReviewTier, by the author.
     bool accept(const std::string& id);
     /// The candidate is deleted.

@@ -102,6 +102,8 @@ AnnotationWorkspace::AnnotationWorkspace(QMainWindow* window, TimelineController
     connect(panel_, &AnnotationPanel::nextRequested, this, [this] { jump(true); });
     connect(panel_, &AnnotationPanel::proposeRepetitionsRequested, this,
             &AnnotationWorkspace::proposeRepetitions);
+    connect(panel_, &AnnotationPanel::acceptRepetitionsRequested, this,
+            [c] { c->moveTier(AnnotationProposals::kRepetitionTier, "ADL"); });
     connect(panel_, &AnnotationPanel::exportRequested, this, [this] { exportClip(); });
     connect(panel_, &AnnotationPanel::importRequested, this, [this, c] {
         const QString file = QFileDialog::getOpenFileName(
@@ -184,7 +186,9 @@ void AnnotationWorkspace::addAction(const QString& text, const char* name, const
 
 void AnnotationWorkspace::setDocument(std::shared_ptr<const SessionDocument> document)
 {
-    // A proposal still running for the old session is dropped when it ends (onProposals).
+    // A proposal still running for the old session is dropped when it ends (onProposals); a
+    // clip dialog for it goes.
+    delete clipDialog_;
     document_ = std::move(document);
     panel_->setFilter({});
     track_->setFilter({});
@@ -300,11 +304,19 @@ ClipExportDialog* AnnotationWorkspace::exportClip()
         setup.views << QString::fromStdString(v.view);
     }
     setup.estimator = estimator_;
-    auto* dialog = new ClipExportDialog(setup, window_);
-    dialog->setAttribute(Qt::WA_DeleteOnClose);
-    connect(dialog, &ClipExportDialog::aboutToStart, controller_, &AnnotationController::saveNow);
-    dialog->show();
-    return dialog;
+    setup.beforeStart = [this](QString& why) {
+        if (controller_->saveNow()) {
+            return true;
+        }
+        why = tr("The annotations could not be saved, so the clip would show old ones; see the "
+                 "Annotations panel.");
+        return false;
+    };
+    delete clipDialog_; // one at a time, for the session open now
+    clipDialog_ = new ClipExportDialog(setup, window_);
+    clipDialog_->setAttribute(Qt::WA_DeleteOnClose);
+    clipDialog_->show();
+    return clipDialog_;
 }
 
 void AnnotationWorkspace::findNearFalls()

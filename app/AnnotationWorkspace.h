@@ -5,6 +5,7 @@
 
 #include <QFutureWatcher>
 #include <QObject>
+#include <QPointer>
 
 #include <functional>
 #include <memory>
@@ -78,6 +79,7 @@ private:
     TimelineController* timeline_;
     TimelineBar* bar_;
     QString estimator_;
+    QPointer<ClipExportDialog> clipDialog_; ///< the open one (it deletes itself on close)
     AnnotationController* controller_;
     AnnotationTrack* track_;
     AnnotationPanel* panel_;

@@ -46,5 +46,6 @@ if(INERTIALAB_BUILD_GUI)
   add_executable(inertialab main.cpp)
   target_link_libraries(inertialab PRIVATE inertialab_app)
   target_compile_definitions(inertialab PRIVATE INERTIALAB_DEMO_SESSION="${INERTIALAB_DEMO_DIR}")
-  add_dependencies(inertialab demo_session)
+  # The workbench runs inertialab-cli export-clip for clips.
+  add_dependencies(inertialab demo_session inertialab-cli)
 endif()

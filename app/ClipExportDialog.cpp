@@ -19,6 +19,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 
 namespace inertialab {
 
@@ -56,10 +57,15 @@ ClipExportDialog::ClipExportDialog(const Setup& setup, QWidget* parent)
         }
     }
     byTier_->setEnabled(tier_->count() > 0);
+    // Milliseconds, the limits rounded inwards: a range the boxes can show is always within
+    // the recording the tool checks against.
+    const double first = std::ceil(toSeconds(setup.recording.begin) * 1000.0) / 1000.0;
+    const double last = std::floor(toSeconds(setup.recording.end) * 1000.0) / 1000.0;
     for (QDoubleSpinBox* box : {from_, to_}) {
-        box->setDecimals(2);
+        box->setDecimals(3);
+        box->setSingleStep(0.5);
         box->setSuffix(QStringLiteral(" s"));
-        box->setRange(toSeconds(setup.recording.begin), toSeconds(setup.recording.end));
+        box->setRange(first, last);
     }
     from_->setValue(toSeconds(setup.range.begin));
     to_->setValue(toSeconds(setup.range.end));
@@ -137,14 +143,19 @@ ClipExportDialog::ClipExportDialog(const Setup& setup, QWidget* parent)
     connect(close_, &QPushButton::clicked, this, &ClipExportDialog::reject);
     connect(&process_, &QProcess::readyReadStandardOutput, this, &ClipExportDialog::readProgress);
     connect(&process_, &QProcess::finished, this, &ClipExportDialog::onFinished);
+    connect(&process_, &QProcess::errorOccurred, this, &ClipExportDialog::onError);
     updateChoices();
 }
 
 ClipExportDialog::~ClipExportDialog()
 {
+    disconnect(&process_, nullptr, this, nullptr);
     if (isRunning()) {
-        process_.terminate();
-        process_.waitForFinished(5000);
+        process_.terminate(); // the tool removes what it had begun
+        if (!process_.waitForFinished(3000)) {
+            process_.kill();
+            process_.waitForFinished(1000);
+        }
     }
 }
 
@@ -206,7 +217,11 @@ void ClipExportDialog::start()
     if (isRunning()) {
         return;
     }
-    emit aboutToStart();
+    QString why;
+    if (setup_.beforeStart && !setup_.beforeStart(why)) {
+        status_->setText(why);
+        return;
+    }
     const QString out = output_->text();
     QDir().mkpath(byTier_->isChecked() ? out : QFileInfo(out).absolutePath());
     cancelled_ = false;
@@ -252,15 +267,36 @@ void ClipExportDialog::readProgress()
     }
 }
 
-void ClipExportDialog::onFinished(int exitCode, QProcess::ExitStatus status)
+void ClipExportDialog::settle()
 {
-    readProgress();
     progress_->setVisible(false);
     export_->setEnabled(true);
     close_->setText(tr("Close"));
+}
+
+void ClipExportDialog::onError(QProcess::ProcessError error)
+{
+    if (error != QProcess::FailedToStart) {
+        return; // a crash or a kill also ends in finished()
+    }
+    settle();
+    status_->setText(
+        tr("The export tool %1 could not be started: %2").arg(cli(), process_.errorString()));
+    emit finished(false);
+}
+
+void ClipExportDialog::onFinished(int exitCode, QProcess::ExitStatus status)
+{
+    readProgress();
+    settle();
+    // What the tool did decides, not whether Cancel was pressed: a clip may have been finished
+    // just before the signal came.
     const bool written = status == QProcess::NormalExit && exitCode == 0;
-    if (cancelled_) {
+    constexpr int kStopped = 130; // export-clip stopped by a signal, nothing written
+    if (!written && status == QProcess::NormalExit && exitCode == kStopped) {
         status_->setText(tr("Cancelled; nothing was written."));
+    } else if (!written && cancelled_) {
+        status_->setText(tr("Cancelled."));
     } else if (!written) {
         const QString why = QString::fromUtf8(process_.readAllStandardError()).trimmed();
         status_->setText(why.isEmpty() ? tr("The export failed (exit code %1).").arg(exitCode)
@@ -268,7 +304,7 @@ void ClipExportDialog::onFinished(int exitCode, QProcess::ExitStatus status)
     } else {
         status_->setText(tr("Written to %1").arg(output_->text()));
     }
-    emit finished(written && !cancelled_);
+    emit finished(written);
 }
 
 } // namespace inertialab

@@ -6,6 +6,7 @@
 #include <QDialog>
 #include <QProcess>
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -37,6 +38,9 @@ public:
         TimeRange recording;  ///< the timeline's extent
         QStringList views;    ///< the session's cameras
         QString estimator;    ///< the avatar's, as the workbench computed it
+        /// Called before the tool starts (the annotations it reads must be on disk); false
+        /// refuses to start, with the sentence it leaves in `why`.
+        std::function<bool(QString& why)> beforeStart;
     };
 
     ClipExportDialog(const Setup& setup, QWidget* parent = nullptr);
@@ -59,8 +63,6 @@ public slots:
     void cancel();
 
 signals:
-    /// Emitted before the tool starts: the annotations it reads must be on disk.
-    void aboutToStart();
     /// The export ended: written (true), or failed or cancelled (false, the status says).
     void finished(bool written);
 
@@ -70,6 +72,8 @@ protected:
 private:
     void readProgress();
     void onFinished(int exitCode, QProcess::ExitStatus status);
+    void onError(QProcess::ProcessError error);
+    void settle();
     void updateChoices();
     static QString cli();
 

@@ -60,6 +60,7 @@ if(INERTIALAB_BUILD_GUI)
                       LIBS inertialab_app LABELS gui)
   set_property(TEST tst_annotation_workbench APPEND PROPERTY ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  add_dependencies(tst_annotation_workbench inertialab-cli)
 endif()
 
 if(INERTIALAB_BUILD_BENCHMARKS)

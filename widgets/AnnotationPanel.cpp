@@ -1,5 +1,6 @@
 #include "widgets/AnnotationPanel.h"
 
+#include "core/annotate/AnnotationProposals.h"
 #include "widgets/AnnotationTrack.h"
 #include "widgets/IdRows.h"
 
@@ -53,6 +54,9 @@ AnnotationPanel::AnnotationPanel(QWidget* parent)
                          tr("Show the annotations of these tiers (all when none is ticked)")))
     , labelFilter_(button(this, "annotationLabelFilter", tr("Labels"),
                           tr("Show the annotations with these labels (all when none is ticked)")))
+    , acceptProposed_(button(this, "annotationAcceptRepetitions", tr("Accept repetitions"),
+                             tr("The proposed repetitions are right: move them to the tier "
+                                "\"ADL\" (one undo step)")))
     , table_(new QTableWidget(0, 7, this))
     , status_(new QLabel(this))
 {
@@ -102,13 +106,16 @@ AnnotationPanel::AnnotationPanel(QWidget* parent)
     top->addWidget(tierFilter_);
     top->addWidget(labelFilter_);
     top->addStretch(1);
-    top->addWidget(previous);
-    top->addWidget(next);
-    top->addWidget(edit);
-    top->addWidget(remove);
-    top->addWidget(propose);
-    top->addWidget(import);
-    top->addWidget(exportClip);
+    // The actions on a line of their own, so the dock stays narrow enough for small screens.
+    auto* actions = new QHBoxLayout;
+    actions->addWidget(previous);
+    actions->addWidget(next);
+    actions->addWidget(edit);
+    actions->addWidget(remove);
+    actions->addWidget(propose);
+    actions->addWidget(acceptProposed_);
+    actions->addWidget(import);
+    actions->addWidget(exportClip);
 
     table_->setObjectName("annotationTable");
     table_->setHorizontalHeaderLabels({tr("Tier"), tr("Label"), tr("Begin"), tr("End"),
@@ -124,7 +131,9 @@ AnnotationPanel::AnnotationPanel(QWidget* parent)
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
+    actions->addStretch(1);
     layout->addLayout(top);
+    layout->addLayout(actions);
     layout->addWidget(table_, 1);
     layout->addWidget(status_);
 
@@ -155,6 +164,8 @@ AnnotationPanel::AnnotationPanel(QWidget* parent)
         }
     });
     connect(propose, &QToolButton::clicked, this, &AnnotationPanel::proposeRepetitionsRequested);
+    connect(acceptProposed_, &QToolButton::clicked, this,
+            &AnnotationPanel::acceptRepetitionsRequested);
     connect(import, &QToolButton::clicked, this, &AnnotationPanel::importRequested);
     connect(exportClip, &QToolButton::clicked, this, &AnnotationPanel::exportRequested);
     connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {
@@ -236,6 +247,11 @@ void AnnotationPanel::setAnnotations(const AnnotationSet* set, const std::string
     prune(filter_.labels, [set](const std::string& l) { return set->vocabulary().contains(l); });
     fillFilterMenus();
     fillTable();
+    acceptProposed_->setEnabled(
+        set != nullptr &&
+        std::any_of(set->annotations().begin(), set->annotations().end(), [](const Annotation& a) {
+            return a.tier == AnnotationProposals::kRepetitionTier;
+        }));
     if (pruned) {
         emit filterChanged(filter_);
     }

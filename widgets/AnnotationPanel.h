@@ -52,6 +52,8 @@ signals:
     void previousRequested();
     void nextRequested();
     void proposeRepetitionsRequested();
+    /// The proposed repetitions are right: into the tier "ADL".
+    void acceptRepetitionsRequested();
     void importRequested();
     void exportRequested();
 
@@ -68,6 +70,7 @@ private:
     QLineEdit* author_;
     QToolButton* tierFilter_;
     QToolButton* labelFilter_;
+    QToolButton* acceptProposed_;
     QTableWidget* table_;
     QLabel* status_;
     bool filling_ = false;

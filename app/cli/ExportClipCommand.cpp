@@ -6,8 +6,10 @@
 #include "core/body/SessionPose.h"
 #include "core/session/Session.h"
 #include "core/sync/SessionSynchronizer.h"
+#include "core/video/VideoSyncSettings.h"
 #include "widgets/lab/ClipExporter.h"
 
+#include <atomic>
 #include <charconv>
 #include <chrono>
 #include <csignal>
@@ -18,13 +20,17 @@ namespace inertialab::cli {
 namespace {
 
 /// Set by SIGTERM or SIGINT (the workbench's Cancel, Ctrl+C): the clip being written stops
-/// and leaves nothing behind.
-volatile std::sig_atomic_t stopRequested = 0;
+/// and the clips of this run are removed. Lock-free, so safe to set in a signal handler.
+std::atomic<bool> stopRequested{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
 
 extern "C" void requestStop(int /*signal*/)
 {
-    stopRequested = 1;
+    stopRequested.store(true);
 }
+
+/// Exit code of a run stopped by a signal, as shells report it.
+constexpr int kStopped = 130;
 
 struct Clip {
     ClipRequest request;
@@ -69,17 +75,29 @@ std::string fileNameOf(const Annotation& a)
 
 int runExportClip(const ExportClipOptions& options)
 {
+    std::signal(SIGTERM, requestStop);
+    std::signal(SIGINT, requestStop);
     const Session session = Session::open(options.session);
+    try {
+        VideoSyncSettings::load(VideoSyncSettings::pathIn(session.folder()));
+    } catch (const Error& e) {
+        std::cerr << "warning: " << e.what() << " The manifest's video offsets are used.\n";
+    }
     const SynchronizedSession synced = SessionSynchronizer({}, session.manifest().samplingRateHz)
                                            .run(SessionSynchronizer::inputsOf(session));
+    if (stopRequested) {
+        return kStopped;
+    }
     SessionPoseOptions poseOptions;
     poseOptions.estimator = options.estimator;
     poseOptions.corrections =
         MountingSettings::load(MountingSettings::pathIn(session.folder())).corrections;
     const SessionPose pose = SessionPose::run(synced, session.manifest(), poseOptions);
-    const TimeNs recordingEnd =
-        static_cast<TimeNs>(pose.pose.size() > 0 ? pose.pose.size() - 1 : 0) *
-        static_cast<TimeNs>(std::llround(1e9 / pose.pose.rateHz));
+    if (stopRequested) {
+        return kStopped;
+    }
+    const TimeRange recording = ClipExporter::recordingOf(synced);
+    const TimeNs recordingEnd = recording.end;
 
     ClipRequest base;
     base.width = options.width;
@@ -87,6 +105,7 @@ int runExportClip(const ExportClipOptions& options)
     base.framesPerSecond = options.framesPerSecond;
     base.arrangement = ClipLayout::parse(options.layout);
     base.views = options.views;
+    base.abort = &stopRequested;
 
     std::vector<Clip> clips;
     if (!options.range.empty()) {
@@ -100,6 +119,12 @@ int runExportClip(const ExportClipOptions& options)
                            secondsOf(options.range.substr(colon + 1), options.range)};
         if (c.request.range.end <= c.request.range.begin) {
             throw Error("--range " + options.range + " ends before it begins.");
+        }
+        // An end past the recording by less than half a frame (a rounded number) is its end.
+        const TimeNs halfFrame =
+            kNanosPerSecond / (2 * static_cast<TimeNs>(std::max(1, options.framesPerSecond)));
+        if (c.request.range.end > recordingEnd && c.request.range.end - recordingEnd <= halfFrame) {
+            c.request.range.end = recordingEnd;
         }
         c.request.label = "range " + options.range + " s";
         clips.push_back(std::move(c));
@@ -134,9 +159,16 @@ int runExportClip(const ExportClipOptions& options)
         }
     }
 
-    std::signal(SIGTERM, requestStop);
-    std::signal(SIGINT, requestStop);
+    // Every clip is checked before the first is written: a batch fails whole or not at all.
+    for (const Clip& c : clips) {
+        try {
+            ClipExporter::check(c.request, recording);
+        } catch (const Error& e) {
+            throw Error(c.file.filename().string() + ": " + e.what());
+        }
+    }
     const ClipExporter exporter(session, synced, pose);
+    std::vector<std::filesystem::path> done;
     std::size_t total = 0;
     for (const Clip& c : clips) {
         total += ClipExporter::frameCount(c.request.range, c.request.framesPerSecond);
@@ -146,19 +178,38 @@ int runExportClip(const ExportClipOptions& options)
     for (const Clip& c : clips) {
         const auto start = std::chrono::steady_clock::now();
         ClipExporter::Timing timing;
-        const bool complete = exporter.write(
-            c.request, c.file,
-            [&](std::size_t done, std::size_t) {
-                if (options.progress) {
-                    std::cout << "progress " << before + done << ' ' << total << std::endl;
-                }
-                return stopRequested == 0;
-            },
-            &timing);
+        auto removeDone = [&] {
+            for (const std::filesystem::path& f : done) {
+                std::error_code ec;
+                std::filesystem::remove(f, ec);
+            }
+        };
+        bool complete = false;
+        try {
+            complete = exporter.write(
+                c.request, c.file,
+                [&](std::size_t frame, std::size_t) {
+                    if (options.progress) {
+                        std::cout << "progress " << before + frame << ' ' << total << std::endl;
+                    }
+                    return !stopRequested.load();
+                },
+                &timing);
+        } catch (const Error&) {
+            // A batch is written whole or not at all; a stop while the videos open lands here.
+            removeDone();
+            if (!stopRequested) {
+                throw;
+            }
+        }
         if (!complete) {
-            std::cerr << "export-clip: stopped; " << c.file.generic_string()
-                      << " was not written.\n";
-            return 130;
+            removeDone();
+            std::cerr << "export-clip: stopped; nothing was written.\n";
+            return kStopped;
+        }
+        done.push_back(c.file);
+        for (const std::string& w : timing.warnings) {
+            std::cerr << "warning: " << w << " Its pane stays dark there.\n";
         }
         const double took =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

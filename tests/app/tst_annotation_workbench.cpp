@@ -415,6 +415,20 @@ private slots:
             proposed += a.tier == AnnotationProposals::kRepetitionTier ? 1 : 0;
         }
         QCOMPARE(proposed, std::size_t(5)); // the protocol's five repetitions of ADL 1
+        // Accepted: all five in "ADL", the proposals' tier gone, in one undo step.
+        auto* accept =
+            w->annotations()->panel()->findChild<QToolButton*>("annotationAcceptRepetitions");
+        QVERIFY(accept->isEnabled());
+        QTest::mouseClick(accept, Qt::LeftButton);
+        const AnnotationSet& set = controller(*w)->set();
+        QCOMPARE(set.matching({{"ADL"}, {}}).size(), std::size_t(5));
+        QVERIFY(std::find(set.tiers().begin(), set.tiers().end(),
+                          AnnotationProposals::kRepetitionTier) == set.tiers().end());
+        QVERIFY(!accept->isEnabled());
+        w->undoStack()->undo();
+        QCOMPARE(
+            controller(*w)->set().matching({{AnnotationProposals::kRepetitionTier}, {}}).size(),
+            std::size_t(5));
     }
 
     void badAnnotationFileIsNamedAndKept()
@@ -511,8 +525,12 @@ private slots:
         d->cancel();
         QVERIFY(done.wait(30000));
         QVERIFY(!done.takeFirst().at(0).toBool());
-        QVERIFY(QDir(dir_.filePath("cancelled")).entryList(QDir::Files).isEmpty());
-        QVERIFY2(d->status()->text().contains("Cancelled"), qPrintable(d->status()->text()));
+        QVERIFY(QDir(dir_.filePath("cancelled"))
+                    .entryList(QDir::Files | QDir::Hidden | QDir::System)
+                    .isEmpty()); // not even the encoder's temporary file
+        // The tool itself said it stopped (exit code 130), not just the button.
+        QVERIFY2(d->status()->text().contains("Cancelled; nothing was written"),
+                 qPrintable(d->status()->text()));
     }
 
     void manifestAnnotationsAreTheStartingPoint()

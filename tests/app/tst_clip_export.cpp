@@ -11,6 +11,7 @@
 #include "core/video/VideoScaler.h"
 #include "core/video/VideoSyncSettings.h"
 
+#include <QDir>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -157,6 +158,41 @@ private slots:
         QVERIFY(clips[1].toObject()["file"].toString().endsWith("r2-recovery.mp4"));
     }
 
+    void stoppedBySigtermLeavesNothing()
+    {
+        // A tier of two, stopped during the second clip: the first goes too.
+        const QString folder = dir_.filePath("stopped");
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("ASAN_OPTIONS", "detect_leaks=0:abort_on_error=1");
+        p.setProcessEnvironment(env);
+        const std::filesystem::path csv = dir_.filePath("long.csv").toStdString();
+        std::ofstream(csv) << "id,tier,label,begin_s,end_s,text,author,created,modified\n"
+                              "l1,long,note,1.000000000,2.000000000,,t,,\n"
+                              "l2,long,note,3.000000000,80.000000000,,t,,\n";
+        QCOMPARE(cli({"annotations", session_, "--import", QString::fromStdString(csv.string())})
+                     .exitCode,
+                 0);
+        p.start(qEnvironmentVariable("INERTIALAB_CLI"),
+                {"export-clip", session_, "--tier", "long", "-o", folder, "--progress"});
+        QVERIFY(p.waitForStarted());
+        int reached = 0;
+        while (reached < 60 && p.waitForReadyRead(120000)) { // into the second clip
+            while (p.canReadLine()) {
+                const QList<QByteArray> parts = p.readLine().trimmed().split(' ');
+                if (parts.size() == 3 && parts[0] == "progress") {
+                    reached = parts[1].toInt();
+                }
+            }
+        }
+        QVERIFY(reached >= 60);
+        p.terminate();
+        QVERIFY(p.waitForFinished(30000));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(p.exitCode(), 130);
+        QVERIFY(QDir(folder).entryList(QDir::Files | QDir::Hidden | QDir::System).isEmpty());
+    }
+
     void badRequestsAreSentences()
     {
         const QString out = dir_.filePath("bad.mp4");
@@ -173,7 +209,20 @@ private slots:
         QVERIFY2(r.err.contains("no \"top\" video"), r.err.constData());
         r = cli({"export-clip", session_, "-o", out});
         QVERIFY2(r.err.contains("--annotation ID, --range A:B or --tier"), r.err.constData());
-        QVERIFY(!QFile::exists(out)); // nothing half-written is left
+        // A tier whose last annotation runs past the recording fails before any clip is written.
+        const std::filesystem::path csv = dir_.filePath("past.csv").toStdString();
+        std::ofstream(csv) << "id,tier,label,begin_s,end_s,text,author,created,modified\n"
+                              "p1,past,note,1.000000000,2.000000000,,t,,\n"
+                              "p2,past,note,95.000000000,900.000000000,,t,,\n";
+        QCOMPARE(cli({"annotations", session_, "--import", QString::fromStdString(csv.string())})
+                     .exitCode,
+                 0);
+        const QString folder = dir_.filePath("past");
+        r = cli({"export-clip", session_, "--tier", "past", "-o", folder});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("p2-note.mp4") && r.err.contains("not within the recording"),
+                 r.err.constData());
+        QVERIFY(QDir(folder).entryList(QDir::Files | QDir::Hidden | QDir::System).isEmpty());
     }
 };
 

@@ -69,6 +69,32 @@ ClipExporter::ClipExporter(const Session& session, const SynchronizedSession& sy
 {
 }
 
+TimeRange ClipExporter::recordingOf(const SynchronizedSession& synced)
+{
+    if (synced.nodes.empty() || synced.nodes.front().stream.time.empty()) {
+        return {};
+    }
+    const std::vector<TimeNs>& time = synced.nodes.front().stream.time;
+    return {time.front(), time.back()};
+}
+
+void ClipExporter::check(const ClipRequest& request, TimeRange recording)
+{
+    if (request.framesPerSecond < 1 || request.framesPerSecond > 120) {
+        throw Error("a clip has 1 to 120 frames per second, not " +
+                    std::to_string(request.framesPerSecond) + ".");
+    }
+    if (request.range.begin < recording.begin || request.range.end > recording.end) {
+        throw Error("the clip " + formatTime(request.range.begin) + " - " +
+                    formatTime(request.range.end) + " is not within the recording (" +
+                    formatTime(recording.begin) + " - " + formatTime(recording.end) + ").");
+    }
+    if (frameCount(request.range, request.framesPerSecond) < 1) {
+        throw Error("the clip " + formatTime(request.range.begin) + " - " +
+                    formatTime(request.range.end) + " is shorter than one frame.");
+    }
+}
+
 std::size_t ClipExporter::frameCount(TimeRange range, int framesPerSecond)
 {
     return static_cast<std::size_t>(
@@ -87,22 +113,8 @@ bool ClipExporter::write(const ClipRequest& request, const std::filesystem::path
     if (track.size() == 0) {
         throw Error("the session has no body to show (no pose was computed).");
     }
-    const auto periodNs = static_cast<TimeNs>(std::llround(1e9 / track.rateHz));
-    const TimeRange recording{0, static_cast<TimeNs>(track.size() - 1) * periodNs};
-    if (request.range.begin < recording.begin || request.range.end > recording.end) {
-        throw Error("the clip " + formatTime(request.range.begin) + " - " +
-                    formatTime(request.range.end) + " is not within the recording (0:00.000 - " +
-                    formatTime(recording.end) + ").");
-    }
-    if (request.framesPerSecond < 1 || request.framesPerSecond > 120) {
-        throw Error("a clip has 1 to 120 frames per second, not " +
-                    std::to_string(request.framesPerSecond) + ".");
-    }
+    check(request, recordingOf(synced_));
     const std::size_t frames = frameCount(request.range, request.framesPerSecond);
-    if (frames < 1) {
-        throw Error("the clip " + formatTime(request.range.begin) + " - " +
-                    formatTime(request.range.end) + " is shorter than one frame.");
-    }
 
     std::vector<OpenVideo> videos;
     for (const ManifestVideo& v :
@@ -111,7 +123,9 @@ bool ClipExporter::write(const ClipRequest& request, const std::filesystem::path
             std::find(request.views.begin(), request.views.end(), v.view) != request.views.end()) {
             OpenVideo o;
             o.video = v;
-            o.reader = std::make_unique<VideoReader>(session_.resolve(v.file));
+            VideoReader::Options readerOptions;
+            readerOptions.abort = request.abort;
+            o.reader = std::make_unique<VideoReader>(session_.resolve(v.file), readerOptions);
             videos.push_back(std::move(o));
         }
     }
@@ -182,17 +196,25 @@ bool ClipExporter::write(const ClipRequest& request, const std::filesystem::path
         return request.range.begin +
                static_cast<TimeNs>(k) * kNanosPerSecond / request.framesPerSecond;
     };
-    // Three stages on their own threads, a frame apart: the videos of frame k+1 decode and the
-    // frame k-1 encodes while frame k renders (VTK stays on this thread, which owns its GL
-    // context). Each reader and the writer are used by one thread at a time.
+    // Three stages on their own threads: the videos of frame k decode and frame k-1 encodes
+    // while frame k renders (VTK stays on this thread, which owns its GL context). Each reader
+    // and the writer are used by one thread at a time. The futures are declared after the
+    // readers and the writer, so on a return or a throw they wait for their tasks first.
     using Pictures = std::vector<std::shared_ptr<const VideoFrame>>;
+    std::vector<std::string> damaged(videos.size()); ///< the first problem per video
     auto decodeAt = [&](std::size_t k) {
         Pictures out(videos.size());
         for (std::size_t v = 0; v < videos.size(); ++v) {
             OpenVideo& o = videos[v];
             if (const auto at =
                     o.reader->frameAt(VideoClock{o.video.offset}.videoTime(timeOf(k) + origin))) {
-                out[v] = o.reader->frame(*at);
+                try {
+                    out[v] = o.reader->frame(*at);
+                } catch (const VideoError& e) {
+                    if (damaged[v].empty()) { // the pane stays dark; said once
+                        damaged[v] = e.what();
+                    }
+                }
             }
         }
         return out;
@@ -204,12 +226,15 @@ bool ClipExporter::write(const ClipRequest& request, const std::filesystem::path
             return false; // the writer, destroyed unfinished, leaves nothing behind
         }
         const TimeNs t = timeOf(k);
-        const auto poseIndex = static_cast<std::size_t>(std::clamp<TimeNs>(
-            (t + periodNs / 2) / periodNs, 0, static_cast<TimeNs>(track.size()) - 1));
+        // The pose sample nearest the frame's time.
+        const auto poseIndex = static_cast<std::size_t>(
+            std::clamp<long long>(std::llround(toSeconds(t) * track.rateHz), 0,
+                                  static_cast<long long>(track.size()) - 1));
         auto clock = Clock::now();
-        auto frame = std::make_shared<VideoFrame>(renderer.render(
-            track.poses[poseIndex], formatTime(t),
-            static_cast<double>(k) / static_cast<double>(std::max<std::size_t>(1, frames - 1))));
+        auto frame = std::make_shared<VideoFrame>(
+            renderer.render(track.poses[poseIndex], formatTime(t),
+                            static_cast<double>(t - request.range.begin) /
+                                static_cast<double>(request.range.duration())));
         spent.renderS += since(clock);
         clock = Clock::now();
         const Pictures pictures = decoded.get();
@@ -236,6 +261,11 @@ bool ClipExporter::write(const ClipRequest& request, const std::filesystem::path
         progress(frames, frames);
     }
     writer.finish();
+    for (const std::string& w : damaged) {
+        if (!w.empty()) {
+            spent.warnings.push_back(w);
+        }
+    }
     if (timing != nullptr) {
         *timing = spent;
     }

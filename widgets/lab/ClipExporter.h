@@ -6,6 +6,7 @@
 #include "core/sync/SessionSynchronizer.h"
 #include "core/video/ClipLayout.h"
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -23,6 +24,8 @@ struct ClipRequest {
     ClipLayout::Arrangement arrangement = ClipLayout::Arrangement::Grid;
     /// The cameras to show, by their view ("front", "side"); empty: all the session has.
     std::vector<std::string> views;
+    /// When set (by another thread or a signal handler), opening the videos stops soon too.
+    const std::atomic<bool>* abort = nullptr;
 };
 
 /// Writes annotated clips of a session as H.264 MP4 (docs/clips.md): per frame, the avatar
@@ -45,7 +48,15 @@ public:
         double renderS = 0.0;
         double decodeWaitS = 0.0;
         double encodeWaitS = 0.0;
+        /// Frames a video could not give (a damaged or cut file): their panes stayed dark.
+        std::vector<std::string> warnings;
     };
+
+    /// The timeline's extent: the synchronized recording's first to last sample, ns.
+    static TimeRange recordingOf(const SynchronizedSession& synced);
+    /// Throws the Error write() would for this range (outside the recording, shorter than a
+    /// frame, a bad rate): for checking a batch before any clip is written.
+    static void check(const ClipRequest& request, TimeRange recording);
 
     /// Throws Error for a range outside the recording or shorter than a frame, an unknown
     /// view, or a file that cannot be written; returns false when `progress` stopped it (no
