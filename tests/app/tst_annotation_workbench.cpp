@@ -475,10 +475,22 @@ private slots:
         const QString folder = copy("hover");
         const auto w = openWindow(folder);
         QVERIFY(w);
+        QSignalSpy posed(w.get(), &MainWindow::poseSettled);
+        if (!w->isPoseSettled()) {
+            QVERIFY(posed.wait(120000));
+        }
         QWindow* gl = w->sceneView()->glWindow();
         QTest::mouseMove(gl, QPoint(50, 50));
-        QTest::qWait(300);
-        const std::size_t before = w->sceneView()->renderCount();
+        // Until the scene is still: the body's first renders (and a held-back one) are done.
+        std::size_t before = w->sceneView()->renderCount();
+        for (int i = 0; i < 40; ++i) {
+            QTest::qWait(500);
+            const std::size_t now = w->sceneView()->renderCount();
+            if (now == before) {
+                break;
+            }
+            before = now;
+        }
         for (int i = 0; i < 20; ++i) {
             QTest::mouseMove(gl, QPoint(60 + 5 * i, 80 + 3 * i));
         }
