@@ -1,4 +1,5 @@
 // Drives inertialab-cli as a user would, through its process boundary.
+#include "tests/support/ProcessRun.h"
 #include "tests/support/SyntheticRecording.h"
 #include "tests/support/TestSessionWriter.h"
 
@@ -16,22 +17,11 @@ using namespace inertialab;
 
 namespace {
 
-struct Run {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using Run = test::ProcessRun;
 
 Run cli(const QStringList& args)
 {
-    QProcess p;
-    p.start(qEnvironmentVariable("INERTIALAB_CLI"), args);
-    if (!p.waitForFinished(120000)) {
-        p.kill();
-        return {};
-    }
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
+    return test::runProcess(qEnvironmentVariable("INERTIALAB_CLI"), args, false, 120000);
 }
 
 } // namespace

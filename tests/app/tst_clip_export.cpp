@@ -10,6 +10,7 @@
 #include "core/video/VideoReader.h"
 #include "core/video/VideoScaler.h"
 #include "core/video/VideoSyncSettings.h"
+#include "tests/support/ProcessRun.h"
 
 #include <QDir>
 #include <QJsonArray>
@@ -26,27 +27,12 @@ using namespace inertialab;
 
 namespace {
 
-struct Run {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using Run = test::ProcessRun;
 
+/// The clip is drawn with Mesa: the tools run without leak checks.
 Run run(const QString& program, const QStringList& args)
 {
-    QProcess p;
-    // The clip is drawn with Mesa, whose allocations LeakSanitizer cannot attribute (see
-    // tests/CMakeLists.txt); the checks on this test process stay whole.
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert("ASAN_OPTIONS", "detect_leaks=0:abort_on_error=1");
-    p.setProcessEnvironment(env);
-    p.start(program, args);
-    if (!p.waitForFinished(600000)) {
-        p.kill();
-        return {};
-    }
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            p.readAllStandardError()};
+    return test::runProcess(program, args, true);
 }
 
 Run cli(const QStringList& args)
