@@ -167,7 +167,7 @@ int runExportClip(const ExportClipOptions& options)
             throw Error(c.file.filename().string() + ": " + e.what());
         }
     }
-    const ClipExporter exporter(session, synced, pose);
+    ClipExporter exporter(session, synced, pose);
     std::vector<std::filesystem::path> done;
     std::size_t total = 0;
     for (const Clip& c : clips) {
@@ -223,6 +223,7 @@ int runExportClip(const ExportClipOptions& options)
                            {"frames", frames},
                            {"export_s", took},
                            {"x_real_time", took > 0 ? seconds / took : 0.0},
+                           {"setup_s", timing.setupS},
                            {"render_s", timing.renderS},
                            {"decode_wait_s", timing.decodeWaitS},
                            {"encode_wait_s", timing.encodeWaitS}});

@@ -62,6 +62,42 @@ private:
     QTemporaryDir dir_;
     QString session_;
 
+    /// The front pane of `clip`'s frames `frames` shows the burned-in counter of the front
+    /// video's frame at begin + k / 30 s on the timeline.
+    void checkFrontCounters(const QString& clip, double beginS,
+                            const std::vector<std::size_t>& frames)
+    {
+        const Session session = Session::open(session_.toStdString());
+        const SynchronizedSession synced =
+            SessionSynchronizer({}, 50.0).run(SessionSynchronizer::inputsOf(session));
+        const auto videos = VideoSyncSettings::applied(session.folder(), session.manifest().videos);
+        QCOMPARE(videos.front().view, std::string("front"));
+        VideoReader source(session.resolve(videos.front().file));
+        VideoReader written(clip.toStdString());
+        const ClipLayout layout = ClipLayout::make(1280, 720, 2, ClipLayout::Arrangement::Grid);
+        const PixelRect pane = layout.videos.front();
+        // The picture fills the pane's width (16:9 in a pane at least as tall).
+        const int h = (pane.width * 9 / 16) & ~1;
+        const int y0 = pane.y + (pane.height - h) / 2;
+        VideoScaler scaler;
+        for (std::size_t k : frames) {
+            const TimeNs t = static_cast<TimeNs>(std::llround(beginS * 1e9)) +
+                             static_cast<TimeNs>(k) * kNanosPerSecond / 30;
+            const auto expected = source.frameAt(
+                VideoClock{videos.front().offset}.videoTime(t + synced.report.commonBeginTime()));
+            QVERIFY(expected.has_value());
+            const auto frame = written.frame(k);
+            VideoFrame crop(pane.width & ~1, h);
+            for (int y = 0; y < crop.height; ++y) {
+                std::memcpy(crop.pixel(0, y), frame->pixel(pane.x, y0 + y),
+                            static_cast<std::size_t>(crop.width) * 3);
+            }
+            const auto counter = FrameCounterStamp::read(scaler.scaled(crop, 1280, 720));
+            QVERIFY2(counter.has_value(), qPrintable(QString("clip frame %1").arg(k)));
+            QCOMPARE(static_cast<std::size_t>(*counter), *expected);
+        }
+    }
+
 private slots:
     void initTestCase()
     {
@@ -87,34 +123,7 @@ private slots:
         QVERIFY2(std::abs(duration - 3.5) < 0.5 / 30.0, qPrintable(QString::number(duration)));
 
         // Frame k shows the front video's frame at 20 s + k/30 on the timeline.
-        const Session session = Session::open(session_.toStdString());
-        const SynchronizedSession synced =
-            SessionSynchronizer({}, 50.0).run(SessionSynchronizer::inputsOf(session));
-        const auto videos = VideoSyncSettings::applied(session.folder(), session.manifest().videos);
-        QCOMPARE(videos.front().view, std::string("front"));
-        VideoReader source(session.resolve(videos.front().file));
-        VideoReader written(out.toStdString());
-        const ClipLayout layout = ClipLayout::make(1280, 720, 2, ClipLayout::Arrangement::Grid);
-        const PixelRect pane = layout.videos.front();
-        // The picture fills the pane's width (16:9 in a pane at least as tall).
-        const int h = (pane.width * 9 / 16) & ~1;
-        const int y0 = pane.y + (pane.height - h) / 2;
-        VideoScaler scaler;
-        for (std::size_t k : {std::size_t(0), std::size_t(31), std::size_t(104)}) {
-            const TimeNs t = 20 * kNanosPerSecond + static_cast<TimeNs>(k) * kNanosPerSecond / 30;
-            const auto expected = source.frameAt(
-                VideoClock{videos.front().offset}.videoTime(t + synced.report.commonBeginTime()));
-            QVERIFY(expected.has_value());
-            const auto frame = written.frame(k);
-            VideoFrame crop(pane.width & ~1, h);
-            for (int y = 0; y < crop.height; ++y) {
-                std::memcpy(crop.pixel(0, y), frame->pixel(pane.x, y0 + y),
-                            static_cast<std::size_t>(crop.width) * 3);
-            }
-            const auto counter = FrameCounterStamp::read(scaler.scaled(crop, 1280, 720));
-            QVERIFY2(counter.has_value(), qPrintable(QString("clip frame %1").arg(k)));
-            QCOMPARE(static_cast<std::size_t>(*counter), *expected);
-        }
+        checkFrontCounters(out, 20.0, {0, 31, 104});
     }
 
     void annotationsOneOrATier()
@@ -142,6 +151,27 @@ private slots:
         QCOMPARE(probe(clips[0].toObject()["file"].toString()).first, 30);
         QCOMPARE(probe(clips[1].toObject()["file"].toString()).first, 60);
         QVERIFY(clips[1].toObject()["file"].toString().endsWith("r2-recovery.mp4"));
+    }
+
+    void aTiersLaterClipShowsItsOwnMoments()
+    {
+        // The later clip reuses the earlier one's videos and renderer.
+        const std::filesystem::path csv = dir_.filePath("order.csv").toStdString();
+        std::ofstream(csv) << "id,tier,label,begin_s,end_s,text,author,created,modified\n"
+                              "o1,order,note,50.000000000,51.000000000,,t,,\n"
+                              "o2,order,note,10.000000000,11.000000000,,t,,\n";
+        QCOMPARE(cli({"annotations", session_, "--import", QString::fromStdString(csv.string())})
+                     .exitCode,
+                 0);
+        const QString folder = dir_.filePath("order");
+        const Run r = cli({"export-clip", session_, "--tier", "order", "-o", folder, "--json"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonArray clips = QJsonDocument::fromJson(r.out).object()["clips"].toArray();
+        QCOMPARE(clips.size(), 2);
+        QCOMPARE(clips[0].toObject()["begin_s"].toDouble(), 10.0);
+        QCOMPARE(clips[1].toObject()["begin_s"].toDouble(), 50.0);
+        checkFrontCounters(clips[0].toObject()["file"].toString(), 10.0, {0, 29});
+        checkFrontCounters(clips[1].toObject()["file"].toString(), 50.0, {0, 17, 29});
     }
 
     void stoppedBySigtermLeavesNothing()

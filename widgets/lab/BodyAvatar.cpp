@@ -13,6 +13,8 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
 #include <vtkTubeFilter.h>
 
 #include <algorithm>
@@ -28,7 +30,10 @@ constexpr double kBoxX = 0.052;
 constexpr double kBoxY = 0.034;
 constexpr double kBoxZ = 0.016;
 
-/// A capsule from a to b (segment frame, m): a tube with a sphere on each end.
+/// A capsule from a to b (segment frame, m): a tube with a cap on each end. A cap is the
+/// sphere's outer half and a little more (to 100 degrees from its pole, so it meets the tube
+/// without a crack): the inner half, hidden in the tube, was 40 % of the avatar's triangles,
+/// which Mesa's software renderer paid for in every frame.
 void addCapsule(vtkAppendPolyData* append, const V& a, const V& b, double radius)
 {
     auto line = vtkSmartPointer<vtkLineSource>::New();
@@ -40,14 +45,25 @@ void addCapsule(vtkAppendPolyData* append, const V& a, const V& b, double radius
     tube->SetNumberOfSides(18);
     tube->Update();
     append->AddInputData(tube->GetOutput());
-    for (const V& end : {a, b}) {
-        auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-        sphere->SetCenter(end.x(), end.y(), end.z());
-        sphere->SetRadius(radius);
-        sphere->SetThetaResolution(18);
-        sphere->SetPhiResolution(10);
-        sphere->Update();
-        append->AddInputData(sphere->GetOutput());
+    const V along = (b - a).norm() > 1e-9 ? V((b - a).normalized()) : V::UnitZ();
+    for (const auto& [end, outward] : {std::pair{a, V(-along)}, std::pair{b, along}}) {
+        auto cap = vtkSmartPointer<vtkSphereSource>::New(); // pole on +z
+        cap->SetRadius(radius);
+        cap->SetThetaResolution(18);
+        cap->SetStartPhi(0.0);
+        cap->SetEndPhi(100.0);
+        cap->SetPhiResolution(6); // 20 degree steps, as the full spheres' 10 over 180
+        // +z turned onto the outward axis, then moved to the end.
+        const Eigen::AngleAxisd turn(Eigen::Quaterniond::FromTwoVectors(V::UnitZ(), outward));
+        auto place = vtkSmartPointer<vtkTransform>::New();
+        place->Translate(end.x(), end.y(), end.z());
+        place->RotateWXYZ(turn.angle() * 180.0 / 3.14159265358979323846, turn.axis().x(),
+                          turn.axis().y(), turn.axis().z());
+        auto placed = vtkSmartPointer<vtkTransformPolyDataFilter>::New();
+        placed->SetInputConnection(cap->GetOutputPort());
+        placed->SetTransform(place);
+        placed->Update();
+        append->AddInputData(placed->GetOutput());
     }
 }
 

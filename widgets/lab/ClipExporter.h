@@ -9,6 +9,7 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,11 +41,16 @@ public:
 
     ClipExporter(const Session& session, const SynchronizedSession& synced,
                  const SessionPose& pose);
+    ~ClipExporter();
+    ClipExporter(const ClipExporter&) = delete;
+    ClipExporter& operator=(const ClipExporter&) = delete;
 
     static std::size_t frameCount(TimeRange range, int framesPerSecond);
     /// Where the time went, s: rendering (this thread), waiting for the videos' decoding and
     /// for the encoder (their own threads).
     struct Timing {
+        /// Opening the videos, the renderer and the encoder, before the first frame.
+        double setupS = 0.0;
         double renderS = 0.0;
         double decodeWaitS = 0.0;
         double encodeWaitS = 0.0;
@@ -60,14 +66,17 @@ public:
 
     /// Throws Error for a range outside the recording or shorter than a frame, an unknown
     /// view, or a file that cannot be written; returns false when `progress` stopped it (no
-    /// file is left behind).
+    /// file is left behind). The videos and the renderer stay open for the next clip of the
+    /// same size, layout and cameras.
     bool write(const ClipRequest& request, const std::filesystem::path& file,
-               const Progress& progress = {}, Timing* timing = nullptr) const;
+               const Progress& progress = {}, Timing* timing = nullptr);
 
 private:
+    struct Kept;
     const Session& session_;
     const SynchronizedSession& synced_;
     const SessionPose& pose_;
+    std::unique_ptr<Kept> kept_;
 };
 
 } // namespace inertialab

@@ -17,18 +17,11 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace inertialab {
 namespace {
-
-/// A VTK viewport (0..1, from the bottom-left) for a pixel rectangle (from the top-left).
-void setViewport(vtkRenderer* r, const PixelRect& p, int width, int height)
-{
-    r->SetViewport(
-        static_cast<double>(p.x) / width, 1.0 - static_cast<double>(p.y + p.height) / height,
-        static_cast<double>(p.x + p.width) / width, 1.0 - static_cast<double>(p.y) / height);
-}
 
 vtkSmartPointer<vtkActor2D> lineActor(vtkPolyData* lines, const Rgb& c, float width)
 {
@@ -54,6 +47,7 @@ struct ClipRenderer::Impl {
     BodyAvatar avatar; ///< after the renderer: it leaves it as it is destroyed
     vtkSmartPointer<vtkUnsignedCharArray> pixels = vtkSmartPointer<vtkUnsignedCharArray>::New();
     VideoFrame background; ///< the header and the strip, drawn once
+    RowColours behind;     ///< the floor's gradient, per row of the avatar's pane
 
     Impl(const BodyModel& model, ClipLayout l, int w, int h)
         : width(w)
@@ -84,6 +78,27 @@ ClipRenderer::ClipRenderer(const BodyModel& model, const std::array<bool, kSegme
     d.window->SetMultiSamples(0);
     d.window->AddRenderer(d.scene);
     addWorkbenchFloor(d.scene);
+    // The floor's gradient is laid under the rendered pane as it is read back, instead of
+    // being drawn as a quad over the whole pane: Mesa's software renderer spent a sixth of a
+    // frame on that quad. The scene is cleared to transparent black for it.
+    if (d.scene->GetGradientBackground()) {
+        const double* bottom = d.scene->GetBackground();
+        const double* top = d.scene->GetBackground2();
+        const int rows = d.layout.avatar.height;
+        for (int row = 0; row < rows; ++row) {
+            const double up = (rows - 1 - row + 0.5) / rows; // 0 at the bottom, 1 at the top
+            std::array<std::uint8_t, 3> c{};
+            for (int k = 0; k < 3; ++k) {
+                c[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(
+                    std::lround(255.0 * (bottom[k] + up * (top[k] - bottom[k]))));
+            }
+            d.behind.push_back(c);
+        }
+        d.scene->GradientBackgroundOff();
+        d.scene->SetBackground(0.0, 0.0, 0.0);
+        d.scene->SetBackgroundAlpha(0.0);
+        d.window->SetAlphaBitPlanes(1);
+    }
     d.avatar.setTracked(tracked);
     d.avatar.setNodes(nodes);
     d.avatar.addTo(d.scene);
@@ -171,13 +186,9 @@ VideoFrame ClipRenderer::render(const BodyPose& pose, const std::string& time, d
     d.scene->ResetCameraClippingRange();
     d.time->SetInput(time.c_str());
     d.window->Render();
-    const VideoFrame pane = windowPixels(d.window, d.pixels);
     VideoFrame frame = d.background;
-    const PixelRect& a = d.layout.avatar;
-    for (int y = 0; y < pane.height && y < a.height; ++y) {
-        std::memcpy(frame.pixel(a.x, a.y + y), pane.pixel(0, y),
-                    static_cast<std::size_t>(std::min(pane.width, a.width)) * 3);
-    }
+    copyWindowPixels(d.window, d.pixels, frame, d.layout.avatar.x, d.layout.avatar.y,
+                     d.behind.empty() ? nullptr : &d.behind);
     // The cursor: a white line 2 px wide across the strip.
     const PixelRect& p = d.layout.plot;
     const int x = std::clamp(static_cast<int>(d.plotX(progress)), p.x, p.x + p.width - 2);
