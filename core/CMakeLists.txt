@@ -89,6 +89,8 @@ add_library(inertialab_core STATIC
   video/VideoScaler.cpp
   video/VideoSyncSettings.cpp
   video/VideoWriter.cpp
+  video/YuvConverter.cpp
+  video/YuvFrame.cpp
 )
 # Headers are included as "core/...", so the include root is the source root.
 target_include_directories(inertialab_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -24,8 +24,10 @@ ClipLayout ClipLayout::make(int width, int height, int videoCount, Arrangement a
                     std::to_string(width) + " x " + std::to_string(height) + ".");
     }
     ClipLayout l;
-    const int headerH = std::max(20, height / 16);
-    const int plotH = std::max(48, height / 5);
+    // Even sides and corners throughout: a clip is put together in YUV 4:2:0, whose colour
+    // planes have a sample per 2 x 2 pixels.
+    const int headerH = std::max(20, height / 16) & ~1;
+    const int plotH = std::max(48, height / 5) & ~1;
     const int mainY = headerH;
     const int mainH = height - headerH - plotH;
     l.header = {0, 0, width, headerH};
@@ -36,7 +38,7 @@ ClipLayout ClipLayout::make(int width, int height, int videoCount, Arrangement a
         return l;
     }
     if (arrangement == Arrangement::Row || n == 1) {
-        const int pane = width / (n + 1);
+        const int pane = (width / (n + 1)) & ~1;
         l.avatar = {0, mainY, width - n * pane, mainH};
         for (int i = 0; i < n; ++i) {
             l.videos.push_back({width - (n - i) * pane, mainY, pane, mainH});
@@ -44,8 +46,8 @@ ClipLayout ClipLayout::make(int width, int height, int videoCount, Arrangement a
         return l;
     }
     // Grid: the videos stacked on the right, each as wide as its height allows at 16:9.
-    const int each = mainH / n;
-    const int videoW = std::min(width / 2, each * 16 / 9);
+    const int each = (mainH / n) & ~1;
+    const int videoW = std::min(width / 2, each * 16 / 9) & ~1;
     l.avatar = {0, mainY, width - videoW, mainH};
     for (int i = 0; i < n; ++i) {
         l.videos.push_back(

@@ -12,6 +12,7 @@ extern "C" {
 }
 
 #include <algorithm>
+#include <functional>
 #include <numeric>
 
 namespace inertialab {
@@ -78,7 +79,11 @@ struct VideoReader::Impl {
     std::size_t keepFrom = 0;
     bool draining = false;
 
-    ~Impl() { sws_freeContext(sws); }
+    ~Impl()
+    {
+        sws_freeContext(sws);
+        sws_freeContext(yuvSws);
+    }
 
     [[noreturn]] void fail(const std::string& sentence) const { throw VideoError(sentence, file); }
     [[noreturn]] void failAt(std::size_t index, const std::string& sentence) const
@@ -95,7 +100,17 @@ struct VideoReader::Impl {
     /// before keepFrom are skipped.
     bool decodeNext(std::size_t target);
     std::shared_ptr<VideoFrame> toRgb(const AVFrame* f);
+    std::shared_ptr<YuvFrame> toYuv(const AVFrame* f);
     std::shared_ptr<const VideoFrame> frame(std::size_t index);
+    /// Decodes up to frame `index`, handing `keep` every picture from keepFrom on.
+    void decodeTo(std::size_t index, bool steppingBack,
+                  const std::function<void(std::size_t, const AVFrame*)>& keep);
+    bool steppingBackTo(std::size_t index);
+    SwsContext* yuvSws = nullptr;
+    /// The last YUV picture, for a frame asked twice in a row (a clip's rate above the
+    /// video's).
+    std::shared_ptr<YuvFrame> lastYuv;
+    std::size_t lastYuvIndex = 0;
 };
 
 void VideoReader::Impl::open()
@@ -345,18 +360,58 @@ std::shared_ptr<VideoFrame> VideoReader::Impl::toRgb(const AVFrame* f)
     return out;
 }
 
-std::shared_ptr<const VideoFrame> VideoReader::Impl::frame(std::size_t index)
+bool VideoReader::Impl::steppingBackTo(std::size_t index)
 {
     if (index >= pts.size()) {
         failAt(index, "the video has only " + std::to_string(pts.size()) + " frames.");
     }
-    const bool steppingBack =
-        lastAsked && index < *lastAsked && *lastAsked - index <= kStepBackReach;
+    const bool back = lastAsked && index < *lastAsked && *lastAsked - index <= kStepBackReach;
     lastAsked = index;
+    return back;
+}
+
+std::shared_ptr<YuvFrame> VideoReader::Impl::toYuv(const AVFrame* f)
+{
+    const int w = outputWidth > 0 ? outputWidth : info.width;
+    const int h = outputHeight > 0 ? outputHeight : info.height;
+    if (w % 2 != 0 || h % 2 != 0) {
+        fail("a YUV 4:2:0 picture needs an even size, not " + std::to_string(w) + "x" +
+             std::to_string(h) + ".");
+    }
+    yuvSws =
+        sws_getCachedContext(yuvSws, f->width, f->height, static_cast<AVPixelFormat>(f->format), w,
+                             h, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
+    if (yuvSws == nullptr) {
+        fail("the video's pixel format cannot be converted to YUV 4:2:0.");
+    }
+    auto out = std::make_shared<YuvFrame>(w, h);
+    std::uint8_t* planes[4] = {out->y.data(), out->u.data(), out->v.data(), nullptr};
+    int strides[4] = {w, w / 2, w / 2, 0};
+    sws_scale(yuvSws, f->data, f->linesize, 0, f->height, planes, strides);
+    return out;
+}
+
+std::shared_ptr<const VideoFrame> VideoReader::Impl::frame(std::size_t index)
+{
+    const bool steppingBack = steppingBackTo(index);
     if (auto hit = cache.find(index)) {
         ++stats.cacheHits;
         return hit;
     }
+    std::shared_ptr<VideoFrame> wanted;
+    decodeTo(index, steppingBack, [&](std::size_t at, const AVFrame* f) {
+        std::shared_ptr<VideoFrame> rgb = toRgb(f);
+        cache.insert(at, rgb);
+        if (at == index) {
+            wanted = rgb;
+        }
+    });
+    return wanted;
+}
+
+void VideoReader::Impl::decodeTo(std::size_t index, bool steppingBack,
+                                 const std::function<void(std::size_t, const AVFrame*)>& keep)
+{
     // Go on from where the decoder is when the target lies ahead and no keyframe comes between
     // (decoding on costs no more than starting from that keyframe), else jump back to the
     // keyframe before the target.
@@ -409,11 +464,10 @@ std::shared_ptr<const VideoFrame> VideoReader::Impl::frame(std::size_t index)
         }
         lastDecoded = *at;
         if (*at >= keepFrom) {
-            std::shared_ptr<VideoFrame> rgb = toRgb(decoded.get());
-            cache.insert(*at, rgb);
+            keep(*at, decoded.get());
             if (*at == index) {
                 guard.succeeded = true;
-                return rgb;
+                return;
             }
         }
     }
@@ -449,6 +503,7 @@ void VideoReader::setOutputSize(int width, int height)
     impl_->outputWidth = std::max(0, width);
     impl_->outputHeight = std::max(0, height);
     impl_->cache.clear();
+    impl_->lastYuv.reset();
 }
 const std::vector<TimeNs>& VideoReader::frameTimes() const
 {
@@ -467,6 +522,25 @@ std::optional<std::size_t> VideoReader::frameAt(TimeNs videoTime) const
     }
     const auto it = std::upper_bound(t.begin(), t.end(), videoTime);
     return static_cast<std::size_t>(it - t.begin()) - 1;
+}
+
+std::shared_ptr<const YuvFrame> VideoReader::frameYuv(std::size_t index)
+{
+    impl_->steppingBackTo(index);
+    if (impl_->lastYuv && impl_->lastYuvIndex == index) {
+        ++impl_->stats.cacheHits;
+        return impl_->lastYuv;
+    }
+    std::shared_ptr<YuvFrame> wanted;
+    // Only the target is converted; nothing before it is kept (no cache).
+    impl_->decodeTo(index, false, [&](std::size_t at, const AVFrame* f) {
+        if (at == index) {
+            wanted = impl_->toYuv(f);
+        }
+    });
+    impl_->lastYuv = wanted;
+    impl_->lastYuvIndex = index;
+    return wanted;
 }
 
 std::shared_ptr<const VideoFrame> VideoReader::frame(std::size_t index)

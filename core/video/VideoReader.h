@@ -2,6 +2,7 @@
 
 #include "core/Time.h"
 #include "core/video/VideoFrame.h"
+#include "core/video/YuvFrame.h"
 
 #include <atomic>
 #include <cstddef>
@@ -66,6 +67,9 @@ public:
     /// Decodes frame `index` (< info().frames). Throws VideoError naming the file and frame
     /// when it cannot be decoded (a truncated or damaged file).
     std::shared_ptr<const VideoFrame> frame(std::size_t index);
+    /// The same frame in the encoder's layout (YUV 4:2:0 at the output size, which must then
+    /// be even): for putting clips together without converting to RGB and back. Not cached.
+    std::shared_ptr<const YuvFrame> frameYuv(std::size_t index);
     /// Found while opening: a file that ends before the container says, damaged packets.
     const std::vector<std::string>& warnings() const;
 

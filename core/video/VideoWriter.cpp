@@ -12,6 +12,7 @@ extern "C" {
 }
 
 #include <cmath>
+#include <cstring>
 #include <string_view>
 
 namespace inertialab {
@@ -59,6 +60,9 @@ struct VideoWriter::Impl {
     void open();
     void encode(const AVFrame* frame);
     void push(const VideoFrame& frame, std::int64_t pts);
+    void push(const YuvFrame& frame, std::int64_t pts);
+    void checkNext(int width, int height, std::int64_t pts);
+    void send(std::int64_t pts);
 };
 
 void VideoWriter::Impl::open()
@@ -160,21 +164,52 @@ void VideoWriter::Impl::encode(const AVFrame* frame)
 
 void VideoWriter::Impl::push(const VideoFrame& frame, std::int64_t pts)
 {
+    checkNext(frame.width, frame.height, pts);
+    check(av_frame_make_writable(yuv), "out of memory for a frame");
+    const std::uint8_t* planes[4] = {frame.rgb.data(), nullptr, nullptr, nullptr};
+    const int strides[4] = {3 * frame.width, 0, 0, 0};
+    sws_scale(sws, planes, strides, 0, frame.height, yuv->data, yuv->linesize);
+    send(pts);
+}
+
+void VideoWriter::Impl::push(const YuvFrame& frame, std::int64_t pts)
+{
+    if (codec->pix_fmt != AV_PIX_FMT_YUV420P) {
+        fail("YUV pictures are for H.264 videos only.");
+    }
+    checkNext(frame.width, frame.height, pts);
+    check(av_frame_make_writable(yuv), "out of memory for a frame");
+    auto copy = [](std::uint8_t* to, int toStride, const std::vector<std::uint8_t>& from, int w,
+                   int h) {
+        for (int r = 0; r < h; ++r) {
+            std::memcpy(to + static_cast<std::ptrdiff_t>(r) * toStride,
+                        from.data() + static_cast<std::size_t>(r) * static_cast<std::size_t>(w),
+                        static_cast<std::size_t>(w));
+        }
+    };
+    copy(yuv->data[0], yuv->linesize[0], frame.y, frame.width, frame.height);
+    copy(yuv->data[1], yuv->linesize[1], frame.u, frame.width / 2, frame.height / 2);
+    copy(yuv->data[2], yuv->linesize[2], frame.v, frame.width / 2, frame.height / 2);
+    send(pts);
+}
+
+void VideoWriter::Impl::checkNext(int width, int height, std::int64_t pts)
+{
     if (finished) {
         fail("the video is already finished.");
     }
-    if (frame.width != settings.width || frame.height != settings.height) {
-        fail("a frame of " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+    if (width != settings.width || height != settings.height) {
+        fail("a frame of " + std::to_string(width) + "x" + std::to_string(height) +
              " does not fit a video of " + std::to_string(settings.width) + "x" +
              std::to_string(settings.height) + ".");
     }
     if (pts <= lastPts) {
         fail("frame times must increase (frame " + std::to_string(written) + ").");
     }
-    check(av_frame_make_writable(yuv), "out of memory for a frame");
-    const std::uint8_t* planes[4] = {frame.rgb.data(), nullptr, nullptr, nullptr};
-    const int strides[4] = {3 * frame.width, 0, 0, 0};
-    sws_scale(sws, planes, strides, 0, frame.height, yuv->data, yuv->linesize);
+}
+
+void VideoWriter::Impl::send(std::int64_t pts)
+{
     yuv->pts = pts;
     encode(yuv);
     lastPts = pts;
@@ -192,6 +227,14 @@ VideoWriter::VideoWriter(const std::filesystem::path& file, const Settings& sett
 VideoWriter::~VideoWriter() = default;
 
 void VideoWriter::write(const VideoFrame& frame)
+{
+    if (impl_->settings.variableFrameRate) {
+        impl_->fail("a variable-rate video needs a time for every frame.");
+    }
+    impl_->push(frame, static_cast<std::int64_t>(impl_->written));
+}
+
+void VideoWriter::write(const YuvFrame& frame)
 {
     if (impl_->settings.variableFrameRate) {
         impl_->fail("a variable-rate video needs a time for every frame.");

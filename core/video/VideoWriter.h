@@ -2,6 +2,7 @@
 
 #include "core/Time.h"
 #include "core/video/VideoFrame.h"
+#include "core/video/YuvFrame.h"
 
 #include <filesystem>
 #include <memory>
@@ -41,6 +42,8 @@ public:
 
     /// Appends the next frame (constant frame rate). The frame must have the settings' size.
     void write(const VideoFrame& frame);
+    /// The same from a picture already in YUV 4:2:0 (H.264 only): no conversion.
+    void write(const YuvFrame& frame);
     /// Appends a frame shown from `time` (ns from the first frame; variable frame rate only).
     void write(const VideoFrame& frame, TimeNs time);
     /// Flushes the encoder, writes the trailer and moves the file into place.

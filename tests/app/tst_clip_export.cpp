@@ -78,7 +78,7 @@ private:
         const PixelRect pane = layout.videos.front();
         // The picture fills the pane's width (16:9 in a pane at least as tall).
         const int h = (pane.width * 9 / 16) & ~1;
-        const int y0 = pane.y + (pane.height - h) / 2;
+        const int y0 = (pane.y + (pane.height - h) / 2) & ~1; // pasted on even pixels (4:2:0)
         VideoScaler scaler;
         for (std::size_t k : frames) {
             const TimeNs t = static_cast<TimeNs>(std::llround(beginS * 1e9)) +

@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <future>
 #include <memory>
 
@@ -33,16 +32,11 @@ std::pair<int, int> fittedSize(const PixelRect& pane, int width, int height)
             std::max(2, static_cast<int>(height * scale) & ~1)};
 }
 
-/// `picture` (already fitted) centred in `pane` of `frame`.
-void blit(VideoFrame& frame, const PixelRect& pane, const VideoFrame& picture)
+/// `picture` (already fitted) centred in `pane` of `frame`, on even pixels (4:2:0).
+void blit(YuvFrame& frame, const PixelRect& pane, const YuvFrame& picture)
 {
-    const int w = std::min(picture.width, pane.width);
-    const int h = std::min(picture.height, pane.height);
-    const int x0 = pane.x + (pane.width - w) / 2;
-    const int y0 = pane.y + (pane.height - h) / 2;
-    for (int y = 0; y < h; ++y) {
-        std::memcpy(frame.pixel(x0, y0 + y), picture.pixel(0, y), static_cast<std::size_t>(w) * 3);
-    }
+    frame.paste(picture, pane.x + (pane.width - picture.width) / 2,
+                pane.y + (pane.height - picture.height) / 2);
 }
 
 /// The node the plot strip shows: the trunk's (back), else the waist's, else the first.
@@ -179,7 +173,7 @@ bool ClipExporter::write(const ClipRequest& request, const std::filesystem::path
     // while frame k renders (VTK stays on this thread, which owns its GL context). Each reader
     // and the writer are used by one thread at a time. The futures are declared after the
     // readers and the writer, so on a return or a throw they wait for their tasks first.
-    using Pictures = std::vector<std::shared_ptr<const VideoFrame>>;
+    using Pictures = std::vector<std::shared_ptr<const YuvFrame>>;
     std::vector<std::string> damaged(videos.size()); ///< the first problem per video
     auto decodeAt = [&](std::size_t k) {
         Pictures out(videos.size());
@@ -188,7 +182,7 @@ bool ClipExporter::write(const ClipRequest& request, const std::filesystem::path
             if (const auto at =
                     o.reader->frameAt(VideoClock{o.video.offset}.videoTime(timeOf(k) + origin))) {
                 try {
-                    out[v] = o.reader->frame(*at);
+                    out[v] = o.reader->frameYuv(*at);
                 } catch (const VideoError& e) {
                     if (damaged[v].empty()) { // the pane stays dark; said once
                         damaged[v] = e.what();
@@ -280,7 +274,7 @@ bool ClipExporter::write(const ClipRequest& request, const std::filesystem::path
             std::clamp<long long>(std::llround(toSeconds(t) * track.rateHz), 0,
                                   static_cast<long long>(track.size()) - 1));
         auto clock = Clock::now();
-        auto frame = std::make_shared<VideoFrame>(
+        auto frame = std::make_shared<YuvFrame>(
             renderer.render(track.poses[poseIndex], formatTime(t),
                             static_cast<double>(t - request.range.begin) /
                                 static_cast<double>(request.range.duration())));

@@ -1,5 +1,6 @@
 #include "widgets/lab/ClipRenderer.h"
 
+#include "core/video/YuvConverter.h"
 #include "widgets/lab/WindowPixels.h"
 #include "widgets/lab/WorkbenchFloor.h"
 
@@ -46,8 +47,10 @@ struct ClipRenderer::Impl {
     vtkSmartPointer<vtkTextActor> time = vtkSmartPointer<vtkTextActor>::New();
     BodyAvatar avatar; ///< after the renderer: it leaves it as it is destroyed
     vtkSmartPointer<vtkUnsignedCharArray> pixels = vtkSmartPointer<vtkUnsignedCharArray>::New();
-    VideoFrame background; ///< the header and the strip, drawn once
-    RowColours behind;     ///< the floor's gradient, per row of the avatar's pane
+    YuvFrame background; ///< the header and the strip, drawn once
+    VideoFrame pane;     ///< the avatar's pane as read back, reused
+    YuvConverter converter;
+    RowColours behind; ///< the floor's gradient, per row of the avatar's pane
 
     Impl(const BodyModel& model, ClipLayout l, int w, int h)
         : width(w)
@@ -55,6 +58,7 @@ struct ClipRenderer::Impl {
         , layout(std::move(l))
         , avatar(model)
         , background(w, h)
+        , pane(layout.avatar.width, layout.avatar.height)
     {
     }
 
@@ -168,10 +172,10 @@ void ClipRenderer::setBackground(const std::string& header, const std::vector<Se
     }
     window->Render();
     auto scratch = vtkSmartPointer<vtkUnsignedCharArray>::New();
-    d.background = windowPixels(window, scratch);
+    d.background = d.converter.converted(windowPixels(window, scratch));
 }
 
-VideoFrame ClipRenderer::render(const BodyPose& pose, const std::string& time, double progress)
+YuvFrame ClipRenderer::render(const BodyPose& pose, const std::string& time, double progress)
 {
     Impl& d = *impl_;
     d.avatar.setPose(pose);
@@ -186,14 +190,25 @@ VideoFrame ClipRenderer::render(const BodyPose& pose, const std::string& time, d
     d.scene->ResetCameraClippingRange();
     d.time->SetInput(time.c_str());
     d.window->Render();
-    VideoFrame frame = d.background;
-    copyWindowPixels(d.window, d.pixels, frame, d.layout.avatar.x, d.layout.avatar.y,
-                     d.behind.empty() ? nullptr : &d.behind);
-    // The cursor: a white line 2 px wide across the strip.
+    copyWindowPixels(d.window, d.pixels, d.pane, 0, 0, d.behind.empty() ? nullptr : &d.behind);
+    YuvFrame frame = d.background;
+    d.converter.convert(d.pane, frame, d.layout.avatar.x, d.layout.avatar.y);
+    // The cursor: a white line 2 px wide across the strip, on an even column (one colour
+    // sample wide).
     const PixelRect& p = d.layout.plot;
-    const int x = std::clamp(static_cast<int>(d.plotX(progress)), p.x, p.x + p.width - 2);
+    const int x = std::clamp(static_cast<int>(d.plotX(progress)), p.x, p.x + p.width - 2) & ~1;
+    const std::size_t cw = static_cast<std::size_t>(frame.chromaWidth());
     for (int y = p.y; y < p.y + p.height; ++y) {
-        std::memset(frame.pixel(x, y), 255, 6);
+        std::memset(frame.y.data() +
+                        static_cast<std::size_t>(y) * static_cast<std::size_t>(frame.width) +
+                        static_cast<std::size_t>(x),
+                    235, 2); // white in limited range
+        if (y % 2 == 0) {
+            const std::size_t c =
+                static_cast<std::size_t>(y / 2) * cw + static_cast<std::size_t>(x / 2);
+            frame.u[c] = 128;
+            frame.v[c] = 128;
+        }
     }
     return frame;
 }

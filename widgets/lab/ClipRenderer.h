@@ -3,7 +3,7 @@
 #include "core/body/BodyModel.h"
 #include "core/body/BodyPose.h"
 #include "core/video/ClipLayout.h"
-#include "core/video/VideoFrame.h"
+#include "core/video/YuvFrame.h"
 #include "widgets/lab/BodyAvatar.h"
 
 #include <memory>
@@ -39,7 +39,7 @@ public:
                        double high, const std::string& caption);
     /// One frame: the avatar at `pose` with `time` written in its pane, the cursor at
     /// `progress` (0..1) of the clip.
-    VideoFrame render(const BodyPose& pose, const std::string& time, double progress);
+    YuvFrame render(const BodyPose& pose, const std::string& time, double progress);
 
 private:
     struct Impl;
