@@ -1,5 +1,7 @@
 #include "core/video/FFmpegText.h"
 
+#include <mutex>
+
 extern "C" {
 #include <libavutil/error.h>
 #include <libavutil/log.h>
@@ -20,7 +22,9 @@ std::string ffmpegErrorText(int errorCode)
 
 void quietFFmpegLog()
 {
-    av_log_set_level(AV_LOG_FATAL);
+    // Once: readers open on other threads than writers (clip export).
+    static std::once_flag quiet;
+    std::call_once(quiet, [] { av_log_set_level(AV_LOG_FATAL); });
 }
 
 } // namespace inertialab

@@ -178,6 +178,11 @@ void VideoWriter::Impl::push(const YuvFrame& frame, std::int64_t pts)
         fail("YUV pictures are for H.264 videos only.");
     }
     checkNext(frame.width, frame.height, pts);
+    const auto pixels =
+        static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height);
+    if (frame.y.size() != pixels || frame.u.size() != pixels / 4 || frame.v.size() != pixels / 4) {
+        fail("a YUV frame's planes do not match its size (frame " + std::to_string(written) + ").");
+    }
     check(av_frame_make_writable(yuv), "out of memory for a frame");
     auto copy = [](std::uint8_t* to, int toStride, const std::vector<std::uint8_t>& from, int w,
                    int h) {

@@ -13,14 +13,14 @@ YuvConverter::~YuvConverter()
     sws_freeContext(context_);
 }
 
-void YuvConverter::convert(const VideoFrame& picture, YuvFrame& into, int x, int y)
+void YuvConverter::convert(const VideoFrame& picture, YuvFrame& into)
 {
-    if (picture.width % 2 != 0 || picture.height % 2 != 0 || x % 2 != 0 || y % 2 != 0 || x < 0 ||
-        y < 0 || x + picture.width > into.width || y + picture.height > into.height) {
+    if (picture.width % 2 != 0 || picture.height % 2 != 0 || picture.width != into.width ||
+        picture.height != into.height ||
+        picture.rgb.size() != static_cast<std::size_t>(picture.width) * picture.height * 3) {
         throw Error("a " + std::to_string(picture.width) + "x" + std::to_string(picture.height) +
-                    " picture at (" + std::to_string(x) + ", " + std::to_string(y) +
-                    ") does not fit a " + std::to_string(into.width) + "x" +
-                    std::to_string(into.height) + " YUV 4:2:0 frame on even pixels.");
+                    " RGB picture does not convert into a " + std::to_string(into.width) + "x" +
+                    std::to_string(into.height) + " YUV 4:2:0 frame (even sides, the same size).");
     }
     context_ = sws_getCachedContext(context_, picture.width, picture.height, AV_PIX_FMT_RGB24,
                                     picture.width, picture.height, AV_PIX_FMT_YUV420P, SWS_BILINEAR,
@@ -28,25 +28,17 @@ void YuvConverter::convert(const VideoFrame& picture, YuvFrame& into, int x, int
     if (context_ == nullptr) {
         throw Error("libswscale cannot convert RGB to YUV 4:2:0 here.");
     }
-    const int cw = into.width / 2;
     const std::uint8_t* source[4] = {picture.rgb.data(), nullptr, nullptr, nullptr};
     const int sourceStrides[4] = {3 * picture.width, 0, 0, 0};
-    std::uint8_t* planes[4] = {
-        into.y.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(into.width) +
-            static_cast<std::size_t>(x),
-        into.u.data() + static_cast<std::size_t>(y / 2) * static_cast<std::size_t>(cw) +
-            static_cast<std::size_t>(x / 2),
-        into.v.data() + static_cast<std::size_t>(y / 2) * static_cast<std::size_t>(cw) +
-            static_cast<std::size_t>(x / 2),
-        nullptr};
-    const int strides[4] = {into.width, cw, cw, 0};
+    std::uint8_t* planes[4] = {into.y.data(), into.u.data(), into.v.data(), nullptr};
+    const int strides[4] = {into.width, into.width / 2, into.width / 2, 0};
     sws_scale(context_, source, sourceStrides, 0, picture.height, planes, strides);
 }
 
 YuvFrame YuvConverter::converted(const VideoFrame& picture)
 {
     YuvFrame out(picture.width, picture.height);
-    convert(picture, out, 0, 0);
+    convert(picture, out);
     return out;
 }
 

@@ -7,9 +7,10 @@ struct SwsContext;
 
 namespace inertialab {
 
-/// Converts RGB pictures into a region of a YUV 4:2:0 frame with libswscale (the same BT.601
-/// conversion VideoWriter applies to RGB frames). Keeps its context between calls of one size;
-/// one converter per thread.
+/// Converts RGB pictures to YUV 4:2:0 with libswscale (the same BT.601 conversion VideoWriter
+/// applies to RGB frames). Whole frames only: libswscale's SIMD writes up to 15 bytes past
+/// the end of a row, which in a region of a larger frame lands in the next pane. Keeps its
+/// context between calls of one size; one converter per thread.
 class YuvConverter {
 public:
     YuvConverter() = default;
@@ -17,9 +18,8 @@ public:
     YuvConverter(const YuvConverter&) = delete;
     YuvConverter& operator=(const YuvConverter&) = delete;
 
-    /// `picture` (even sides) written into `into` with its top-left corner at (x, y), both
-    /// even; it must fit.
-    void convert(const VideoFrame& picture, YuvFrame& into, int x, int y);
+    /// `picture` (even sides) written into `into`, which must have its size.
+    void convert(const VideoFrame& picture, YuvFrame& into);
     /// `picture` as a frame of its own.
     YuvFrame converted(const VideoFrame& picture);
 

@@ -26,7 +26,8 @@ struct YuvFrame {
     }
     int chromaWidth() const { return width / 2; }
 
-    /// `picture` copied in with its top-left corner at (x, y), both even, cut to this frame.
+    /// `picture` (even sides) copied in with its top-left corner at (x, y), rounded down to
+    /// even, cut to this frame on every side.
     void paste(const YuvFrame& picture, int x, int y);
 };
 

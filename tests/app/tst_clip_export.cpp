@@ -153,6 +153,31 @@ private slots:
         QVERIFY(clips[1].toObject()["file"].toString().endsWith("r2-recovery.mp4"));
     }
 
+    void rowLayoutKeepsEachPaneToItself()
+    {
+        // Row layout at 1280 x 720: the videos' pictures are letterboxed, and the letterbox
+        // beside the avatar's pane stays as dark as the rest of it (nothing of the avatar's
+        // pane spills over: libswscale writes past a row's end).
+        const QString out = dir_.filePath("row.mp4");
+        const Run r =
+            cli({"export-clip", session_, "--range", "20:21", "-o", out, "--layout", "row"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const ClipLayout layout = ClipLayout::make(1280, 720, 2, ClipLayout::Arrangement::Row);
+        const PixelRect pane = layout.videos.front();
+        QCOMPARE(pane.x, layout.avatar.x + layout.avatar.width);
+        VideoReader written(out.toStdString());
+        const auto frame = written.frame(15);
+        const int y = pane.y + 24; // above the picture (426 x 238 in a pane 532 high)
+        const std::uint8_t* far = frame->pixel(pane.x + pane.width / 2, y);
+        for (int x = pane.x; x < pane.x + 24; ++x) {
+            const std::uint8_t* p = frame->pixel(x, y);
+            for (int k = 0; k < 3; ++k) {
+                QVERIFY2(std::abs(p[k] - far[k]) <= 6,
+                         qPrintable(QString("x %1: %2 against %3").arg(x).arg(p[k]).arg(far[k])));
+            }
+        }
+    }
+
     void aTiersLaterClipShowsItsOwnMoments()
     {
         // The later clip reuses the earlier one's videos and renderer.

@@ -115,6 +115,31 @@ void encodeFrame(benchmark::State& state, const char* preset)
     writer.finish();
     std::filesystem::remove(file);
 }
+/// Encoding one 1280x720 frame given in YUV 4:2:0 (no conversion), as clips are.
+void encodeYuvFrame(benchmark::State& state)
+{
+    VideoWriter::Settings settings;
+    settings.width = kWidth;
+    settings.height = kHeight;
+    settings.preset = "ultrafast";
+    const auto file = std::filesystem::temp_directory_path() / "inertialab-bench-encode.mp4";
+    VideoWriter writer(file, settings);
+    std::vector<YuvFrame> frames(30, YuvFrame(kWidth, kHeight));
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+        for (std::size_t i = 0; i < frames[k].y.size(); ++i) {
+            frames[k].y[i] = static_cast<std::uint8_t>(16 + (i + 3 * k) % 200);
+        }
+    }
+    std::size_t k = 0;
+    for (auto _ : state) {
+        writer.write(frames[k]);
+        k = (k + 1) % frames.size();
+    }
+    writer.finish();
+    std::filesystem::remove(file);
+}
+BENCHMARK(encodeYuvFrame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
 BENCHMARK_CAPTURE(encodeFrame, superfast, "superfast")
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
@@ -149,6 +174,20 @@ void decodeToPane(benchmark::State& state)
     }
 }
 BENCHMARK(decodeToPane)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
+/// The same in YUV 4:2:0, as a clip is put together (VideoReader::frameYuv).
+void decodeToPaneYuv(benchmark::State& state)
+{
+    VideoReader reader(video());
+    const PixelRect pane = gridLayout().videos.front();
+    reader.setOutputSize(pane.width & ~1, pane.width * 9 / 16 & ~1);
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(reader.frameYuv(i));
+        i = (i + 1) % reader.info().frames;
+    }
+}
+BENCHMARK(decodeToPaneYuv)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 /// Opening a video: reading its index (every packet) and its first frame.
 void openVideo(benchmark::State& state)

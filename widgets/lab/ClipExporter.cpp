@@ -260,7 +260,7 @@ bool ClipExporter::write(const ClipRequest& request, const std::filesystem::path
     settings.framesPerSecond = request.framesPerSecond;
     // A review clip: speed over size. "ultrafast" took 20 % less of the export's CPU than
     // "superfast" here, for files half again as large (about 1.7 Mbit/s at CRF 20).
-    settings.preset = "ultrafast"; // a review clip: speed over the last few per cent of size
+    settings.preset = "ultrafast";
     VideoWriter writer(file, settings);
     std::future<void> encoded;
     spent.setupS = since(started);

@@ -49,7 +49,8 @@ public:
     /// Where the time went, s: rendering (this thread), waiting for the videos' decoding and
     /// for the encoder (their own threads).
     struct Timing {
-        /// Opening the videos, the renderer and the encoder, before the first frame.
+        /// Making the renderer and the encoder, before the first frame (the videos open on
+        /// the decode thread meanwhile; what is left of that is frame 0's decode wait).
         double setupS = 0.0;
         double renderS = 0.0;
         double decodeWaitS = 0.0;

@@ -49,6 +49,7 @@ struct ClipRenderer::Impl {
     vtkSmartPointer<vtkUnsignedCharArray> pixels = vtkSmartPointer<vtkUnsignedCharArray>::New();
     YuvFrame background; ///< the header and the strip, drawn once
     VideoFrame pane;     ///< the avatar's pane as read back, reused
+    YuvFrame paneYuv;    ///< the same converted, reused
     YuvConverter converter;
     RowColours behind; ///< the floor's gradient, per row of the avatar's pane
 
@@ -59,6 +60,7 @@ struct ClipRenderer::Impl {
         , avatar(model)
         , background(w, h)
         , pane(layout.avatar.width, layout.avatar.height)
+        , paneYuv(layout.avatar.width, layout.avatar.height)
     {
     }
 
@@ -192,7 +194,8 @@ YuvFrame ClipRenderer::render(const BodyPose& pose, const std::string& time, dou
     d.window->Render();
     copyWindowPixels(d.window, d.pixels, d.pane, 0, 0, d.behind.empty() ? nullptr : &d.behind);
     YuvFrame frame = d.background;
-    d.converter.convert(d.pane, frame, d.layout.avatar.x, d.layout.avatar.y);
+    d.converter.convert(d.pane, d.paneYuv);
+    frame.paste(d.paneYuv, d.layout.avatar.x, d.layout.avatar.y);
     // The cursor: a white line 2 px wide across the strip, on an even column (one colour
     // sample wide).
     const PixelRect& p = d.layout.plot;

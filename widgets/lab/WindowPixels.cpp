@@ -25,6 +25,9 @@ void copyWindowPixels(vtkRenderWindow* window, vtkUnsignedCharArray* scratch, Vi
     // (RGB took most of a 720p frame's read-back here); the alpha is dropped below.
     window->GetRGBACharPixelData(0, 0, width - 1, height - 1, 0, scratch);
     const unsigned char* src = scratch->GetPointer(0);
+    if (x < 0 || y < 0) {
+        return; // not a place a pane is put
+    }
     const int columns = std::min(width, frame.width - x);
     for (int row = 0; row < height && y + row < frame.height; ++row) {
         // OpenGL's rows run bottom to top.
