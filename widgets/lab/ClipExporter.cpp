@@ -274,28 +274,33 @@ bool ClipExporter::write(const ClipRequest& request, const std::filesystem::path
             std::clamp<long long>(std::llround(toSeconds(t) * track.rateHz), 0,
                                   static_cast<long long>(track.size()) - 1));
         auto clock = Clock::now();
-        auto frame = std::make_shared<YuvFrame>(
-            renderer.render(track.poses[poseIndex], formatTime(t),
-                            static_cast<double>(t - request.range.begin) /
-                                static_cast<double>(request.range.duration())));
+        auto pane = std::make_shared<const VideoFrame>(
+            renderer.drawPane(track.poses[poseIndex], formatTime(t)));
         spent.renderS += since(clock);
         clock = Clock::now();
-        const Pictures pictures = decoded.get();
+        auto pictures = std::make_shared<const Pictures>(decoded.get());
         spent.decodeWaitS += since(clock);
         if (k + 1 < frames) {
             decoded = std::async(std::launch::async, decodeAt, k + 1);
-        }
-        for (std::size_t v = 0; v < videos.size(); ++v) {
-            if (pictures[v]) {
-                blit(*frame, layout.videos[v], *pictures[v]);
-            }
         }
         clock = Clock::now();
         if (encoded.valid()) {
             encoded.get(); // the previous frame's, and what it threw
         }
         spent.encodeWaitS += since(clock);
-        encoded = std::async(std::launch::async, [&writer, frame] { writer.write(*frame); });
+        // Putting the frame together (the pane converted to YUV, the videos pasted in) is the
+        // encoder thread's too: this thread goes on to draw the next pane meanwhile.
+        const double at = static_cast<double>(t - request.range.begin) /
+                          static_cast<double>(request.range.duration());
+        encoded = std::async(std::launch::async, [&writer, &renderer, &layout, pane, pictures, at] {
+            YuvFrame frame = renderer.compose(*pane, at);
+            for (std::size_t v = 0; v < pictures->size(); ++v) {
+                if ((*pictures)[v]) {
+                    blit(frame, layout.videos[v], *(*pictures)[v]);
+                }
+            }
+            writer.write(frame);
+        });
     }
     if (encoded.valid()) {
         encoded.get();

@@ -48,8 +48,7 @@ struct ClipRenderer::Impl {
     BodyAvatar avatar; ///< after the renderer: it leaves it as it is destroyed
     vtkSmartPointer<vtkUnsignedCharArray> pixels = vtkSmartPointer<vtkUnsignedCharArray>::New();
     YuvFrame background; ///< the header and the strip, drawn once
-    VideoFrame pane;     ///< the avatar's pane as read back, reused
-    YuvFrame paneYuv;    ///< the same converted, reused
+    YuvFrame paneYuv;    ///< the avatar's pane converted (compose), reused
     YuvConverter converter;
     RowColours behind; ///< the floor's gradient, per row of the avatar's pane
 
@@ -59,7 +58,6 @@ struct ClipRenderer::Impl {
         , layout(std::move(l))
         , avatar(model)
         , background(w, h)
-        , pane(layout.avatar.width, layout.avatar.height)
         , paneYuv(layout.avatar.width, layout.avatar.height)
     {
     }
@@ -179,6 +177,11 @@ void ClipRenderer::setBackground(const std::string& header, const std::vector<Se
 
 YuvFrame ClipRenderer::render(const BodyPose& pose, const std::string& time, double progress)
 {
+    return compose(drawPane(pose, time), progress);
+}
+
+VideoFrame ClipRenderer::drawPane(const BodyPose& pose, const std::string& time)
+{
     Impl& d = *impl_;
     d.avatar.setPose(pose);
     // The workbench's three-quarter view, following the hip (VtkSceneWidget's Follow).
@@ -192,9 +195,16 @@ YuvFrame ClipRenderer::render(const BodyPose& pose, const std::string& time, dou
     d.scene->ResetCameraClippingRange();
     d.time->SetInput(time.c_str());
     d.window->Render();
-    copyWindowPixels(d.window, d.pixels, d.pane, 0, 0, d.behind.empty() ? nullptr : &d.behind);
+    VideoFrame pane(d.layout.avatar.width, d.layout.avatar.height);
+    copyWindowPixels(d.window, d.pixels, pane, 0, 0, d.behind.empty() ? nullptr : &d.behind);
+    return pane;
+}
+
+YuvFrame ClipRenderer::compose(const VideoFrame& pane, double progress)
+{
+    Impl& d = *impl_;
     YuvFrame frame = d.background;
-    d.converter.convert(d.pane, d.paneYuv);
+    d.converter.convert(pane, d.paneYuv);
     frame.paste(d.paneYuv, d.layout.avatar.x, d.layout.avatar.y);
     // The cursor: a white line 2 px wide across the strip, on an even column (one colour
     // sample wide).

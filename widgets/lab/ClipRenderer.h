@@ -3,6 +3,7 @@
 #include "core/body/BodyModel.h"
 #include "core/body/BodyPose.h"
 #include "core/video/ClipLayout.h"
+#include "core/video/VideoFrame.h"
 #include "core/video/YuvFrame.h"
 #include "widgets/lab/BodyAvatar.h"
 
@@ -40,6 +41,11 @@ public:
     /// One frame: the avatar at `pose` with `time` written in its pane, the cursor at
     /// `progress` (0..1) of the clip.
     YuvFrame render(const BodyPose& pose, const std::string& time, double progress);
+    /// The two halves of render(). drawPane needs this thread's OpenGL context (VTK); compose
+    /// (the pane converted and put with the header and the strip) may run on another thread,
+    /// one call at a time, while the next drawPane runs.
+    VideoFrame drawPane(const BodyPose& pose, const std::string& time);
+    YuvFrame compose(const VideoFrame& pane, double progress);
 
 private:
     struct Impl;
