@@ -47,8 +47,10 @@ struct ClipRenderer::Impl {
     vtkSmartPointer<vtkTextActor> time = vtkSmartPointer<vtkTextActor>::New();
     BodyAvatar avatar; ///< after the renderer: it leaves it as it is destroyed
     vtkSmartPointer<vtkUnsignedCharArray> pixels = vtkSmartPointer<vtkUnsignedCharArray>::New();
-    YuvFrame background; ///< the header and the strip, drawn once
-    YuvFrame paneYuv;    ///< the avatar's pane converted (compose), reused
+    YuvFrame background;                               ///< the header and the strip, drawn once
+    vtkSmartPointer<vtkRenderWindow> backgroundWindow; ///< made by the first setBackground
+    vtkSmartPointer<vtkRenderer> backgroundRenderer;
+    YuvFrame paneYuv; ///< the avatar's pane converted (compose), reused
     YuvConverter converter;
     RowColours behind; ///< the floor's gradient, per row of the avatar's pane
 
@@ -113,7 +115,14 @@ ClipRenderer::ClipRenderer(const BodyModel& model, const std::array<bool, kSegme
     d.time->GetTextProperty()->SetVerticalJustificationToTop();
     d.time->SetPosition(10.0, d.layout.avatar.height - 8.0);
     d.scene->AddActor2D(d.time);
-    setBackground({}, {}, 0.0, 1.0, {});
+    // Until setBackground: the background's colour, without a render of its own.
+    VideoFrame dark(width, height);
+    for (std::size_t i = 0; i < dark.rgb.size(); i += 3) {
+        dark.rgb[i] = 28;     // 0.11
+        dark.rgb[i + 1] = 28; // 0.11
+        dark.rgb[i + 2] = 31; // 0.12
+    }
+    d.background = d.converter.converted(dark);
 }
 
 ClipRenderer::~ClipRenderer() = default;
@@ -122,13 +131,20 @@ void ClipRenderer::setBackground(const std::string& header, const std::vector<Se
                                  double low, double high, const std::string& caption)
 {
     Impl& d = *impl_;
-    auto window = vtkSmartPointer<vtkRenderWindow>::New();
-    window->SetOffScreenRendering(1);
-    window->SetSize(d.width, d.height);
-    window->SetMultiSamples(0);
-    auto r = vtkSmartPointer<vtkRenderer>::New();
-    r->SetBackground(0.11, 0.11, 0.12);
-    window->AddRenderer(r);
+    // One window for every clip's background: a new one was a new OpenGL context whose
+    // shaders Mesa compiled again (60 ms a clip here).
+    if (!d.backgroundWindow) {
+        d.backgroundWindow = vtkSmartPointer<vtkRenderWindow>::New();
+        d.backgroundWindow->SetOffScreenRendering(1);
+        d.backgroundWindow->SetSize(d.width, d.height);
+        d.backgroundWindow->SetMultiSamples(0);
+        d.backgroundRenderer = vtkSmartPointer<vtkRenderer>::New();
+        d.backgroundRenderer->SetBackground(0.11, 0.11, 0.12);
+        d.backgroundWindow->AddRenderer(d.backgroundRenderer);
+    }
+    vtkRenderWindow* window = d.backgroundWindow;
+    vtkRenderer* r = d.backgroundRenderer;
+    r->RemoveAllViewProps();
     auto text = [&](const std::string& s, int size, double x, double y, double gray, bool bold) {
         auto t = vtkSmartPointer<vtkTextActor>::New();
         t->SetInput(s.c_str());
