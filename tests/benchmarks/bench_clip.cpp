@@ -154,7 +154,7 @@ std::filesystem::path video()
     if (const char* file = std::getenv("INERTIALAB_BENCH_VIDEO")) {
         return file;
     }
-    const auto file = std::filesystem::temp_directory_path() / "inertialab-bench-720p.mp4";
+    auto file = std::filesystem::temp_directory_path() / "inertialab-bench-720p.mp4";
     if (!std::filesystem::exists(file)) {
         test::writeCountedVideo(file, VideoWriter::Settings{}, 60 * 30);
     }

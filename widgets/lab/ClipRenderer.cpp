@@ -226,7 +226,7 @@ YuvFrame ClipRenderer::compose(const VideoFrame& pane, double progress)
     // sample wide).
     const PixelRect& p = d.layout.plot;
     const int x = std::clamp(static_cast<int>(d.plotX(progress)), p.x, p.x + p.width - 2) & ~1;
-    const std::size_t cw = static_cast<std::size_t>(frame.chromaWidth());
+    const auto cw = static_cast<std::size_t>(frame.chromaWidth());
     for (int y = p.y; y < p.y + p.height; ++y) {
         std::memset(frame.y.data() +
                         static_cast<std::size_t>(y) * static_cast<std::size_t>(frame.width) +

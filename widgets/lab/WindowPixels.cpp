@@ -35,7 +35,7 @@ void copyWindowPixels(vtkRenderWindow* window, vtkUnsignedCharArray* scratch, Vi
             src + static_cast<std::size_t>(height - 1 - row) * static_cast<std::size_t>(width) * 4;
         std::uint8_t* out = frame.pixel(x, y + row);
         if (behind == nullptr || static_cast<std::size_t>(row) >= behind->size()) {
-            for (int c = 0; c < columns; ++c) {
+            for (std::size_t c = 0; c < static_cast<std::size_t>(std::max(0, columns)); ++c) {
                 out[3 * c] = in[4 * c];
                 out[3 * c + 1] = in[4 * c + 1];
                 out[3 * c + 2] = in[4 * c + 2];
@@ -43,7 +43,7 @@ void copyWindowPixels(vtkRenderWindow* window, vtkUnsignedCharArray* scratch, Vi
             continue;
         }
         const std::array<std::uint8_t, 3>& under = (*behind)[static_cast<std::size_t>(row)];
-        for (int c = 0; c < columns; ++c) {
+        for (std::size_t c = 0; c < static_cast<std::size_t>(std::max(0, columns)); ++c) {
             const unsigned char* p = in + 4 * c;
             std::uint8_t* q = out + 3 * c;
             if (p[3] == 255) { // the scene: most of what is not background
