@@ -161,33 +161,33 @@ std::filesystem::path video()
     return file;
 }
 
-/// Decoding the next frame of a 720p video straight to its pane's size in the grid.
-void decodeToPane(benchmark::State& state)
+/// Decoding the next frame of a 720p video straight to its pane's size in the grid, as RGB
+/// (the workbench's frame()) or in YUV 4:2:0 as a clip is put together (frameYuv()).
+template <bool Yuv> void decodeToPane(benchmark::State& state)
 {
     VideoReader reader(video());
     const PixelRect pane = gridLayout().videos.front();
     reader.setOutputSize(pane.width & ~1, pane.width * 9 / 16 & ~1);
     std::size_t i = 0;
     for (auto _ : state) {
-        benchmark::DoNotOptimize(reader.frame(i));
+        if constexpr (Yuv) {
+            benchmark::DoNotOptimize(reader.frameYuv(i));
+        } else {
+            benchmark::DoNotOptimize(reader.frame(i));
+        }
         i = (i + 1) % reader.info().frames;
     }
 }
-BENCHMARK(decodeToPane)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
-
-/// The same in YUV 4:2:0, as a clip is put together (VideoReader::frameYuv).
-void decodeToPaneYuv(benchmark::State& state)
-{
-    VideoReader reader(video());
-    const PixelRect pane = gridLayout().videos.front();
-    reader.setOutputSize(pane.width & ~1, pane.width * 9 / 16 & ~1);
-    std::size_t i = 0;
-    for (auto _ : state) {
-        benchmark::DoNotOptimize(reader.frameYuv(i));
-        i = (i + 1) % reader.info().frames;
-    }
-}
-BENCHMARK(decodeToPaneYuv)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(decodeToPane<false>)
+    ->Name("decodeToPane")
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(decodeToPane<true>)
+    ->Name("decodeToPaneYuv")
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 /// Opening a video: reading its index (every packet) and its first frame.
 void openVideo(benchmark::State& state)
