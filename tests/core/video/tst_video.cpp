@@ -11,6 +11,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
 #include <fstream>
 #include <random>
 
@@ -209,7 +210,10 @@ private slots:
             .write(bytes.data(), std::streamsize(bytes.size() / 2));
         QVERIFY2(errorOf(half).contains("truncated"), qPrintable(errorOf(half)));
 
-        // A Matroska file cut short opens with the frames it has and says it is short.
+        // A Matroska file cut short opens with the frames it has and says it is short. Packets
+        // are stored in decode order, so the cut can take B-frames whose later reference frame
+        // survives: the index then has a gap (x264's threads make the cut point vary from run
+        // to run). Each frame must show the counter drawn at its own time, whatever its index.
         const std::filesystem::path mkv = pathIn(dir, "whole.mkv");
         test::writeCountedVideo(mkv, small(), 300);
         bytes = TextFile::readAll(mkv);
@@ -219,22 +223,24 @@ private slots:
             VideoReader reader(cut);
             QVERIFY(reader.info().frames > 60 && reader.info().frames < 300);
             QVERIFY(!reader.warnings().empty());
+            const auto drawnAt = [&](std::size_t i) {
+                return std::optional<int>(
+                    static_cast<int>(std::lround(toSeconds(reader.frameTimes()[i]) * 30.0)));
+            };
             const std::size_t last = reader.info().frames - 1;
-            QCOMPARE(FrameCounterStamp::read(*reader.frame(last / 2)),
-                     std::optional<int>(int(last / 2)));
+            QCOMPARE(FrameCounterStamp::read(*reader.frame(last / 2)), drawnAt(last / 2));
             // Stepping back from the cut end: each frame is its own or a VideoError, and a
             // failure leaves the reader working (the next request seeks afresh).
             int failed = 0;
             for (std::size_t i = last; i + 8 > last; --i) {
                 try {
-                    QCOMPARE(FrameCounterStamp::read(*reader.frame(i)), std::optional<int>(int(i)));
+                    QCOMPARE(FrameCounterStamp::read(*reader.frame(i)), drawnAt(i));
                 } catch (const VideoError&) {
                     ++failed;
                 }
             }
             QVERIFY(failed <= 2);
-            QCOMPARE(FrameCounterStamp::read(*reader.frame(last - 10)),
-                     std::optional<int>(int(last - 10)));
+            QCOMPARE(FrameCounterStamp::read(*reader.frame(last - 10)), drawnAt(last - 10));
         }
 
         // A codec nobody knows: an MJPEG AVI with its fourcc overwritten.
