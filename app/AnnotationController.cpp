@@ -251,7 +251,13 @@ bool AnnotationController::setTimes(const std::string& id, TimeRange range)
 bool AnnotationController::replace(Annotation annotation)
 {
     const Annotation* old = set_.find(annotation.id);
-    if (old == nullptr || *old == annotation) {
+    if (old == nullptr) {
+        // Gone while its dialog was open: a proposal replaced its tier, or another session.
+        emit message(tr("Edit annotation: it was removed while you edited it (a new proposal "
+                        "replaces its tier); your changes were not applied."));
+        return false;
+    }
+    if (*old == annotation) {
         return false;
     }
     stamp(annotation, false);

@@ -31,6 +31,7 @@
 #include <QPushButton>
 #include <QRadioButton>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -101,6 +102,36 @@ private:
     }
 
     static AnnotationController* controller(MainWindow& w) { return w.annotations()->controller(); }
+
+    /// Opens the edit dialog on the annotation, as a double-click does, and lets answer fill it
+    /// in once it is up; false when no dialog came within 10 s (instead of hanging the test).
+    static bool editAnswering(MainWindow& w, const std::string& id,
+                              const std::function<void(AnnotationEditDialog*)>& answer)
+    {
+        bool sawDialog = false;
+        QObject guard; // its timers end with the edit
+        std::function<void(int)> look;
+        look = [&](int tries) {
+            AnnotationEditDialog* d = nullptr;
+            for (QWidget* top : QApplication::topLevelWidgets()) {
+                if (auto* found = qobject_cast<AnnotationEditDialog*>(top);
+                    found != nullptr && found->isVisible()) {
+                    d = found;
+                }
+            }
+            if (d == nullptr) {
+                if (tries < 100) {
+                    QTimer::singleShot(100, &guard, [&look, tries] { look(tries + 1); });
+                }
+                return;
+            }
+            sawDialog = true;
+            answer(d);
+        };
+        QTimer::singleShot(100, &guard, [&look] { look(0); });
+        w.annotations()->edit(QString::fromStdString(id));
+        return sawDialog;
+    }
 
 private slots:
     void initTestCase()
@@ -253,34 +284,13 @@ private slots:
         AnnotationController* c = controller(*w);
         const std::string id = *c->create("ADL", {seconds(2.0), seconds(3.0)});
         const TimeNs end = c->set().find(id)->end;
-        bool sawDialog = false;
-        // Looks for the dialog until it is up (or gives up after 10 s, so a missing dialog
-        // fails the test instead of hanging it).
-        QObject guard; // its timers end with the test
-        std::function<void(int)> answer;
-        answer = [&](int tries) {
-            AnnotationEditDialog* d = nullptr;
-            for (QWidget* top : QApplication::topLevelWidgets()) {
-                if (auto* found = qobject_cast<AnnotationEditDialog*>(top);
-                    found != nullptr && found->isVisible()) {
-                    d = found;
-                }
-            }
-            if (d == nullptr) {
-                if (tries < 100) {
-                    QTimer::singleShot(100, &guard, [&answer, tries] { answer(tries + 1); });
-                }
-                return;
-            }
-            sawDialog = true;
+        const bool sawDialog = editAnswering(*w, id, [](AnnotationEditDialog* d) {
             d->tierChoice()->setCurrentText("reviewer A");
             d->labelChoice()->setCurrentText("artefact");
             d->beginBox()->setValue(1.5);
             d->textEdit()->setPlainText("strap slipped, \"re-taped\"");
             d->accept();
-        };
-        QTimer::singleShot(100, &guard, [&answer] { answer(0); });
-        w->annotations()->edit(QString::fromStdString(id));
+        });
         QVERIFY(sawDialog);
         const Annotation* a = c->set().find(id);
         QVERIFY(a != nullptr);
@@ -292,6 +302,31 @@ private slots:
         QCOMPARE(w->annotations()->track()->rows().front(), std::string("ADL"));
         w->undoStack()->undo();
         QCOMPARE(c->set().find(id)->label, std::string("ADL 1"));
+    }
+
+    void editOfAnAnnotationRemovedMeanwhileSaysSo()
+    {
+        const QString folder = copy("vanished");
+        const auto w = openWindow(folder);
+        QVERIFY(w);
+        AnnotationController* c = controller(*w);
+        const std::string id = *c->create("ADL", {seconds(2.0), seconds(3.0)});
+        const std::string other = *c->create("ADL", {seconds(5.0), seconds(6.0)});
+        QSignalSpy said(c, &AnnotationController::message);
+        // While the dialog is open a proposal replaces the tier (the annotation goes with it).
+        const bool sawDialog = editAnswering(*w, id, [&](AnnotationEditDialog* d) {
+            Annotation kept = *c->set().find(other);
+            c->replaceTier("ADL", {kept}, QStringLiteral("Propose repetitions"));
+            d->textEdit()->setPlainText("too late");
+            d->accept();
+        });
+        QVERIFY(sawDialog);
+        QVERIFY(c->set().find(id) == nullptr);
+        QVERIFY(c->set().find(other) != nullptr);
+        QCOMPARE(said.count(), 1);
+        QVERIFY2(said.front().front().toString().contains("removed while you edited"),
+                 qPrintable(said.front().front().toString()));
+        QVERIFY(w->statusBar()->currentMessage().contains("not applied"));
     }
 
     void nextPreviousAndFilter()
@@ -436,7 +471,7 @@ private slots:
         const QString folder = copy("bad");
         const std::filesystem::path file = AnnotationFile::pathIn(folder.toStdString());
         std::filesystem::create_directories(file.parent_path());
-        const std::string garbage = "{\"schema_version\": 1, \"annotations\": [ {\"id\": 3";
+        const std::string garbage = R"({"schema_version": 1, "annotations": [ {"id": 3)";
         std::ofstream(file) << garbage;
         auto contentOf = [](const std::filesystem::path& f) {
             std::ifstream in(f);
