@@ -303,7 +303,7 @@ ClipExportDialog* AnnotationWorkspace::exportClip()
     for (const ManifestVideo& v : document_->session.manifest().videos) {
         setup.views << QString::fromStdString(v.view);
     }
-    setup.estimator = estimator_;
+    setup.shownSettings = shownSettings_;
     setup.beforeStart = [this](QString& why) {
         if (controller_->saveNow()) {
             return true;

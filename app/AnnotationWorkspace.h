@@ -57,8 +57,11 @@ public:
     /// Ctrl+E: the clip export dialog (not modal) for the selection, a tier or the visible
     /// range; null without a session.
     ClipExportDialog* exportClip();
-    /// The estimator the avatar was computed with, which clips use too.
-    void setEstimator(const QString& id) { estimator_ = id; }
+    /// What makes a clip's avatar and videos the window's (ClipExportDialog::Setup).
+    void setShownSettings(std::function<QStringList(const QString& folder)> shownSettings)
+    {
+        shownSettings_ = std::move(shownSettings);
+    }
 
 signals:
     /// A proposal run ended (found, or failed with a message in the panels).
@@ -78,7 +81,7 @@ private:
     QMainWindow* window_;
     TimelineController* timeline_;
     TimelineBar* bar_;
-    QString estimator_;
+    std::function<QStringList(const QString& folder)> shownSettings_;
     QPointer<ClipExportDialog> clipDialog_; ///< the open one (it deletes itself on close)
     AnnotationController* controller_;
     AnnotationTrack* track_;

@@ -1,5 +1,7 @@
 #include "app/ClipExportDialog.h"
 
+#include "core/Error.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
@@ -145,6 +147,7 @@ ClipExportDialog::ClipExportDialog(const Setup& setup, QWidget* parent)
     connect(&process_, &QProcess::finished, this, &ClipExportDialog::onFinished);
     connect(&process_, &QProcess::errorOccurred, this, &ClipExportDialog::onError);
     updateChoices();
+    takeShownSettings(); // so that arguments() is the whole command from the start
 }
 
 ClipExportDialog::~ClipExportDialog()
@@ -194,9 +197,7 @@ QStringList ClipExportDialog::arguments() const
     args << "-o" << output_->text() << "--width" << QString::number(size.width()) << "--height"
          << QString::number(size.height()) << "--layout" << layout_->currentData().toString()
          << "--progress";
-    if (!setup_.estimator.isEmpty()) {
-        args << "--estimator" << setup_.estimator;
-    }
+    args << shownSettings_;
     const bool some = std::any_of(views_.begin(), views_.end(),
                                   [](const QCheckBox* b) { return !b->isChecked(); });
     for (const QCheckBox* b : views_) {
@@ -222,6 +223,9 @@ void ClipExportDialog::start()
         status_->setText(why);
         return;
     }
+    if (!takeShownSettings()) {
+        return;
+    }
     const QString out = output_->text();
     QDir().mkpath(byTier_->isChecked() ? out : QFileInfo(out).absolutePath());
     cancelled_ = false;
@@ -232,6 +236,26 @@ void ClipExportDialog::start()
     close_->setText(tr("Cancel"));
     process_.setProcessChannelMode(QProcess::SeparateChannels);
     process_.start(cli(), arguments());
+}
+
+bool ClipExportDialog::takeShownSettings()
+{
+    if (!setup_.shownSettings) {
+        return true;
+    }
+    try {
+        if (!settingsDir_.isValid()) {
+            throw Error("no temporary folder for them (" +
+                        settingsDir_.errorString().toStdString() + ").");
+        }
+        shownSettings_ = setup_.shownSettings(settingsDir_.path());
+    } catch (const Error& e) {
+        status_->setText(tr("The workbench's mounting corrections and video offsets could not be "
+                            "handed to the tool: %1")
+                             .arg(QString::fromStdString(e.what())));
+        return false;
+    }
+    return true;
 }
 
 void ClipExportDialog::cancel()

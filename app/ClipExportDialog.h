@@ -5,6 +5,7 @@
 
 #include <QDialog>
 #include <QProcess>
+#include <QTemporaryDir>
 
 #include <functional>
 #include <optional>
@@ -37,7 +38,10 @@ public:
         TimeRange range;      ///< the range offered (the visible one), timeline ns
         TimeRange recording;  ///< the timeline's extent
         QStringList views;    ///< the session's cameras
-        QString estimator;    ///< the avatar's, as the workbench computed it
+        /// The tool's options that make the avatar and the videos what the window shows
+        /// (estimator, root motion, and the mounting corrections and video offsets, saved or
+        /// not, written as files into `folder`). Throws Error when they cannot be written.
+        std::function<QStringList(const QString& folder)> shownSettings;
         /// Called before the tool starts (the annotations it reads must be on disk); false
         /// refuses to start, with the sentence it leaves in `why`.
         std::function<bool(QString& why)> beforeStart;
@@ -75,6 +79,9 @@ private:
     void onError(QProcess::ProcessError error);
     void settle();
     void updateChoices();
+    /// Takes the window's settings as they are now; false (and the status says why) when
+    /// they cannot be written.
+    bool takeShownSettings();
     static QString cli();
 
     Setup setup_;
@@ -93,6 +100,8 @@ private:
     QPushButton* export_;
     QPushButton* close_;
     QProcess process_;
+    QTemporaryDir settingsDir_; ///< the shown settings' files, for the tool to read
+    QStringList shownSettings_;
     bool cancelled_ = false;
 };
 

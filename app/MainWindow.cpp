@@ -28,6 +28,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -253,6 +254,8 @@ void MainWindow::buildDocks()
             }));
         });
     annotations_ = new AnnotationWorkspace(this, timeline_, timelineBar_, undo_);
+    annotations_->setShownSettings(
+        [this](const QString& folder) { return shownSettingsIn(folder); });
 
     auto addDock = [this](const QString& title, const QString& name, QWidget* content,
                           Qt::DockWidgetArea area) {
@@ -740,6 +743,28 @@ SessionPoseOptions MainWindow::poseOptions() const
     return options;
 }
 
+QStringList MainWindow::shownSettingsIn(const QString& folder) const
+{
+    QStringList args;
+    if (!poseEstimator_.isEmpty()) {
+        args << "--estimator" << poseEstimator_;
+    }
+    args << "--root" << rootChoice_->currentData().toString();
+    if (!document_) {
+        return args;
+    }
+    // Always written, saved or not: the clip then never depends on what is on disk.
+    const QString mounting = QDir(folder).filePath("mounting.json");
+    MountingSettings{corrections_}.save(mounting.toStdString());
+    args << "--mounting" << mounting;
+    if (video_->cameraCount() > 0) {
+        const QString sync = QDir(folder).filePath("video-sync.json");
+        VideoSyncSettings{video_->offsets()}.save(sync.toStdString());
+        args << "--video-sync" << sync;
+    }
+    return args;
+}
+
 void MainWindow::applyCorrections(const std::map<int, MountingCorrection>& corrections)
 {
     corrections_ = corrections;
@@ -876,7 +901,6 @@ void MainWindow::onPoseFinished(const std::shared_ptr<const SessionPose>& pose,
     const bool first = !pose_;
     pose_ = pose;
     poseEstimator_ = estimator;
-    annotations_->setEstimator(estimator);
     std::array<bool, kSegmentCount> tracked{};
     for (Segment s : kAllSegments) {
         tracked[index(s)] = pose_->pose.tracked(s);

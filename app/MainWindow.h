@@ -116,6 +116,9 @@ private:
     void editCorrection(int nodeId, const MountingCorrection& c, bool final);
     void updateTitle();
     SessionPoseOptions poseOptions() const;
+    /// export-clip's options for the avatar and the videos as the window shows them; the
+    /// mounting corrections and video offsets are written as files into `folder`.
+    QStringList shownSettingsIn(const QString& folder) const;
     void startComparison();
     void fillCompareChoice();
     void chooseSession();

@@ -123,6 +123,11 @@ struct ExportClipOptions {
     std::string layout = "grid";
     std::vector<std::string> views;
     std::string estimator = "smoother";
+    std::string root = "fixed"; ///< root motion: fixed or feet
+    /// Settings files to use instead of the session's saved ones (the workbench's unsaved
+    /// mounting corrections and video offsets); empty: the session's.
+    std::filesystem::path mounting;
+    std::filesystem::path videoSync;
     bool progress = false; ///< "progress DONE TOTAL" lines on stdout, for the workbench
     bool json = false;
 };

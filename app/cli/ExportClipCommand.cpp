@@ -78,10 +78,17 @@ int runExportClip(const ExportClipOptions& options)
     std::signal(SIGTERM, requestStop);
     std::signal(SIGINT, requestStop);
     const Session session = Session::open(options.session);
-    try {
-        VideoSyncSettings::load(VideoSyncSettings::pathIn(session.folder()));
-    } catch (const Error& e) {
-        std::cerr << "warning: " << e.what() << " The manifest's video offsets are used.\n";
+    // Given files must be read; the session's own video-sync file may be bad, with a warning.
+    std::vector<ManifestVideo> videos = session.manifest().videos;
+    if (!options.videoSync.empty()) {
+        videos = VideoSyncSettings::load(options.videoSync).appliedTo(std::move(videos));
+    } else {
+        try {
+            videos = VideoSyncSettings::load(VideoSyncSettings::pathIn(session.folder()))
+                         .appliedTo(videos);
+        } catch (const Error& e) {
+            std::cerr << "warning: " << e.what() << " The manifest's video offsets are used.\n";
+        }
     }
     const SynchronizedSession synced = SessionSynchronizer({}, session.manifest().samplingRateHz)
                                            .run(SessionSynchronizer::inputsOf(session));
@@ -90,8 +97,11 @@ int runExportClip(const ExportClipOptions& options)
     }
     SessionPoseOptions poseOptions;
     poseOptions.estimator = options.estimator;
+    poseOptions.root = options.root == "feet" ? RootMotion::FootContact : RootMotion::FixedHip;
     poseOptions.corrections =
-        MountingSettings::load(MountingSettings::pathIn(session.folder())).corrections;
+        MountingSettings::load(options.mounting.empty() ? MountingSettings::pathIn(session.folder())
+                                                        : options.mounting)
+            .corrections;
     const SessionPose pose = SessionPose::run(synced, session.manifest(), poseOptions);
     if (stopRequested) {
         return kStopped;
@@ -167,7 +177,7 @@ int runExportClip(const ExportClipOptions& options)
             throw Error(c.file.filename().string() + ": " + e.what());
         }
     }
-    ClipExporter exporter(session, synced, pose);
+    ClipExporter exporter(session, synced, pose, std::move(videos));
     std::vector<std::filesystem::path> done;
     std::size_t total = 0;
     for (const Clip& c : clips) {

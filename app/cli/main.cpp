@@ -250,6 +250,17 @@ int run(int argc, char** argv)
     clipCmd->add_option("--view", clip.views, "A camera to show (front, side); default: all");
     clipCmd->add_option("--estimator", clip.estimator, "Orientation estimator for the avatar")
         ->capture_default_str();
+    clipCmd->add_option("--root", clip.root, "The avatar's root motion: fixed or feet")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"fixed", "feet"}));
+    clipCmd
+        ->add_option("--mounting", clip.mounting,
+                     "Mounting corrections to use instead of processing/mounting.json")
+        ->check(CLI::ExistingFile);
+    clipCmd
+        ->add_option("--video-sync", clip.videoSync,
+                     "Video offsets to use instead of processing/video-sync.json")
+        ->check(CLI::ExistingFile);
     clipCmd->add_flag("--progress", clip.progress, "Print \"progress DONE TOTAL\" per frame");
     clipCmd->add_flag("--json", clip.json, "Print a JSON object");
 #endif

@@ -39,6 +39,17 @@ VideoSyncSettings VideoSyncSettings::load(const std::filesystem::path& file)
     return s;
 }
 
+std::vector<ManifestVideo> VideoSyncSettings::appliedTo(std::vector<ManifestVideo> videos) const
+{
+    for (ManifestVideo& v : videos) {
+        const auto it = offsets.find(v.file.generic_string());
+        if (it != offsets.end()) {
+            v.offset = it->second;
+        }
+    }
+    return videos;
+}
+
 std::vector<ManifestVideo> VideoSyncSettings::applied(const std::filesystem::path& sessionFolder,
                                                       std::vector<ManifestVideo> videos)
 {
@@ -48,13 +59,7 @@ std::vector<ManifestVideo> VideoSyncSettings::applied(const std::filesystem::pat
     } catch (const Error&) {
         return videos;
     }
-    for (ManifestVideo& v : videos) {
-        const auto it = saved.offsets.find(v.file.generic_string());
-        if (it != saved.offsets.end()) {
-            v.offset = it->second;
-        }
-    }
-    return videos;
+    return saved.appliedTo(std::move(videos));
 }
 
 } // namespace inertialab

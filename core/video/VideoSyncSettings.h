@@ -21,6 +21,8 @@ struct VideoSyncSettings {
     void save(const std::filesystem::path& file) const;
     /// No file: no offsets. Throws FormatError naming the file when it is not a video-sync file.
     static VideoSyncSettings load(const std::filesystem::path& file);
+    /// The videos with these offsets where they name them (the others keep theirs).
+    std::vector<ManifestVideo> appliedTo(std::vector<ManifestVideo> videos) const;
     /// The manifest's videos with the user's offsets from the session's video-sync file; a
     /// file that cannot be read leaves the manifest's offsets (the workbench reports it).
     static std::vector<ManifestVideo> applied(const std::filesystem::path& sessionFolder,

@@ -7,6 +7,7 @@
 #include "core/analysis/SessionNearFalls.h"
 #include "core/annotate/AnnotationFile.h"
 #include "core/annotate/AnnotationProposals.h"
+#include "core/body/MountingSettings.h"
 #include "core/session/Session.h"
 #include "core/simulate/SessionSimulator.h"
 #include "core/sync/SessionSynchronizer.h"
@@ -15,6 +16,7 @@
 #include "widgets/AnnotationEditDialog.h"
 #include "widgets/AnnotationPanel.h"
 #include "widgets/AnnotationTrack.h"
+#include "widgets/MountingPanel.h"
 #include "widgets/NearFallReviewPanel.h"
 #include "widgets/SceneGlWindow.h"
 #include "widgets/TimelineController.h"
@@ -555,8 +557,28 @@ private slots:
             d->grab().save(qEnvironmentVariable("INERTIALAB_TEST_SHOTS") + "/clip-dialog.png");
         }
         QVERIFY(d->arguments().contains("smoother")); // the workbench's estimator
+        // An unsaved mounting correction (typed in the Mounting panel) goes to the tool as a
+        // file of the dialog's own; the session's settings stay as they were.
+        int back = -1;
+        for (const SessionNode& n : w->document()->session.nodes()) {
+            back = n.entry.location == BodyLocation::Back ? n.entry.id : back;
+        }
+        QVERIFY(back > 0);
+        w->mountingPanel()->spinBoxes(back)[1]->setValue(12.0);
+        QVERIFY(w->hasUnsavedSettings());
         QSignalSpy done(d, &ClipExportDialog::finished);
         QTest::mouseClick(d->exportButton(), Qt::LeftButton);
+        const QStringList args = d->arguments();
+        const qsizetype m = args.indexOf("--mounting");
+        QVERIFY2(m > 0 && m + 1 < args.size(), qPrintable(args.join(' ')));
+        const MountingSettings handed = MountingSettings::load(args[m + 1].toStdString());
+        QCOMPARE(handed.corrections, w->corrections());
+        QCOMPARE(handed.corrections.at(back).pitchDeg, 12.0);
+        QVERIFY(args.contains("--root"));
+        QCOMPARE(args.contains("--video-sync"),
+                 !w->document()->session.manifest().videos.empty()); // none simulated here
+        const std::filesystem::path saved = MountingSettings::pathIn(folder.toStdString());
+        QVERIFY(!std::filesystem::exists(saved));
         QVERIFY(done.wait(180000));
         QVERIFY2(done.takeFirst().at(0).toBool(), qPrintable(d->status()->text()));
         QCOMPARE(VideoReader(out.toStdString()).info().frames, std::size_t(45)); // 1.5 s, 30 fps

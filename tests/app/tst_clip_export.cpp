@@ -2,6 +2,7 @@
 // clip's duration and frame count back, and the video panes show the burned-in frame counter of
 // the frame the sensors' time asks for.
 #include "core/annotate/AnnotationFile.h"
+#include "core/body/MountingSettings.h"
 #include "core/session/Session.h"
 #include "core/sync/SessionSynchronizer.h"
 #include "core/video/ClipLayout.h"
@@ -22,6 +23,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 using namespace inertialab;
 
@@ -64,13 +66,17 @@ private:
 
     /// The front pane of `clip`'s frames `frames` shows the burned-in counter of the front
     /// video's frame at begin + k / 30 s on the timeline.
+    /// `offsets`: the video offsets the clip was made with (default: the session's saved ones).
     void checkFrontCounters(const QString& clip, double beginS,
-                            const std::vector<std::size_t>& frames)
+                            const std::vector<std::size_t>& frames,
+                            const std::optional<VideoSyncSettings>& offsets = std::nullopt)
     {
         const Session session = Session::open(session_.toStdString());
         const SynchronizedSession synced =
             SessionSynchronizer({}, 50.0).run(SessionSynchronizer::inputsOf(session));
-        const auto videos = VideoSyncSettings::applied(session.folder(), session.manifest().videos);
+        const auto videos =
+            offsets ? offsets->appliedTo(session.manifest().videos)
+                    : VideoSyncSettings::applied(session.folder(), session.manifest().videos);
         QCOMPARE(videos.front().view, std::string("front"));
         VideoReader source(session.resolve(videos.front().file));
         VideoReader written(clip.toStdString());
@@ -197,6 +203,75 @@ private slots:
         QCOMPARE(clips[1].toObject()["begin_s"].toDouble(), 50.0);
         checkFrontCounters(clips[0].toObject()["file"].toString(), 10.0, {0, 29});
         checkFrontCounters(clips[1].toObject()["file"].toString(), 50.0, {0, 17, 29});
+    }
+
+    void givenSettingsReplaceTheSavedOnes()
+    {
+        // The workbench's unsaved video offsets: the front camera half a second later than
+        // the manifest says (15 of its frames at 30 fps).
+        const Session session = Session::open(session_.toStdString());
+        VideoSyncSettings later;
+        later.offsets["videos/front.mp4"] =
+            session.manifest().videos.front().offset + kNanosPerSecond / 2;
+        const std::filesystem::path syncFile = dir_.filePath("video-sync.json").toStdString();
+        later.save(syncFile);
+        const QString shifted = dir_.filePath("shifted.mp4");
+        Run r = cli({"export-clip", session_, "--range", "20:21", "-o", shifted, "--video-sync",
+                     QString::fromStdString(syncFile.string())});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        checkFrontCounters(shifted, 20.0, {0, 29}, later);
+
+        // Unsaved mounting corrections: the back node pitched by 60 degrees tilts the trunk.
+        // The clip made with them in a file of their own matches the one made with them saved
+        // in the session, and differs from the one without.
+        const MountingSettings pitched{{{9, MountingCorrection{0.0, 60.0, 0.0}}}};
+        const std::filesystem::path mountingFile = dir_.filePath("mounting.json").toStdString();
+        pitched.save(mountingFile);
+        const auto clipWith = [&](const QString& name, const QStringList& extra) {
+            const QString out = dir_.filePath(name);
+            const Run made =
+                cli(QStringList{"export-clip", session_, "--range", "20:21", "-o", out} + extra);
+            return made.exitCode == 0 ? out : QString::fromUtf8(made.err);
+        };
+        const QString plain = clipWith("upright.mp4", {});
+        const QString given = clipWith(
+            "pitched-given.mp4", {"--mounting", QString::fromStdString(mountingFile.string())});
+        const std::filesystem::path saved = MountingSettings::pathIn(session.folder());
+        pitched.save(saved);
+        const QString fromSession = clipWith("pitched-saved.mp4", {});
+        std::filesystem::remove(saved);
+        for (const QString& f : {plain, given, fromSession}) {
+            QVERIFY2(f.endsWith(".mp4"), qPrintable(f));
+        }
+        // Pixels of the avatar's pane in frame 15 that differ by more than 40 grey levels.
+        const ClipLayout layout = ClipLayout::make(1280, 720, 2, ClipLayout::Arrangement::Grid);
+        const auto differing = [&](const QString& a, const QString& b) {
+            const auto fa = VideoReader(a.toStdString()).frame(15);
+            const auto fb = VideoReader(b.toStdString()).frame(15);
+            int n = 0;
+            for (int y = layout.avatar.y; y < layout.avatar.y + layout.avatar.height; ++y) {
+                for (int x = layout.avatar.x; x < layout.avatar.x + layout.avatar.width; ++x) {
+                    const std::uint8_t* pa = fa->pixel(x, y);
+                    const std::uint8_t* pb = fb->pixel(x, y);
+                    n += std::abs(int(pa[0]) - int(pb[0])) + std::abs(int(pa[1]) - int(pb[1])) +
+                             std::abs(int(pa[2]) - int(pb[2])) >
+                         120;
+                }
+            }
+            return n;
+        };
+        const int moved = differing(plain, given);
+        const int same = differing(given, fromSession);
+        QVERIFY2(moved > 2000, qPrintable(QString::number(moved)));
+        QVERIFY2(same < moved / 20, qPrintable(QString("%1 against %2").arg(same).arg(moved)));
+
+        // A given file that is not a settings file is an error naming it.
+        const std::filesystem::path bad = dir_.filePath("bad-mounting.json").toStdString();
+        std::ofstream(bad) << "not json";
+        r = cli({"export-clip", session_, "--range", "20:21", "-o", dir_.filePath("no.mp4"),
+                 "--mounting", QString::fromStdString(bad.string())});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("bad-mounting.json"), r.err.constData());
     }
 
     void stoppedBySigtermLeavesNothing()

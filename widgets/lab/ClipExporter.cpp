@@ -3,7 +3,6 @@
 #include "core/Error.h"
 #include "core/video/VideoClock.h"
 #include "core/video/VideoReader.h"
-#include "core/video/VideoSyncSettings.h"
 #include "core/video/VideoWriter.h"
 #include "widgets/lab/ClipRenderer.h"
 
@@ -67,10 +66,11 @@ struct ClipExporter::Kept {
 };
 
 ClipExporter::ClipExporter(const Session& session, const SynchronizedSession& synced,
-                           const SessionPose& pose)
+                           const SessionPose& pose, std::vector<ManifestVideo> videos)
     : session_(session)
     , synced_(synced)
     , pose_(pose)
+    , videos_(std::move(videos))
 {
 }
 
@@ -125,8 +125,7 @@ bool ClipExporter::write(const ClipRequest& request, const std::filesystem::path
     const std::size_t frames = frameCount(request.range, request.framesPerSecond);
 
     std::vector<ManifestVideo> shown;
-    for (const ManifestVideo& v :
-         VideoSyncSettings::applied(session_.folder(), session_.manifest().videos)) {
+    for (const ManifestVideo& v : videos_) {
         if (request.views.empty() ||
             std::find(request.views.begin(), request.views.end(), v.view) != request.views.end()) {
             shown.push_back(v);

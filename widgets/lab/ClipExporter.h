@@ -30,17 +30,19 @@ struct ClipRequest {
 };
 
 /// Writes annotated clips of a session as H.264 MP4 (docs/clips.md): per frame, the avatar
-/// (ClipRenderer), the session's videos at that moment (their offsets from the manifest or
-/// processing/video-sync.json), the plot strip of the trunk's angular velocity with a moving
-/// cursor, and the header with the label, the time and the subject id. Frame k shows the
-/// timeline time range.begin + k / fps; the clip has round(duration x fps) frames.
+/// (ClipRenderer), the session's videos at that moment (at the offsets the caller gives: the
+/// manifest's, processing/video-sync.json's or the workbench's unsaved ones), the plot strip of the
+/// trunk's angular velocity with a moving cursor, and the header with the label, the time and the
+/// subject id. Frame k shows the timeline time range.begin + k / fps; the clip has round(duration x
+/// fps) frames.
 class ClipExporter {
 public:
     /// false: stop (the clip is then not written).
     using Progress = std::function<bool(std::size_t done, std::size_t total)>;
 
-    ClipExporter(const Session& session, const SynchronizedSession& synced,
-                 const SessionPose& pose);
+    /// `videos`: the session's cameras with the offsets to show them at.
+    ClipExporter(const Session& session, const SynchronizedSession& synced, const SessionPose& pose,
+                 std::vector<ManifestVideo> videos);
     ~ClipExporter();
     ClipExporter(const ClipExporter&) = delete;
     ClipExporter& operator=(const ClipExporter&) = delete;
@@ -77,6 +79,7 @@ private:
     const Session& session_;
     const SynchronizedSession& synced_;
     const SessionPose& pose_;
+    std::vector<ManifestVideo> videos_;
     std::unique_ptr<Kept> kept_;
 };
 
