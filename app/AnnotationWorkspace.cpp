@@ -187,8 +187,12 @@ void AnnotationWorkspace::addAction(const QString& text, const char* name, const
 void AnnotationWorkspace::setDocument(std::shared_ptr<const SessionDocument> document)
 {
     // A proposal still running for the old session is dropped when it ends (onProposals); a
-    // clip dialog for it goes.
+    // clip dialog for it goes, and so does an edit dialog (its ids mean nothing in the next
+    // session: "a3" there is another annotation).
     delete clipDialog_;
+    if (editDialog_) {
+        editDialog_->reject();
+    }
     document_ = std::move(document);
     panel_->setFilter({});
     track_->setFilter({});
@@ -246,8 +250,12 @@ void AnnotationWorkspace::edit(const QString& id)
         return;
     }
     controller_->select(a->id);
+    const std::shared_ptr<const SessionDocument> editing = document_;
     AnnotationEditDialog dialog(*a, controller_->set(), window_);
-    if (dialog.exec() == QDialog::Accepted) {
+    editDialog_ = &dialog;
+    const bool accepted = dialog.exec() == QDialog::Accepted;
+    editDialog_ = nullptr;
+    if (accepted && document_ == editing) {
         controller_->replace(dialog.result());
     }
 }

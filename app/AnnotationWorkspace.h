@@ -18,6 +18,7 @@ class QUndoStack;
 namespace inertialab {
 
 class AnnotationController;
+class AnnotationEditDialog;
 class ClipExportDialog;
 class AnnotationPanel;
 class AnnotationTrack;
@@ -82,7 +83,8 @@ private:
     TimelineController* timeline_;
     TimelineBar* bar_;
     std::function<QStringList(const QString& folder)> shownSettings_;
-    QPointer<ClipExportDialog> clipDialog_; ///< the open one (it deletes itself on close)
+    QPointer<ClipExportDialog> clipDialog_;     ///< the open one (it deletes itself on close)
+    QPointer<AnnotationEditDialog> editDialog_; ///< the open one (modal, on edit()'s stack)
     AnnotationController* controller_;
     AnnotationTrack* track_;
     AnnotationPanel* panel_;

@@ -50,7 +50,8 @@ public:
     ClipExportDialog(const Setup& setup, QWidget* parent = nullptr);
     ~ClipExportDialog() override;
 
-    /// The command line the choices make (for tests and the status line).
+    /// The command line the choices make (for tests and the status line), with the window's
+    /// settings as taken when the dialog opened and again at each Export.
     QStringList arguments() const;
     QLineEdit* outputEdit() const { return output_; }
     QRadioButton* rangeChoice() const { return byRange_; }

@@ -648,6 +648,7 @@ void MainWindow::onLoaded(const std::shared_ptr<const SessionDocument>& document
     rememberSavedSettings();
     annotations_->setDocument(document_);
     pose_.reset();
+    shownPoseOptions_.reset();
     scene_->clearBody();
     compareJob_->stop();
     comparison_.reset();
@@ -745,17 +746,16 @@ SessionPoseOptions MainWindow::poseOptions() const
 
 QStringList MainWindow::shownSettingsIn(const QString& folder) const
 {
-    QStringList args;
-    if (!poseEstimator_.isEmpty()) {
-        args << "--estimator" << poseEstimator_;
-    }
-    args << "--root" << rootChoice_->currentData().toString();
+    // The avatar as shown (while a new pose is computed, the one still on screen); the videos
+    // at their offsets now. Written even when saved: the clip never depends on what is on disk.
+    const SessionPoseOptions pose = shownPoseOptions_ ? *shownPoseOptions_ : poseOptions();
+    QStringList args = {"--estimator", QString::fromStdString(pose.estimator), "--root",
+                        pose.root == RootMotion::FootContact ? "feet" : "fixed"};
     if (!document_) {
         return args;
     }
-    // Always written, saved or not: the clip then never depends on what is on disk.
     const QString mounting = QDir(folder).filePath("mounting.json");
-    MountingSettings{corrections_}.save(mounting.toStdString());
+    MountingSettings{pose.corrections}.save(mounting.toStdString());
     args << "--mounting" << mounting;
     if (video_->cameraCount() > 0) {
         const QString sync = QDir(folder).filePath("video-sync.json");
@@ -894,13 +894,14 @@ void MainWindow::startPose()
 }
 
 void MainWindow::onPoseFinished(const std::shared_ptr<const SessionPose>& pose,
-                                const QString& estimator)
+                                const SessionPoseOptions& options)
 {
     progress_->setVisible(false);
     cancelButton_->setVisible(false);
     const bool first = !pose_;
     pose_ = pose;
-    poseEstimator_ = estimator;
+    poseEstimator_ = QString::fromStdString(options.estimator);
+    shownPoseOptions_ = options;
     std::array<bool, kSegmentCount> tracked{};
     for (Segment s : kAllSegments) {
         tracked[index(s)] = pose_->pose.tracked(s);

@@ -7,6 +7,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QComboBox;
@@ -109,7 +110,8 @@ private:
     void buildToolBar();
     void buildDocks();
     void startPose();
-    void onPoseFinished(const std::shared_ptr<const SessionPose>& pose, const QString& estimator);
+    void onPoseFinished(const std::shared_ptr<const SessionPose>& pose,
+                        const SessionPoseOptions& options);
     void onPoseEnded(const QString& message);
     void showFrame();
     void applyCorrections(const std::map<int, MountingCorrection>& corrections);
@@ -152,6 +154,8 @@ private:
     PoseJob* poseJob_;
     std::shared_ptr<const SessionPose> pose_;
     QString poseEstimator_;
+    /// What the avatar shown was computed with (clips are made with the same); none before.
+    std::optional<SessionPoseOptions> shownPoseOptions_;
     bool poseSettled_ = true;
     QToolBar* toolBar_ = nullptr;
     QComboBox* estimatorChoice_ = nullptr;

@@ -53,7 +53,7 @@ void PoseJob::start(std::shared_ptr<const SessionDocument> document,
                                           before]() {
         Outcome out;
         out.generation = generation;
-        out.estimator = QString::fromStdString(options.estimator);
+        out.options = options;
         try {
             SessionPoseOptions o = options;
             o.orientation.cancel = cancel.get();
@@ -103,7 +103,7 @@ void PoseJob::onFinished()
     if (out.cancelled) {
         emit cancelled();
     } else if (out.pose) {
-        emit finished(out.pose, out.estimator);
+        emit finished(out.pose, out.options);
     } else {
         emit failed(out.error);
     }

@@ -33,7 +33,9 @@ public:
 
 signals:
     void progress(int done, int total);
-    void finished(std::shared_ptr<const inertialab::SessionPose> pose, const QString& estimator);
+    /// `options`: what the pose was computed with (the estimator, root, corrections).
+    void finished(std::shared_ptr<const inertialab::SessionPose> pose,
+                  const inertialab::SessionPoseOptions& options);
     void failed(const QString& message);
     void cancelled();
 
@@ -43,7 +45,7 @@ private:
         QString error;
         bool cancelled = false;
         int generation = 0;
-        QString estimator;
+        SessionPoseOptions options;
     };
     void onFinished();
 

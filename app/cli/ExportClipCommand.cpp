@@ -9,6 +9,7 @@
 #include "core/video/VideoSyncSettings.h"
 #include "widgets/lab/ClipExporter.h"
 
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <chrono>
@@ -78,10 +79,28 @@ int runExportClip(const ExportClipOptions& options)
     std::signal(SIGTERM, requestStop);
     std::signal(SIGINT, requestStop);
     const Session session = Session::open(options.session);
-    // Given files must be read; the session's own video-sync file may be bad, with a warning.
+    // The settings first, so that a bad file fails before the minutes of synchronizing. Given
+    // files must be read; the session's own video-sync file may be bad, with a warning.
+    SessionPoseOptions poseOptions;
+    poseOptions.estimator = options.estimator;
+    poseOptions.root = options.root == "feet" ? RootMotion::FootContact : RootMotion::FixedHip;
+    poseOptions.corrections =
+        MountingSettings::load(options.mounting.empty() ? MountingSettings::pathIn(session.folder())
+                                                        : options.mounting)
+            .corrections;
     std::vector<ManifestVideo> videos = session.manifest().videos;
     if (!options.videoSync.empty()) {
-        videos = VideoSyncSettings::load(options.videoSync).appliedTo(std::move(videos));
+        const VideoSyncSettings given = VideoSyncSettings::load(options.videoSync);
+        for (const auto& entry : given.offsets) {
+            const std::string& file = entry.first;
+            if (std::none_of(videos.begin(), videos.end(), [&](const ManifestVideo& v) {
+                    return v.file.generic_string() == file;
+                })) {
+                std::cerr << "warning: " << options.videoSync.string() << " gives an offset for "
+                          << file << ", which is not one of the session's videos.\n";
+            }
+        }
+        videos = given.appliedTo(std::move(videos));
     } else {
         try {
             videos = VideoSyncSettings::load(VideoSyncSettings::pathIn(session.folder()))
@@ -95,13 +114,6 @@ int runExportClip(const ExportClipOptions& options)
     if (stopRequested) {
         return kStopped;
     }
-    SessionPoseOptions poseOptions;
-    poseOptions.estimator = options.estimator;
-    poseOptions.root = options.root == "feet" ? RootMotion::FootContact : RootMotion::FixedHip;
-    poseOptions.corrections =
-        MountingSettings::load(options.mounting.empty() ? MountingSettings::pathIn(session.folder())
-                                                        : options.mounting)
-            .corrections;
     const SessionPose pose = SessionPose::run(synced, session.manifest(), poseOptions);
     if (stopRequested) {
         return kStopped;

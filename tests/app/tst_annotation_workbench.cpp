@@ -331,6 +331,36 @@ private slots:
         QVERIFY(w->statusBar()->currentMessage().contains("not applied"));
     }
 
+    void editDialogGoesWithItsSession()
+    {
+        // Both sessions get an annotation with the same id; the dialog open on the first one
+        // must not write into the second when that is opened meanwhile.
+        const QString second = copy("second");
+        const QString first = copy("first");
+        const auto w = openWindow(second);
+        QVERIFY(w);
+        const std::string idThere = *controller(*w)->create("ADL", {seconds(4.0), seconds(5.0)});
+        QVERIFY(controller(*w)->saveNow());
+        showAndOpen(*w, first);
+        const std::string id = *controller(*w)->create("ADL", {seconds(2.0), seconds(3.0)});
+        QCOMPARE(id, idThere);
+        bool stillUp = true;
+        const bool sawDialog = editAnswering(*w, id, [&](AnnotationEditDialog* d) {
+            d->textEdit()->setPlainText("meant for the first session");
+            QSignalSpy loaded(w.get(), &MainWindow::sessionLoaded);
+            w->openSession(second);
+            QVERIFY(loaded.wait(60000));
+            stillUp = d->isVisible();
+            d->accept();
+        });
+        QVERIFY(sawDialog);
+        QVERIFY(!stillUp);
+        const Annotation* there = controller(*w)->set().find(idThere);
+        QVERIFY(there != nullptr);
+        QCOMPARE(there->begin, seconds(4.0));
+        QVERIFY(there->text.empty());
+    }
+
     void nextPreviousAndFilter()
     {
         const QString folder = copy("jump");
@@ -566,6 +596,9 @@ private slots:
         QVERIFY(back > 0);
         w->mountingPanel()->spinBoxes(back)[1]->setValue(12.0);
         QVERIFY(w->hasUnsavedSettings());
+        while (!w->isPoseSettled()) { // the clip takes the avatar shown
+            QVERIFY(posed.wait(60000));
+        }
         QSignalSpy done(d, &ClipExportDialog::finished);
         QTest::mouseClick(d->exportButton(), Qt::LeftButton);
         const QStringList args = d->arguments();

@@ -211,8 +211,10 @@ private slots:
         // the manifest says (15 of its frames at 30 fps).
         const Session session = Session::open(session_.toStdString());
         VideoSyncSettings later;
-        later.offsets["videos/front.mp4"] =
-            session.manifest().videos.front().offset + kNanosPerSecond / 2;
+        const ManifestVideo& front = session.manifest().videos.front();
+        later.offsets[front.file.generic_string()] = front.offset + kNanosPerSecond / 2;
+        QCOMPARE(later.appliedTo(session.manifest().videos).front().offset,
+                 front.offset + kNanosPerSecond / 2);
         const std::filesystem::path syncFile = dir_.filePath("video-sync.json").toStdString();
         later.save(syncFile);
         const QString shifted = dir_.filePath("shifted.mp4");

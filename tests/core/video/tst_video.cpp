@@ -228,6 +228,8 @@ private slots:
                     static_cast<int>(std::lround(toSeconds(reader.frameTimes()[i]) * 30.0)));
             };
             const std::size_t last = reader.info().frames - 1;
+            // A gap can only be within the B-frames' depth of the cut, not before.
+            QCOMPARE(drawnAt(last - 10), std::optional<int>(int(last - 10)));
             QCOMPARE(FrameCounterStamp::read(*reader.frame(last / 2)), drawnAt(last / 2));
             // Stepping back from the cut end: each frame is its own or a VideoError, and a
             // failure leaves the reader working (the next request seeks afresh).
