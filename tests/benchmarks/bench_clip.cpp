@@ -86,6 +86,23 @@ BENCHMARK(renderFrame)
     ->UseRealTime()
     ->MinTime(3.0);
 
+/// Times writing the frames in turn (the encoder's own threads included), to a file removed
+/// afterwards. Frames: VideoFrame (RGB, converted by the writer) or YuvFrame.
+template <typename Frame>
+void encodeInTurn(benchmark::State& state, const VideoWriter::Settings& settings,
+                  const std::vector<Frame>& frames)
+{
+    const auto file = std::filesystem::temp_directory_path() / "inertialab-bench-encode.mp4";
+    VideoWriter writer(file, settings);
+    std::size_t k = 0;
+    for (auto _ : state) {
+        writer.write(frames[k]);
+        k = (k + 1) % frames.size();
+    }
+    writer.finish();
+    std::filesystem::remove(file);
+}
+
 /// Encoding one 1280x720 frame (the encoder's own threads included).
 void encodeFrame(benchmark::State& state, const char* preset)
 {
@@ -93,8 +110,6 @@ void encodeFrame(benchmark::State& state, const char* preset)
     settings.width = kWidth;
     settings.height = kHeight;
     settings.preset = preset;
-    const auto file = std::filesystem::temp_directory_path() / "inertialab-bench-encode.mp4";
-    VideoWriter writer(file, settings);
     // A moving gradient, drawn before timing: every frame differs, as a clip's do.
     std::vector<VideoFrame> frames(30, VideoFrame(kWidth, kHeight));
     for (std::size_t k = 0; k < frames.size(); ++k) {
@@ -107,13 +122,7 @@ void encodeFrame(benchmark::State& state, const char* preset)
             }
         }
     }
-    std::size_t k = 0;
-    for (auto _ : state) {
-        writer.write(frames[k]);
-        k = (k + 1) % frames.size();
-    }
-    writer.finish();
-    std::filesystem::remove(file);
+    encodeInTurn(state, settings, frames);
 }
 /// Encoding one 1280x720 frame given in YUV 4:2:0 (no conversion), as clips are.
 void encodeYuvFrame(benchmark::State& state)
@@ -122,21 +131,13 @@ void encodeYuvFrame(benchmark::State& state)
     settings.width = kWidth;
     settings.height = kHeight;
     settings.preset = "ultrafast";
-    const auto file = std::filesystem::temp_directory_path() / "inertialab-bench-encode.mp4";
-    VideoWriter writer(file, settings);
     std::vector<YuvFrame> frames(30, YuvFrame(kWidth, kHeight));
     for (std::size_t k = 0; k < frames.size(); ++k) {
         for (std::size_t i = 0; i < frames[k].y.size(); ++i) {
             frames[k].y[i] = static_cast<std::uint8_t>(16 + (i + 3 * k) % 200);
         }
     }
-    std::size_t k = 0;
-    for (auto _ : state) {
-        writer.write(frames[k]);
-        k = (k + 1) % frames.size();
-    }
-    writer.finish();
-    std::filesystem::remove(file);
+    encodeInTurn(state, settings, frames);
 }
 BENCHMARK(encodeYuvFrame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
