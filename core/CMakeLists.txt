@@ -34,6 +34,7 @@ add_library(inertialab_core STATIC
   io/JsonText.cpp
   io/ReaderRegistry.cpp
   io/ShimmerCsvReader.cpp
+  io/ConsensysWriter.cpp
   io/ShimmerCsvWriter.cpp
   io/TextFile.cpp
   io/VersionedJsonFile.cpp
@@ -65,6 +66,7 @@ add_library(inertialab_core STATIC
   orientation/RotationOrder.cpp
   orientation/SingleOrderEstimator.cpp
   simulate/AdlLibrary.cpp
+  simulate/BalanceLoss.cpp
   simulate/BvhMotion.cpp
   simulate/LabCameraRig.cpp
   simulate/NodeClock.cpp

@@ -86,7 +86,14 @@ struct SimulateOptions {
     double dropProbability = 0.0;
     double clockPpm = 0.0;
     int nearFalls = 0;
+    int falls = 0;
     bool sway = false;
+    bool realistic = false;
+    double staggerS = -1.0; ///< < 0: as --realistic says
+    std::string trial;      ///< "", near-fall, fall, adl, standing
+    std::string kind;       ///< "", trip, slip, misstep, lateral
+    std::string format = "shimmer";
+    double rateHz = 50.0;
     bool json = false;
 };
 

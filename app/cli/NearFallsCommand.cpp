@@ -24,21 +24,27 @@ int runNearFalls(const NearFallsOptions& options)
     params.baselinePercentile = options.baselinePercentile;
     const SessionNearFalls::Result result = SessionNearFalls::find(session, synced, params);
     const bool hasTruth = GroundTruth::existsIn(session.folder());
-    const std::vector<TimeRange> truth =
-        hasTruth ? SessionNearFalls::truthIn(session.folder(), synced) : std::vector<TimeRange>{};
+    const std::vector<SessionNearFalls::TruthEvent> truth =
+        hasTruth ? SessionNearFalls::eventsIn(session.folder(), synced)
+                 : std::vector<SessionNearFalls::TruthEvent>{};
     const SessionNearFalls::Score score = SessionNearFalls::score(result, truth);
 
     if (options.json) {
         nlohmann::json candidates = nlohmann::json::array();
         for (const SessionNearFalls::Found& f : result.candidates) {
-            candidates.push_back({{"begin_s", toSeconds(f.range.begin)},
+            candidates.push_back({{"kind", toKey(f.candidate.kind)},
+                                  {"trigger", f.candidate.trigger},
+                                  {"begin_s", toSeconds(f.range.begin)},
                                   {"end_s", toSeconds(f.range.end)},
                                   {"peak_s", toSeconds(f.peak)},
                                   {"score", f.candidate.score},
                                   {"peak_trunk_alpha_deg_s2", f.candidate.peakAlphaDegS2},
                                   {"peak_trunk_omega_deg_s", f.candidate.peakOmegaDegS},
                                   {"peak_waist_acc_g", f.candidate.peakWaistAccG},
+                                  {"peak_leg_omega_deg_s", f.candidate.peakLegOmegaDegS},
+                                  {"threshold_deg_s2", f.candidate.thresholdDegS2},
                                   {"recovered_after_s", f.candidate.recoveredAfterS},
+                                  {"down_after_s", f.candidate.downAfterS},
                                   {"reason", f.candidate.reason}});
         }
         nlohmann::json out = {{"session", session.folder().generic_string()},
@@ -55,23 +61,29 @@ int runNearFalls(const NearFallsOptions& options)
                             {"found", score.found},
                             {"false_candidates", score.falseCandidates},
                             {"recall", score.recall()},
+                            {"found_as_falls", score.foundAsFalls},
+                            {"falls", score.falls},
+                            {"falls_found", score.fallsFound},
+                            {"falls_as_near_falls", score.fallsAsNearFalls},
+                            {"fall_recall", score.fallRecall()},
                             {"false_per_hour", score.falsePerHour()}};
         }
         std::cout << out.dump(2) << '\n';
         return 0;
     }
     std::cout << session.folder().generic_string() << ": " << result.candidates.size()
-              << " near-fall candidates in " << TextTable::number(result.durationS, 1)
-              << " s (trunk angular acceleration threshold "
-              << TextTable::number(result.baseline.alphaThresholdDegS2, 0) << " deg/s^2)\n";
+              << " candidates (near-falls and falls) in " << TextTable::number(result.durationS, 1)
+              << " s (the trunk's usual angular acceleration while moving "
+              << TextTable::number(result.baseline.alphaDegS2, 0) << " deg/s^2)\n";
     for (const SessionNearFalls::Found& f : result.candidates) {
-        std::cout << "  " << formatTime(f.range.begin) << " - " << formatTime(f.range.end)
-                  << "  score " << TextTable::number(f.candidate.score, 2) << "  "
-                  << f.candidate.reason << '\n';
+        std::cout << "  " << formatTime(f.range.begin) << " - " << formatTime(f.range.end) << "  "
+                  << toKey(f.candidate.kind) << "  score " << TextTable::number(f.candidate.score, 2)
+                  << "  " << f.candidate.reason << '\n';
     }
     if (hasTruth) {
         std::cout << "Ground truth: " << score.found << " of " << score.truths
-                  << " near-falls found, " << score.falseCandidates << " false candidates ("
+                  << " near-falls found, " << score.fallsFound << " of " << score.falls
+                  << " falls found as falls, " << score.falseCandidates << " false candidates ("
                   << TextTable::number(score.falsePerHour(), 1) << " per hour)\n";
     }
     return 0;

@@ -35,10 +35,21 @@ std::vector<int> adlList(const std::string& text)
 int runSimulate(const SimulateOptions& options)
 {
     const std::vector<int> adls = options.bvh ? std::vector<int>{0} : adlList(options.adl);
-    if (options.nearFalls > 0 && (options.bvh || adls.size() > 1)) {
-        throw Error(options.bvh ? "--near-falls are added to ADLs, not to BVH clips."
-                                : "--near-falls need one ADL (1, 2 or 4-9); 'all' includes ADL 3, "
-                                  "which rests seated, and ADL 10, which has no rests.");
+    if (options.nearFalls + options.falls > 0 && (options.bvh || adls.size() > 1)) {
+        throw Error(options.bvh ? "--near-falls and --falls are added to ADLs, not to BVH clips."
+                                : "--near-falls and --falls need one ADL (1, 2 or 4-9); 'all' "
+                                  "includes ADL 3, which rests seated, and ADL 10, which has no "
+                                  "rests.");
+    }
+    if ((options.nearFalls > 0 || options.falls > 0) && !options.trial.empty()) {
+        throw Error("--trial holds one event of its own; --near-falls and --falls are for "
+                    "protocol sessions.");
+    }
+    if (!options.kind.empty() && options.trial != "near-fall" && options.trial != "fall") {
+        throw Error("--kind names the loss of balance of a --trial near-fall or fall.");
+    }
+    if (options.trial == "adl" && (options.bvh || adls.size() > 1 || adls.front() > 9)) {
+        throw Error("--trial adl holds one repetition of one ADL from 1 to 9 (--adl).");
     }
     nlohmann::json sessions = nlohmann::json::array();
     for (int adl : adls) {
@@ -52,7 +63,34 @@ int runSimulate(const SimulateOptions& options)
         o.dropProbability = options.dropProbability;
         o.clockPpmSigma = options.clockPpm;
         o.nearFalls = options.nearFalls;
-        o.sway = options.sway;
+        o.falls = options.falls;
+        o.rateHz = options.rateHz;
+        if (options.realistic) {
+            o.makeRealistic();
+        }
+        o.sway = o.sway || options.sway;
+        if (options.staggerS >= 0.0) {
+            o.onsetStaggerS = options.staggerS;
+        }
+        if (options.format == "consensys") {
+            o.format = SimulationOptions::Format::Consensys;
+        }
+        if (!options.trial.empty()) {
+            TrialPlan plan;
+            plan.event = options.trial == "near-fall" ? TrialEvent::NearFall
+                         : options.trial == "fall"    ? TrialEvent::Fall
+                                                      : TrialEvent::None;
+            plan.adl = options.trial == "adl" ? o.adl : 0;
+            for (BalanceLossKind k : kAllBalanceLossKinds) {
+                if (toKey(k) == options.kind) {
+                    plan.kind = k;
+                }
+            }
+            o.trial = plan;
+            // Laboratory trials: the nodes are started together, well before the person moves.
+            o.minStartGapS = 0.0;
+            o.maxStartGapS = 0.1;
+        }
         const std::filesystem::path folder =
             adls.size() > 1
                 ? options.output / ("adl" + std::string(adl < 10 ? "0" : "") + std::to_string(adl))

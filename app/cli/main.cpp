@@ -79,9 +79,41 @@ int run(int argc, char** argv)
                      "Near-falls (a trip or a slip, a recovery step, back to upright) added "
                      "at rests of ADLs 1, 2 and 4-9; at most one per repetition")
         ->check(CLI::Range(0, 1000));
+    simulateCmd
+        ->add_option("--falls", simulate.falls,
+                     "Falls (a loss of balance to the floor, lying 3 s, getting up) added at "
+                     "rests of ADLs 1, 2 and 4-9; with --near-falls at most one per repetition")
+        ->check(CLI::Range(0, 1000));
     simulateCmd->add_flag(
         "--sway", simulate.sway,
         "The subject sways while standing still, as people do (docs/simulator.md)");
+    simulateCmd->add_flag("--realistic", simulate.realistic,
+                          "A subject who moves like people: --sway and segments setting off up "
+                          "to 0.5 s apart (docs/simulator.md)");
+    simulateCmd
+        ->add_option("--stagger", simulate.staggerS,
+                     "Segments set off up to this far apart when a movement starts, s")
+        ->check(CLI::Range(0.0, 0.6));
+    simulateCmd
+        ->add_option("--trial", simulate.trial,
+                     "A short laboratory trial (15-20 s, about 1 s of standing first) instead "
+                     "of the protocol: near-fall, fall, adl (one repetition of --adl 1-9) or "
+                     "standing")
+        ->check(CLI::IsMember({"near-fall", "fall", "adl", "standing"}));
+    simulateCmd
+        ->add_option("--kind", simulate.kind,
+                     "The trial's loss of balance: trip, slip, misstep or lateral (default: "
+                     "drawn from the seed)")
+        ->check(CLI::IsMember({"trip", "slip", "misstep", "lateral"}));
+    simulateCmd
+        ->add_option("--format", simulate.format,
+                     "Node files: shimmer (SD-card logs, raw counts, free-running counters) or "
+                     "consensys (Consensys exports, physical units, one shared clock)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"shimmer", "consensys"}));
+    simulateCmd->add_option("--rate", simulate.rateHz, "Sampling rate, Hz")
+        ->capture_default_str()
+        ->check(CLI::Range(10.0, 1000.0));
     simulateCmd->add_flag("--json", simulate.json, "Print a JSON object");
 
     SimulateDriftOptions simulateDrift;

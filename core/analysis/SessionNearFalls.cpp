@@ -3,7 +3,7 @@
 #include "core/Error.h"
 #include "core/io/GroundTruth.h"
 #include "core/session/Session.h"
-#include "core/simulate/AdlLibrary.h"
+#include "core/simulate/BalanceLoss.h"
 #include "core/sync/SessionSynchronizer.h"
 
 #include <cmath>
@@ -39,14 +39,27 @@ SessionNearFalls::Result SessionNearFalls::find(const Session& session,
                                                 const NearFallDetector::Params& params)
 {
     const SynchronizedNode* trunk = nodeAt(session, synced, BodyLocation::Back);
-    const SynchronizedNode* waist = nodeAt(session, synced, BodyLocation::Waist);
-    if (trunk == nullptr || waist == nullptr) {
-        throw Error("near-falls are found from the back and the waist nodes; this session has " +
-                    std::string(trunk == nullptr ? "no back node." : "no waist node."));
+    if (trunk == nullptr) {
+        throw Error("near-falls are found from the trunk: the back node (and the waist, thighs "
+                    "and calves where there are); this session has no back node.");
+    }
+    NearFallDetector::Inputs in;
+    in.trunk = &trunk->stream;
+    if (const SynchronizedNode* waist = nodeAt(session, synced, BodyLocation::Waist)) {
+        in.waist = &waist->stream;
+    }
+    for (BodyLocation l : {BodyLocation::RightThigh, BodyLocation::LeftThigh}) {
+        if (const SynchronizedNode* node = nodeAt(session, synced, l)) {
+            in.thighs.push_back(&node->stream);
+        }
+    }
+    for (BodyLocation l : {BodyLocation::RightCalf, BodyLocation::LeftCalf}) {
+        if (const SynchronizedNode* node = nodeAt(session, synced, l)) {
+            in.calves.push_back(&node->stream);
+        }
     }
     const double rate = synced.report.rateHz;
-    const NearFallDetector::Result r =
-        NearFallDetector::detect(trunk->stream, waist->stream, rate, params);
+    const NearFallDetector::Result r = NearFallDetector::detect(in, rate, params);
     auto at = [&](std::size_t i) {
         return static_cast<TimeNs>(std::llround(static_cast<double>(i) * 1e9 / rate));
     };
@@ -59,50 +72,100 @@ SessionNearFalls::Result SessionNearFalls::find(const Session& session,
     return out;
 }
 
-std::vector<TimeRange> SessionNearFalls::truthIn(const std::filesystem::path& sessionFolder,
-                                                 const SynchronizedSession& synced)
+std::vector<SessionNearFalls::TruthEvent>
+SessionNearFalls::eventsIn(const std::filesystem::path& sessionFolder,
+                           const SynchronizedSession& synced)
 {
     const GroundTruth truth = GroundTruth::load(sessionFolder);
     const TimeNs origin = synced.report.commonBeginTime();
-    const std::string prefix = AdlLibrary::kNearFallPhasePrefix;
-    std::vector<TimeRange> out;
-    bool inside = false;
+    const std::string nearFall = std::string(BalanceLoss::kNearFallPrefix) + ":";
+    const std::string fall = std::string(BalanceLoss::kFallPrefix) + ":";
+    std::vector<TruthEvent> out;
+    std::string inside; // the prefix of the run we are in, "" outside events
     for (const GroundTruthPhase& p : truth.phases()) {
-        const bool nearFall = p.label.rfind(prefix, 0) == 0;
+        std::string prefix;
+        for (const std::string& candidate : {nearFall, fall}) {
+            if (p.label.rfind(candidate, 0) == 0) {
+                prefix = candidate;
+            }
+        }
         const TimeNs b = static_cast<TimeNs>(std::llround(p.beginS * 1e9)) - origin;
         const TimeNs e = static_cast<TimeNs>(std::llround(p.endS * 1e9)) - origin;
-        if (nearFall && inside) {
-            out.back().end = e;
-        } else if (nearFall) {
-            out.push_back({b, e});
+        if (!prefix.empty() && prefix == inside) {
+            out.back().range.end = e;
+        } else if (!prefix.empty()) {
+            TruthEvent ev;
+            ev.range = {b, e};
+            ev.kind = prefix == fall ? NearFallDetector::Kind::Fall
+                                     : NearFallDetector::Kind::NearFall;
+            // "near-fall: trip: loss of balance" -> "trip"; older sessions name no kind.
+            const std::string rest = p.label.substr(prefix.size());
+            const std::size_t colon = rest.find(':');
+            if (colon != std::string::npos) {
+                ev.how = rest.substr(rest.find_first_not_of(' '),
+                                     colon - rest.find_first_not_of(' '));
+            }
+            out.push_back(ev);
         }
-        inside = nearFall;
+        inside = prefix;
+    }
+    return out;
+}
+
+std::vector<TimeRange> SessionNearFalls::truthIn(const std::filesystem::path& sessionFolder,
+                                                 const SynchronizedSession& synced)
+{
+    std::vector<TimeRange> out;
+    for (const TruthEvent& e : eventsIn(sessionFolder, synced)) {
+        if (e.kind == NearFallDetector::Kind::NearFall) {
+            out.push_back(e.range);
+        }
     }
     return out;
 }
 
 SessionNearFalls::Score SessionNearFalls::score(const Result& result,
-                                                const std::vector<TimeRange>& truth)
+                                                const std::vector<TruthEvent>& truth)
 {
+    using Kind = NearFallDetector::Kind;
     Score s;
-    s.truths = truth.size();
     s.hours = result.durationS / 3600.0;
-    for (const TimeRange& t : truth) {
+    for (const TruthEvent& t : truth) {
+        bool same = false;
+        bool other = false;
         for (const Found& f : result.candidates) {
-            if (overlaps(f.range, t)) {
-                ++s.found;
-                break;
+            if (overlaps(f.range, t.range)) {
+                (f.candidate.kind == t.kind ? same : other) = true;
             }
+        }
+        if (t.kind == Kind::NearFall) {
+            ++s.truths;
+            s.found += same ? 1 : 0;
+            s.foundAsFalls += !same && other ? 1 : 0;
+        } else {
+            ++s.falls;
+            s.fallsFound += same ? 1 : 0;
+            s.fallsAsNearFalls += !same && other ? 1 : 0;
         }
     }
     for (const Found& f : result.candidates) {
         bool matched = false;
-        for (const TimeRange& t : truth) {
-            matched = matched || overlaps(f.range, t);
+        for (const TruthEvent& t : truth) {
+            matched = matched || overlaps(f.range, t.range);
         }
         s.falseCandidates += matched ? 0 : 1;
     }
     return s;
+}
+
+SessionNearFalls::Score SessionNearFalls::score(const Result& result,
+                                                const std::vector<TimeRange>& nearFalls)
+{
+    std::vector<TruthEvent> events;
+    for (const TimeRange& r : nearFalls) {
+        events.push_back({r, NearFallDetector::Kind::NearFall, {}});
+    }
+    return score(result, events);
 }
 
 } // namespace inertialab

@@ -4,6 +4,7 @@
 #include "core/analysis/NearFallDetector.h"
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace inertialab {
@@ -11,8 +12,9 @@ namespace inertialab {
 class Session;
 struct SynchronizedSession;
 
-/// Near-fall candidates of a synchronized session on the workbench's timeline, and how they
-/// compare with a simulated session's ground truth (its "near-fall: ..." phases).
+/// Near-fall and fall candidates of a synchronized session on the workbench's timeline, and how
+/// they compare with a simulated session's ground truth (its "near-fall: ..." and "fall: ..."
+/// phases).
 class SessionNearFalls {
 public:
     struct Found {
@@ -26,23 +28,40 @@ public:
         double durationS = 0.0; ///< of the synchronized recording
     };
 
-    /// Throws Error when the session has no back or no waist node.
+    /// Reads the back node (the trunk), and the waist, thighs and calves where the session has
+    /// them. Throws Error when the session has no back node.
     static Result find(const Session& session, const SynchronizedSession& synced,
                        const NearFallDetector::Params& params = {});
 
-    struct Score {
-        std::size_t truths = 0;          ///< near-falls in the ground truth
-        std::size_t found = 0;           ///< of them, overlapped by a candidate
-        std::size_t falseCandidates = 0; ///< candidates overlapping no near-fall
-        double hours = 0.0;
-        double recall() const { return truths > 0 ? double(found) / double(truths) : 1.0; }
-        double falsePerHour() const { return hours > 0 ? double(falseCandidates) / hours : 0.0; }
+    /// One event of the ground truth: a run of consecutive "near-fall: ..." or "fall: ..."
+    /// phases, on the timeline (session time minus the synchronized recording's begin).
+    struct TruthEvent {
+        TimeRange range;
+        NearFallDetector::Kind kind = NearFallDetector::Kind::NearFall;
+        std::string how; ///< "trip", "slip", "misstep", "lateral" ("" in older sessions)
     };
-    /// The ground truth's near-falls (one per run of consecutive near-fall phases) on the
-    /// timeline: session time minus the synchronized recording's begin.
+    static std::vector<TruthEvent> eventsIn(const std::filesystem::path& sessionFolder,
+                                            const SynchronizedSession& synced);
+    /// The near-falls of eventsIn.
     static std::vector<TimeRange> truthIn(const std::filesystem::path& sessionFolder,
                                           const SynchronizedSession& synced);
-    static Score score(const Result& result, const std::vector<TimeRange>& truth);
+
+    struct Score {
+        std::size_t truths = 0;          ///< near-falls in the ground truth
+        std::size_t found = 0;           ///< of them, overlapped by a near-fall candidate
+        std::size_t foundAsFalls = 0;    ///< ... overlapped only by a fall candidate
+        std::size_t falls = 0;           ///< falls in the ground truth
+        std::size_t fallsFound = 0;      ///< of them, overlapped by a fall candidate
+        std::size_t fallsAsNearFalls = 0; ///< ... overlapped only by a near-fall candidate
+        std::size_t falseCandidates = 0; ///< candidates overlapping no event
+        double hours = 0.0;
+        double recall() const { return truths > 0 ? double(found) / double(truths) : 1.0; }
+        double fallRecall() const { return falls > 0 ? double(fallsFound) / double(falls) : 1.0; }
+        double falsePerHour() const { return hours > 0 ? double(falseCandidates) / hours : 0.0; }
+    };
+    static Score score(const Result& result, const std::vector<TruthEvent>& truth);
+    /// Near-falls only (every range a near-fall).
+    static Score score(const Result& result, const std::vector<TimeRange>& nearFalls);
 };
 
 } // namespace inertialab

@@ -22,6 +22,7 @@ public:
     /// "ADL 1" ... "ADL 10", near-fall, fall, loss of balance, recovery, artefact, note.
     static AnnotationVocabulary defaults();
     static constexpr const char* kNearFall = "near-fall";
+    static constexpr const char* kFall = "fall";
 
     const std::vector<VocabularyEntry>& entries() const { return entries_; }
     bool contains(const std::string& value) const;

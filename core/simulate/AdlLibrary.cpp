@@ -1,9 +1,12 @@
 #include "core/simulate/AdlLibrary.h"
 
+#include "core/simulate/BalanceLoss.h"
+
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
-#include <set>
+#include <map>
 #include <stdexcept>
 
 namespace inertialab {
@@ -276,67 +279,6 @@ void climbStairs(MotionBuilder& b)
     (void)m;
 }
 
-/// A near-fall from standing (Maidan 2014; Handelzalts 2019: trunk angular velocity peaks of
-/// 100-250 deg/s within a few hundred ms, a rapid recovery step, upright again within 1-2 s).
-/// Forward (a trip): trunk and pelvis pitch forward, the arms fling forward and up, the right
-/// foot steps ahead. Backward (a slip): the trunk tips back, the arms reach forward, the left
-/// foot steps back. Then back to upright where the step ended, a still moment, and two slow
-/// steps back to the start.
-void nearFall(MotionBuilder& b, std::mt19937_64& rng)
-{
-    const BodyModel& m = b.model();
-    const Posture stand = b.current();
-    const double h = stand[Dof::Heading];
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const bool forward = unit(rng) < 0.65;
-    const double pitchDeg = 25.0 + 15.0 * unit(rng); // trunk in the world, deg
-    const double lossS = 0.30 + 0.15 * unit(rng);    // losing balance, s
-    const double stepM = forward ? 0.35 + 0.2 * unit(rng) : -(0.25 + 0.1 * unit(rng));
-    const double uprightS = 0.9 + 0.6 * unit(rng);
-
-    Posture lost = stand;
-    const double sign = forward ? 1.0 : -1.0;
-    lost[Dof::PelvisPitch] = sign * 0.35 * pitchDeg * kDeg;
-    lost[Dof::TrunkFlex] = sign * 0.65 * pitchDeg * kDeg;
-    lost[Dof::HeadFlex] = -sign * 10 * kDeg;
-    lost[Dof::RShoulderFlex] = lost[Dof::LShoulderFlex] = (forward ? 75 : 55) * kDeg;
-    lost[Dof::RShoulderAbd] = lost[Dof::LShoulderAbd] = 20 * kDeg;
-    lost[Dof::RElbowFlex] = lost[Dof::LElbowFlex] = 25 * kDeg;
-    if (forward) {
-        lost[Dof::RHipFlex] = 30 * kDeg; // the tripped foot comes through
-        lost[Dof::RKneeFlex] = 45 * kDeg;
-    } else {
-        lost[Dof::LHipFlex] = -20 * kDeg;
-        lost[Dof::LKneeFlex] = 20 * kDeg;
-    }
-    lost[Dof::RootX] = stand[Dof::RootX] + 0.25 * stepM * std::cos(h);
-    lost[Dof::RootY] = stand[Dof::RootY] + 0.25 * stepM * std::sin(h);
-    lost[Dof::RootZ] = stand[Dof::RootZ] - 0.04;
-    b.moveTo(lost, lossS, "near-fall: loss of balance");
-
-    Posture step = lost;
-    step[Dof::RootX] = stand[Dof::RootX] + stepM * std::cos(h);
-    step[Dof::RootY] = stand[Dof::RootY] + stepM * std::sin(h);
-    step[Dof::PelvisPitch] *= 0.6;
-    step[Dof::TrunkFlex] *= 0.7;
-    if (forward) {
-        step[Dof::RHipFlex] = 35 * kDeg;
-        step[Dof::RKneeFlex] = 10 * kDeg;
-        step[Dof::LHipFlex] = -15 * kDeg;
-    } else {
-        step[Dof::LHipFlex] = -25 * kDeg;
-        step[Dof::LKneeFlex] = 5 * kDeg;
-        step[Dof::RHipFlex] = 15 * kDeg;
-    }
-    b.moveTo(step, 0.35, "near-fall: recovery step");
-
-    const Posture upright = Posture::standing(m, step[Dof::RootX], step[Dof::RootY], h)
-                                .plantedAt(m, step[Dof::RootX], step[Dof::RootY], 0.0);
-    b.moveTo(upright, uprightS, "near-fall: back to upright");
-    b.hold(1.0, "stand still after the near-fall");
-    b.moveTo(stand, 2.0, "step back to the start", Gait::Walk);
-}
-
 /// Normalises the heading of the current key to (-pi, pi] without moving: the last key of a
 /// turn may sit at 2 pi, and the next blend must start from the equivalent angle.
 void wrapHeading(MotionBuilder& b)
@@ -346,6 +288,32 @@ void wrapHeading(MotionBuilder& b)
     if (h != p[Dof::Heading]) {
         p[Dof::Heading] = h;
         b.moveTo(p, 0.0, "rest");
+    }
+}
+
+/// One repetition of ADL 2-9, from its rest pose back to it.
+void appendRepetition(MotionBuilder& b, int adl)
+{
+    switch (adl) {
+    case 2:
+        sitDown(b);
+        b.hold(2.0, "sit still");
+        standUpFromChair(b);
+        break;
+    case 3: tieShoes(b); break;
+    case 4:
+        walkTurnBack(b, 4.0);
+        wrapHeading(b);
+        break;
+    case 5: pickUpBall(b); break;
+    case 6: reachWith(b, reachingForward(), "forward"); break;
+    case 7: reachWith(b, reachingUp(), "upward"); break;
+    case 8: stepOnStool(b); break;
+    case 9:
+        climbStairs(b);
+        wrapHeading(b);
+        break;
+    default: throw std::out_of_range("ADL numbers are 1 to 10");
     }
 }
 
@@ -381,22 +349,45 @@ ProceduralMotion AdlLibrary::build(int adl, const BodyModel& m, double leadInS,
     const double rest = protocol.restBetweenS;
     const Posture stand = Posture::standing(m);
 
-    if (nearFalls.count > 0 && (adl == 3 || adl == 10)) {
-        throw std::invalid_argument(adl == 3 ? "ADL 3 rests seated; near-falls are simulated "
-                                               "from standing (ADLs 1, 2 and 4-9)"
+    const int events = nearFalls.count + nearFalls.falls;
+    if (events > 0 && (adl == 3 || adl == 10)) {
+        throw std::invalid_argument(adl == 3 ? "ADL 3 rests seated; near-falls and falls are "
+                                               "simulated from standing (ADLs 1, 2 and 4-9)"
                                              : "ADL 10 has no rests between repetitions for "
-                                               "near-falls; use ADLs 1, 2 or 4-9");
+                                               "near-falls or falls; use ADLs 1, 2 or 4-9");
     }
-    if (nearFalls.count > reps) {
-        throw std::invalid_argument("at most one near-fall per repetition (" +
+    if (events > reps) {
+        throw std::invalid_argument("at most one near-fall or fall per repetition (" +
                                     std::to_string(reps) + ")");
     }
-    // The repetitions whose rest starts with a near-fall: spread evenly.
-    std::set<int> withNearFall;
-    for (int k = 0; k < nearFalls.count; ++k) {
-        withNearFall.insert(1 + static_cast<int>((k + 0.5) * reps / nearFalls.count));
-    }
+    // The repetitions whose rest starts with an event: spread evenly; which of them are falls,
+    // and every event's kind, drawn from the seed.
     std::mt19937_64 rng(nearFalls.seed);
+    std::vector<bool> isFall(static_cast<std::size_t>(events), false);
+    std::fill(isFall.begin(), isFall.begin() + nearFalls.falls, true);
+    std::shuffle(isFall.begin(), isFall.end(), rng);
+    std::map<int, bool> eventAt; // repetition -> a fall?
+    for (int k = 0; k < events; ++k) {
+        eventAt[1 + static_cast<int>((k + 0.5) * reps / events)] =
+            isFall[static_cast<std::size_t>(k)];
+    }
+    auto balanceLoss = [&](MotionBuilder& b, int r) {
+        const auto it = eventAt.find(r);
+        if (it == eventAt.end()) {
+            return;
+        }
+        const BalanceLossKind kind = kAllBalanceLossKinds[std::uniform_int_distribution<std::size_t>(
+            0, kAllBalanceLossKinds.size() - 1)(rng)];
+        const Posture before = b.current();
+        if (it->second) {
+            BalanceLoss::appendFall(b, kind, 3.0, rng);
+            BalanceLoss::appendGetUp(b, before[Dof::Heading]);
+        } else {
+            BalanceLoss::appendNearFall(b, kind, rng);
+            b.hold(1.0, "stand still after the near-fall");
+        }
+        b.moveTo(before, 2.0, "step back to the start", Gait::Walk);
+    };
 
     if (adl == 10) {
         MotionBuilder b(m, stand);
@@ -439,38 +430,87 @@ ProceduralMotion AdlLibrary::build(int adl, const BodyModel& m, double leadInS,
         switch (adl) {
         case 1:
             getUpFromLying(b);
-            if (withNearFall.count(r) > 0) {
-                nearFall(b, rng); // standing, before lying down again
-            }
+            balanceLoss(b, r); // standing, before lying down again
             b.hold(rest, "stand still");
             lieDown(b);
             break;
-        case 2:
-            sitDown(b);
-            b.hold(2.0, "sit still");
-            standUpFromChair(b);
-            break;
-        case 3: tieShoes(b); break;
-        case 4:
-            walkTurnBack(b, 4.0);
-            wrapHeading(b);
-            break;
-        case 5: pickUpBall(b); break;
-        case 6: reachWith(b, reachingForward(), "forward"); break;
-        case 7: reachWith(b, reachingUp(), "upward"); break;
-        case 8: stepOnStool(b); break;
-        case 9:
-            climbStairs(b);
-            wrapHeading(b);
-            break;
-        default: throw std::out_of_range("ADL numbers are 1 to 10");
+        default: appendRepetition(b, adl); break;
         }
-        if (adl != 1 && withNearFall.count(r) > 0) {
-            nearFall(b, rng);
+        if (adl != 1) {
+            balanceLoss(b, r);
         }
         b.hold(r == reps ? 3.0 : rest, r == reps ? "still" : "rest");
     }
     return b.build(description);
+}
+
+} // namespace inertialab
+
+namespace inertialab {
+
+ProceduralMotion AdlLibrary::buildTrial(const TrialPlan& plan, const BodyModel& m, double leadInS)
+{
+    if (plan.adl < 0 || plan.adl > 9) {
+        throw std::out_of_range("trials hold ADLs 1 to 9, or 0 for standing quietly");
+    }
+    std::mt19937_64 rng(plan.seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double total = 15.0 + 5.0 * unit(rng) + leadInS - 1.0; // s, the trial's length
+    const Posture stand = Posture::standing(m);
+    std::string description;
+    Posture start = stand;
+    if (plan.event == TrialEvent::None && plan.adl == 1) {
+        start = supine(m);
+    } else if (plan.event == TrialEvent::None && plan.adl == 3) {
+        start = seated(m);
+    }
+    MotionBuilder b(m, start);
+    b.hold(leadInS, "still");
+    if (plan.event == TrialEvent::None) {
+        if (plan.adl == 0) {
+            description = "standing quietly";
+        } else {
+            description = "ADL " + std::to_string(plan.adl) + ": " + name(plan.adl);
+            if (plan.adl == 1) {
+                getUpFromLying(b);
+            } else {
+                appendRepetition(b, plan.adl);
+            }
+        }
+    } else {
+        const BalanceLossKind kind =
+            plan.kind ? *plan.kind
+                      : kAllBalanceLossKinds[std::uniform_int_distribution<std::size_t>(
+                            0, kAllBalanceLossKinds.size() - 1)(rng)];
+        const bool fall = plan.event == TrialEvent::Fall;
+        description = std::string(fall ? "a fall" : "a near-fall") + " (" +
+                      std::string(toKey(kind)) + ")";
+        // Trips, slips and missteps happen while walking; a sideways loss half the time.
+        if (kind != BalanceLossKind::Lateral || unit(rng) < 0.5) {
+            const double metres = 1.5 + 1.5 * unit(rng);
+            Posture ahead = stand;
+            ahead[Dof::RootX] += metres;
+            b.moveTo(ahead, metres / 0.85, "walk forward", Gait::Walk);
+        } else {
+            b.hold(0.5 + 1.5 * unit(rng), "stand still");
+        }
+        if (fall) {
+            BalanceLoss::appendFall(b, kind, 1.0, rng);
+        } else {
+            BalanceLoss::appendNearFall(b, kind, rng);
+            if (unit(rng) < 0.5) {
+                b.hold(1.0, "stand still after the near-fall");
+                Posture on = b.current();
+                on[Dof::RootX] += 1.5;
+                b.moveTo(on, 1.5 / 0.85, "walk on", Gait::Walk);
+            }
+        }
+    }
+    if (b.time() < total) {
+        const bool lying = plan.event == TrialEvent::Fall;
+        b.hold(total - b.time(), lying ? "lying after the fall" : "still");
+    }
+    return b.build("trial: " + description);
 }
 
 } // namespace inertialab

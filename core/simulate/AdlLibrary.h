@@ -1,19 +1,40 @@
 #pragma once
 
 #include "core/session/SessionManifest.h"
+#include "core/simulate/BalanceLoss.h"
 #include "core/simulate/ProceduralMotion.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace inertialab {
 
-/// Near-falls to add: a trip forward or a slip backward, then a recovery step and back to
-/// upright, each at the start of a rest between repetitions (spread over the session), the
-/// person standing. Every phase of one is labelled "near-fall: ...". The seed varies their
-/// direction, size and speed.
+/// Near-falls and falls to add (BalanceLoss: trips, slips, missteps, sideways losses), each at
+/// the start of a rest between repetitions (spread over the session), the person standing. A
+/// near-fall recovers and steps back to the start; after a fall the person lies 3 s, gets up
+/// and walks back. Phases are labelled "near-fall: <kind>: ..." and "fall: <kind>: ...". The
+/// seed draws which are falls, the kinds, sizes and speeds.
 struct NearFallPlan {
-    int count = 0;
+    int count = 0; ///< near-falls
+    std::uint64_t seed = 1;
+    int falls = 0;
+};
+
+/// What a short laboratory trial holds.
+enum class TrialEvent {
+    None,     ///< an ordinary activity only
+    NearFall, ///< a loss of balance with recovery
+    Fall,     ///< a loss of balance ending on the floor
+};
+
+/// A short trial as laboratories record them (15-20 s, the recording started while the person
+/// already stands, about a second before they move): a few steps of walking (or standing) and
+/// the event, then standing, walking on or lying to the end; or one repetition of an ADL.
+struct TrialPlan {
+    TrialEvent event = TrialEvent::NearFall;
+    std::optional<BalanceLossKind> kind; ///< drawn from the seed when empty
+    int adl = 0; ///< for TrialEvent::None: 1-9, or 0 for standing quietly
     std::uint64_t seed = 1;
 };
 
@@ -24,7 +45,6 @@ class AdlLibrary {
 public:
     static constexpr int kCount = 10;
 
-    static constexpr const char* kNearFallPhasePrefix = "near-fall";
 
     static std::string name(int adl);
     /// Throws std::out_of_range for adl outside 1..10, std::invalid_argument for near-falls an
@@ -32,6 +52,10 @@ public:
     static ProceduralMotion build(int adl, const BodyModel& model, double leadInS,
                                   const ManifestProtocol& protocol = {},
                                   const NearFallPlan& nearFalls = {});
+    /// A short trial: `leadInS` still (the nodes starting and about a second of standing), then
+    /// the plan, 15-20 s in all. Throws std::out_of_range for an ADL outside 0..9.
+    static ProceduralMotion buildTrial(const TrialPlan& plan, const BodyModel& model,
+                                       double leadInS);
 };
 
 } // namespace inertialab

@@ -6,11 +6,13 @@
 #include <cassert>
 #include <cmath>
 #include <numbers>
+#include <random>
 
 namespace inertialab {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+constexpr double kMaxDelayS = 0.6; ///< the longest onset stagger, s
 
 /// Walking speed of a minimum-jerk blend relative to its peak (30u^2(1-u)^2 / 1.875), in [0, 1].
 double relativeSpeed(double u)
@@ -52,28 +54,62 @@ void addGait(Posture& p, Gait gait, double phase, double amplitude)
 /// The postural adjustment's peak excursion per DOF, rad: a weight shift (pelvis, trunk, hips,
 /// knees, ankles) with the head and arms following. Peak rates are a few to ~10 deg/s, so every
 /// segment leaves rest when the movement starts, as in people, not only the prime movers.
-void addPosturalAdjustment(Posture& p, double u)
+/// `u(dof)`: the adjustment's progress for that DOF in [0, 1] (the segments' onsets may differ).
+template <typename Progress> void addPosturalAdjustment(Posture& p, const Progress& u)
 {
     constexpr double kDeg = kPi / 180.0;
-    const double s = std::sin(kPi * std::clamp(u, 0.0, 1.0));
-    const double w = s * s * kDeg;
-    p[Dof::PelvisPitch] += 5.0 * w;
-    p[Dof::PelvisRoll] += 4.0 * w;
-    p[Dof::TrunkFlex] += 2.0 * w;
-    p[Dof::TrunkLateral] -= 2.5 * w;
-    p[Dof::HeadFlex] += 4.0 * w;
-    p[Dof::RShoulderFlex] += 4.0 * w;
-    p[Dof::RShoulderAbd] += 9.0 * w;
-    p[Dof::LShoulderFlex] += 4.0 * w;
-    p[Dof::LShoulderAbd] += 9.0 * w;
-    p[Dof::RElbowFlex] += 8.0 * w;
-    p[Dof::LElbowFlex] += 8.0 * w;
-    p[Dof::RHipFlex] += 9.0 * w;
-    p[Dof::LHipFlex] += 9.0 * w;
-    p[Dof::RKneeFlex] += 12.0 * w;
-    p[Dof::LKneeFlex] += 12.0 * w;
-    p[Dof::RAnkleFlex] += 6.0 * w;
-    p[Dof::LAnkleFlex] += 6.0 * w;
+    auto add = [&](Dof d, double peakDeg) {
+        const double s = std::sin(kPi * std::clamp(u(d), 0.0, 1.0));
+        p[d] += peakDeg * s * s * kDeg;
+    };
+    add(Dof::PelvisPitch, 5.0);
+    add(Dof::PelvisRoll, 4.0);
+    add(Dof::TrunkFlex, 2.0);
+    add(Dof::TrunkLateral, -2.5);
+    add(Dof::HeadFlex, 4.0);
+    add(Dof::RShoulderFlex, 4.0);
+    add(Dof::RShoulderAbd, 9.0);
+    add(Dof::LShoulderFlex, 4.0);
+    add(Dof::LShoulderAbd, 9.0);
+    add(Dof::RElbowFlex, 8.0);
+    add(Dof::LElbowFlex, 8.0);
+    add(Dof::RHipFlex, 9.0);
+    add(Dof::LHipFlex, 9.0);
+    add(Dof::RKneeFlex, 12.0);
+    add(Dof::LKneeFlex, 12.0);
+    add(Dof::RAnkleFlex, 6.0);
+    add(Dof::LAnkleFlex, 6.0);
+}
+
+/// The body group a DOF moves: 0 root and pelvis, 1 trunk, 2 head, 3 right arm, 4 left arm,
+/// 5 right leg, 6 left leg.
+std::size_t groupOf(std::size_t dof)
+{
+    switch (static_cast<Dof>(dof)) {
+    case Dof::TrunkFlex:
+    case Dof::TrunkLateral:
+    case Dof::TrunkTwist: return 1;
+    case Dof::HeadFlex: return 2;
+    case Dof::RShoulderFlex:
+    case Dof::RShoulderAbd:
+    case Dof::RShoulderRot:
+    case Dof::RElbowFlex: return 3;
+    case Dof::LShoulderFlex:
+    case Dof::LShoulderAbd:
+    case Dof::LShoulderRot:
+    case Dof::LElbowFlex: return 4;
+    case Dof::RHipFlex:
+    case Dof::RHipAbd:
+    case Dof::RHipRot:
+    case Dof::RKneeFlex:
+    case Dof::RAnkleFlex: return 5;
+    case Dof::LHipFlex:
+    case Dof::LHipAbd:
+    case Dof::LHipRot:
+    case Dof::LKneeFlex:
+    case Dof::LAnkleFlex: return 6;
+    default: return 0;
+    }
 }
 
 } // namespace
@@ -112,13 +148,20 @@ Posture ProceduralMotion::blended(double t) const
                                        [](double v, const Key& k) { return v < k.time; });
     const Key& b = *next;
     const Key& a = *(next - 1);
+    const auto ka = static_cast<std::size_t>(next - 1 - keys_.begin());
     const double span = b.time - a.time;
-    const double u = span > 0.0 ? (t - a.time) / span : 1.0;
-    const double s = minimumJerk(u);
+    // Each DOF's progress through the blend, after its group's onset delay.
+    auto progress = [&](std::size_t dof) {
+        const double d = delayOf(ka, dof);
+        return span > d ? std::clamp((t - a.time - d) / (span - d), 0.0, 1.0) : 1.0;
+    };
     Posture p;
     for (std::size_t i = 0; i < kDofCount; ++i) {
-        p.dof[i] = a.posture.dof[i] + (b.posture.dof[i] - a.posture.dof[i]) * s;
+        p.dof[i] = a.posture.dof[i] + (b.posture.dof[i] - a.posture.dof[i]) *
+                                          minimumJerk(progress(i));
     }
+    const double u = progress(static_cast<std::size_t>(Dof::RootX)); // the gait follows the root
+    const double s = minimumJerk(u);
     if (a.gaitToNext != Gait::None) {
         double cycles = 0.0;
         if (a.gaitToNext == Gait::Turn) {
@@ -137,16 +180,48 @@ Posture ProceduralMotion::blended(double t) const
     for (auto k = next - 1;; --k) {
         if (k->fromRest) {
             const double since = t - k->time;
-            if (since < kPosturalAdjustmentS) {
-                addPosturalAdjustment(p, since / kPosturalAdjustmentS);
-            }
+            const auto key = static_cast<std::size_t>(k - keys_.begin());
+            addPosturalAdjustment(p, [&](Dof d) {
+                return (since - delayOf(key, static_cast<std::size_t>(d))) /
+                       kPosturalAdjustmentS;
+            });
             break;
         }
-        if (k == keys_.begin() || t - k->time >= kPosturalAdjustmentS) {
+        if (k == keys_.begin() || t - k->time >= kPosturalAdjustmentS + kMaxDelayS) {
             break;
         }
     }
     return p;
+}
+
+void ProceduralMotion::setOnsetStagger(double maxS, std::uint64_t seed)
+{
+    onsetDelays_.assign(keys_.size(), {});
+    if (!(maxS > 0.0)) {
+        onsetDelays_.clear();
+        return;
+    }
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> delay(0.0, std::min(maxS, kMaxDelayS));
+    for (std::size_t k = 0; k + 1 < keys_.size(); ++k) {
+        if (!keys_[k].fromRest) {
+            continue;
+        }
+        const double limit = 0.25 * (keys_[k + 1].time - keys_[k].time);
+        auto& d = onsetDelays_[k];
+        for (double& g : d) {
+            g = delay(rng);
+        }
+        const double first = *std::min_element(d.begin(), d.end());
+        for (double& g : d) {
+            g = std::min(g - first, limit); // one group sets off on time
+        }
+    }
+}
+
+double ProceduralMotion::delayOf(std::size_t key, std::size_t dof) const
+{
+    return onsetDelays_.empty() ? 0.0 : onsetDelays_[key][groupOf(dof)];
 }
 
 BodyPose ProceduralMotion::pose(double t) const

@@ -4,6 +4,8 @@
 #include "core/simulate/PosturalSway.h"
 #include "core/simulate/Posture.h"
 
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,10 +52,21 @@ public:
     Posture posture(double t) const;
     /// Sway laid over every posture (none by default: the thesis's still subject).
     void setSway(std::optional<PosturalSway> sway) { sway_ = std::move(sway); }
+    /// Segments start each movement from rest at different moments, as people's do (0.25-0.45 s
+    /// apart in the laboratory trials of issue 19): for every blend that leaves rest, the
+    /// pelvis, trunk, head, each arm and each leg set off after their own delay, drawn in
+    /// [0, maxS] (at most a quarter of the blend, which still ends on time, so a late segment
+    /// moves at most 1.8 times as briskly). 0 (the default): all
+    /// together.
+    void setOnsetStagger(double maxS, std::uint64_t seed);
 
 private:
     Posture blended(double t) const; ///< the keys' blend, gait and postural adjustments
+    /// DOF i's delay at the blend starting at key k, s (0 without a stagger).
+    double delayOf(std::size_t key, std::size_t dof) const;
     std::vector<Key> keys_;
+    /// Per key, per body group (pelvis and root, trunk, head, arms, legs): onset delay, s.
+    std::vector<std::array<double, 7>> onsetDelays_;
     std::optional<PosturalSway> sway_;
     std::string description_;
     BodyModel model_;

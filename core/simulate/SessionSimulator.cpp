@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include "core/calibration/CalibrationEstimator.h"
 #include "core/io/AtomicFile.h"
+#include "core/io/ConsensysWriter.h"
 #include "core/io/ShimmerCsvWriter.h"
 #include "core/simulate/AdlLibrary.h"
 #include "core/simulate/BvhMotion.h"
@@ -130,6 +131,18 @@ double SessionSimulator::leadInS(const std::vector<SimulatedNode>& nodes)
     return std::max(5.0, lastStart + 1.0) + 5.0;
 }
 
+double SessionSimulator::leadIn(const std::vector<SimulatedNode>& nodes) const
+{
+    if (!options_.trial) {
+        return leadInS(nodes);
+    }
+    double lastStart = 0.0;
+    for (const SimulatedNode& n : nodes) {
+        lastStart = std::max(lastStart, n.clock.startS);
+    }
+    return lastStart + options_.trialQuietS;
+}
+
 std::unique_ptr<MotionSource> SessionSimulator::makeMotion(double leadInS) const
 {
     const BodyModel model(options_.lengths);
@@ -139,11 +152,20 @@ std::unique_ptr<MotionSource> SessionSimulator::makeMotion(double leadInS) const
     }
     ManifestProtocol protocol;
     protocol.repetitions = options_.repetitions;
-    auto motion = std::make_unique<ProceduralMotion>(AdlLibrary::build(
-        options_.adl, model, leadInS, protocol, {options_.nearFalls, options_.seed * 7919 + 17}));
+    std::unique_ptr<ProceduralMotion> motion;
+    if (options_.trial) {
+        TrialPlan plan = *options_.trial;
+        plan.seed = streamSeed(options_.seed, 9);
+        motion = std::make_unique<ProceduralMotion>(AdlLibrary::buildTrial(plan, model, leadInS));
+    } else {
+        motion = std::make_unique<ProceduralMotion>(
+            AdlLibrary::build(options_.adl, model, leadInS, protocol,
+                              {options_.nearFalls, options_.seed * 7919 + 17, options_.falls}));
+    }
     if (options_.sway) {
         motion->setSway(PosturalSway(options_.swayParams, streamSeed(options_.seed, 7)));
     }
+    motion->setOnsetStagger(options_.onsetStaggerS, streamSeed(options_.seed, 8));
     return motion;
 }
 
@@ -207,6 +229,38 @@ void SessionSimulator::writeStaticRecording(const std::filesystem::path& file, d
     writer.close();
 }
 
+void SessionSimulator::writeConsensys(const SimulatedNode& n, const std::filesystem::path& file) const
+{
+    // What Consensys exports: the counts in physical units through the unit's own calibration
+    // (its true levels), every sample stamped by the one clock the nodes share.
+    const NodeErrorModel& e = n.errors;
+    CalibratedStream s;
+    std::vector<std::int64_t> stamps;
+    s.reserve(n.raw.size());
+    stamps.reserve(n.raw.size());
+    std::size_t dropped = 0;
+    for (std::size_t k = 0; k < n.ideal.size(); ++k) {
+        if (dropped < n.dropped.size() && n.dropped[dropped] == k) {
+            ++dropped;
+            continue;
+        }
+        const AdcSample& c = n.raw.adc[k - dropped];
+        Eigen::Vector3d acc;
+        Eigen::Vector3d gyr;
+        for (int a = 0; a < 3; ++a) {
+            const auto i = static_cast<std::size_t>(a);
+            acc[a] = (c[i] - e.accelZero[i]) * e.accelGPerCount[i] * kStandardGravity;
+            gyr[a] = (c[3 + i] - e.gyroZero[i]) / e.gyroCountsPerDegS[i] * std::numbers::pi / 180.0;
+        }
+        const double t = n.clock.timeOf(k);
+        s.time.push_back(static_cast<TimeNs>(std::llround((t - n.clock.timeOf(0)) * 1e9)));
+        s.acc.push_back(acc);
+        s.gyr.push_back(gyr);
+        stamps.push_back(options_.unixStartMs * 1'000'000 + std::llround(t * 1e9));
+    }
+    ConsensysWriter::write(s, stamps, "Shimmer_" + std::to_string(1000 + n.id), file);
+}
+
 double SessionSimulator::write(const std::filesystem::path& folder, const Progress& progress) const
 {
     auto say = [&](const std::string& what) {
@@ -221,7 +275,8 @@ double SessionSimulator::write(const std::filesystem::path& folder, const Progre
 
     // Calibration: each unit on the table in six poses, as in thesis 5.1, then our estimator.
     std::vector<NodeCalibration> calibrations(nodes.size(), NodeCalibration::factory());
-    if (options_.calibrationRecordings) {
+    const bool consensys = options_.format == SimulationOptions::Format::Consensys;
+    if (options_.calibrationRecordings && !consensys) {
         std::filesystem::create_directories(folder / "calibration");
         const NodeOrientationMotion table = NodeOrientationMotion::sixPoses();
         for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -255,8 +310,8 @@ double SessionSimulator::write(const std::filesystem::path& folder, const Progre
         const NodeErrorModel& e = nodes[i].errors;
         const NodeCalibration& c = calibrations[i];
         const Eigen::Vector3d turnOn = e.gyroBiasRadS() * 180.0 / std::numbers::pi;
-        Eigen::Vector3d biasDegS;
-        for (int a = 0; a < 3; ++a) {
+        Eigen::Vector3d biasDegS = turnOn; // Consensys calibrates with the unit's true levels
+        for (int a = 0; a < 3 && !consensys; ++a) {
             // What the node reads at rest, through its calibration file (eq 5.2).
             const double restCounts = e.gyroZero[a] + turnOn[a] * e.gyroCountsPerDegS[a];
             biasDegS[a] = (restCounts - c.gyroZero[a]) / c.gyroCountsPerDegS[a];
@@ -264,7 +319,7 @@ double SessionSimulator::write(const std::filesystem::path& folder, const Progre
         nodes[i].gyroBiasAtStartRadS = biasDegS * std::numbers::pi / 180.0;
     }
 
-    const double leadIn = leadInS(nodes);
+    const double leadIn = this->leadIn(nodes);
     const std::unique_ptr<MotionSource> motion = makeMotion(leadIn);
     say("simulating " + motion->description());
 
@@ -328,8 +383,13 @@ double SessionSimulator::write(const std::filesystem::path& folder, const Progre
     }
     manifest.protocol.description =
         motion->description() + " (simulated, seed " + std::to_string(options_.seed) + ")";
-    manifest.protocol.nodeStartStillS = leadIn - 5.0;
-    manifest.protocol.repetitions = options_.adl == 10 || options_.bvh ? 1 : options_.repetitions;
+    manifest.protocol.nodeStartStillS = options_.trial ? leadIn - options_.trialQuietS : leadIn - 5.0;
+    manifest.protocol.zeroErrorStillS = options_.trial ? options_.trialQuietS : 5.0;
+    manifest.protocol.repetitions =
+        options_.adl == 10 || options_.bvh || options_.trial ? 1 : options_.repetitions;
+    if (options_.trial) {
+        manifest.protocol.adl.reset();
+    }
 
     double firstStart = 1e9;
     std::int64_t firstSlot = std::numeric_limits<std::int64_t>::max();
@@ -340,13 +400,17 @@ double SessionSimulator::write(const std::filesystem::path& folder, const Progre
     json truthNodes = json::array();
     for (const SimulatedNode& n : nodes) {
         const std::string data = "nodes/node" + std::to_string(n.id) + ".csv";
-        ShimmerCsvWriter::write(n.raw, folder / data);
+        if (consensys) {
+            writeConsensys(n, folder / data);
+        } else {
+            ShimmerCsvWriter::write(n.raw, folder / data);
+        }
         ManifestNode entry;
         entry.id = n.id;
         entry.serial = "SIM-" + std::to_string(options_.seed) + "-" + std::to_string(n.id);
         entry.location = n.location;
         entry.dataFile = data;
-        if (options_.calibrationRecordings) {
+        if (options_.calibrationRecordings && !consensys) {
             entry.calibrationFile = "calibration/node" + std::to_string(n.id) + ".json";
         }
         manifest.nodes.push_back(entry);

@@ -2,6 +2,7 @@
 
 #include "core/io/RawStream.h"
 #include "core/io/SegmentLengths.h"
+#include "core/simulate/AdlLibrary.h"
 #include "core/session/SessionManifest.h"
 #include "core/simulate/IdealSample.h"
 #include "core/simulate/MotionSource.h"
@@ -38,8 +39,25 @@ struct SimulationOptions {
     bool calibrationRecordings = true; ///< simulate each node's calibration and estimate it
     double backPitchDeg = 15.0;        ///< back node pitched against the spine (6.3.2)
     int nearFalls = 0; ///< stumbles with recovery added to the ADL (AdlLibrary::NearFalls)
+    int falls = 0;     ///< falls (then getting up) added to the ADL
     bool sway = false; ///< postural sway while "still" (PosturalSway; procedural ADLs only)
     PosturalSwayParams swayParams;
+    double onsetStaggerS = 0.0; ///< segments set off up to this far apart, s (procedural only)
+    /// A short laboratory trial instead of the protocol's ADL (AdlLibrary::buildTrial): the
+    /// activity starts `trialQuietS` after the last node.
+    std::optional<TrialPlan> trial;
+    double trialQuietS = 1.0;
+    /// Node files as SHIMMER SD logs (raw counts, free-running counters) or as a Shimmer
+    /// Consensys export (physical units, every sample stamped by one clock, Unix ms).
+    enum class Format { ShimmerCsv, Consensys } format = Format::ShimmerCsv;
+    std::int64_t unixStartMs = 1'700'000'000'000; ///< Consensys: the clock at session time 0
+
+    /// Sway and onset stagger on: a subject who moves like people (docs/simulator.md).
+    void makeRealistic()
+    {
+        sway = true;
+        onsetStaggerS = 0.5;
+    }
 };
 
 /// One simulated node: how it was strapped, clocked and how wrong it is, and what it logged.
@@ -70,6 +88,8 @@ public:
     /// Still time before the activity: until every node runs (at least 5 s), then the 5 s
     /// zero-error window (thesis 5.4).
     static double leadInS(const std::vector<SimulatedNode>& nodes);
+    /// leadInS, or for a short trial `trialQuietS` after the last node starts.
+    double leadIn(const std::vector<SimulatedNode>& nodes) const;
     /// The motion the options describe (procedural ADL or BVH clip), with the lead-in.
     std::unique_ptr<MotionSource> makeMotion(double leadInS) const;
     /// Records the motion with planned nodes until the motion ends: fills ideal, raw and
@@ -90,6 +110,7 @@ public:
     const SimulationOptions& options() const { return options_; }
 
 private:
+    void writeConsensys(const SimulatedNode& node, const std::filesystem::path& file) const;
     SimulationOptions options_;
 };
 

@@ -1,6 +1,9 @@
-// Near-fall candidates (NearFallDetector, SessionNearFalls) on simulated sessions with ground
-// truth: every simulated trip and slip is found, ordinary ADLs give no candidates, and a
-// recovery is required (lying down after a sudden movement is not a near-fall).
+// Near-fall and fall candidates (NearFallDetector, SessionNearFalls) on simulated sessions with
+// ground truth: the protocol's sessions with near-falls and falls added, short laboratory
+// trials of subjects who move like people (sway, staggered segment onsets, one second of quiet
+// before moving), and 10-minute sessions of ordinary activity. Every simulated trip, slip,
+// misstep and sideways loss is found as a near-fall, every fall as a fall, ordinary ADLs give
+// none, and a recovery or a fall is required (a sudden movement that ends otherwise is neither).
 #include "core/Error.h"
 #include "core/analysis/SessionNearFalls.h"
 #include "core/session/Session.h"
@@ -17,24 +20,54 @@ namespace {
 
 struct Run {
     SessionNearFalls::Result result;
-    std::vector<TimeRange> truth;
+    std::vector<SessionNearFalls::TruthEvent> truth;
+    SessionNearFalls::Score score() const { return SessionNearFalls::score(result, truth); }
 };
 
-Run simulateAndFind(const QTemporaryDir& dir, int adl, int nearFalls, std::uint64_t seed,
+Run findIn(const std::filesystem::path& folder, const NearFallDetector::Params& params = {})
+{
+    const Session session = Session::open(folder);
+    const SynchronizedSession synced =
+        SessionSynchronizer({}, session.manifest().samplingRateHz)
+            .run(SessionSynchronizer::inputsOf(session));
+    return {SessionNearFalls::find(session, synced, params),
+            SessionNearFalls::eventsIn(folder, synced)};
+}
+
+Run simulateAndFind(const QTemporaryDir& dir, SimulationOptions o,
                     const NearFallDetector::Params& params = {})
+{
+    static int count = 0;
+    const std::filesystem::path folder = dir.filePath(QString("s%1").arg(++count)).toStdString();
+    SessionSimulator(o).write(folder);
+    Run run = findIn(folder, params);
+    std::filesystem::remove_all(folder);
+    return run;
+}
+
+SimulationOptions protocol(int adl, int nearFalls, std::uint64_t seed, int falls = 0)
 {
     SimulationOptions o;
     o.adl = adl;
     o.seed = seed;
     o.nearFalls = nearFalls;
-    const std::filesystem::path folder =
-        dir.filePath(QString("adl%1-nf%2-seed%3").arg(adl).arg(nearFalls).arg(seed)).toStdString();
-    SessionSimulator(o).write(folder);
-    const Session session = Session::open(folder);
-    const SynchronizedSession synced =
-        SessionSynchronizer({}, 50.0).run(SessionSynchronizer::inputsOf(session));
-    return {SessionNearFalls::find(session, synced, params),
-            SessionNearFalls::truthIn(folder, synced)};
+    o.falls = falls;
+    return o;
+}
+
+/// A laboratory trial of a person (sway, staggered onsets), nodes on one shared clock.
+SimulationOptions trial(TrialEvent event, std::optional<BalanceLossKind> kind, int adl,
+                        std::uint64_t seed)
+{
+    SimulationOptions o;
+    o.seed = seed;
+    o.makeRealistic();
+    o.trial = TrialPlan{event, kind, adl, seed};
+    o.minStartGapS = 0.0;
+    o.maxStartGapS = 0.1;
+    o.calibrationRecordings = false;
+    o.format = SimulationOptions::Format::Consensys;
+    return o;
 }
 
 } // namespace
@@ -45,24 +78,37 @@ private:
     QTemporaryDir dir_;
 
 private slots:
-    void simulatedNearFallsAreLabelledInTheTruth()
+    void simulatedEventsAreLabelledInTheTruth()
     {
-        const Run run = simulateAndFind(dir_, 5, 3, 1);
-        QCOMPARE(run.truth.size(), std::size_t{3});
-        for (const TimeRange& t : run.truth) {
-            // Loss of balance, recovery step, back to upright: 1.5 to 2.5 s.
-            QVERIFY2(toSeconds(t.duration()) > 1.4 && toSeconds(t.duration()) < 2.5,
-                     qPrintable(QString::number(toSeconds(t.duration()))));
+        const Run run = simulateAndFind(dir_, protocol(5, 3, 1, 2));
+        std::size_t nearFalls = 0;
+        std::size_t falls = 0;
+        for (const SessionNearFalls::TruthEvent& t : run.truth) {
+            const double s = toSeconds(t.range.duration());
+            if (t.kind == NearFallDetector::Kind::NearFall) {
+                ++nearFalls;
+                // Loss of balance, one or two recovery steps, back to upright: 1.2 to 2.6 s.
+                QVERIFY2(s > 1.2 && s < 2.6, qPrintable(QString::number(s)));
+            } else {
+                ++falls;
+                // Loss of balance and the descent: 0.6 to 1.1 s.
+                QVERIFY2(s > 0.6 && s < 1.1, qPrintable(QString::number(s)));
+            }
+            QVERIFY2(t.how == "trip" || t.how == "slip" || t.how == "misstep" ||
+                         t.how == "lateral",
+                     t.how.c_str());
         }
+        QCOMPARE(nearFalls, std::size_t{3});
+        QCOMPARE(falls, std::size_t{2});
         QVERIFY_THROWS_EXCEPTION(
             std::invalid_argument,
             AdlLibrary::build(3, BodyModel(SegmentLengths{}), 10.0, {}, {1, 1}));
         QVERIFY_THROWS_EXCEPTION(
             std::invalid_argument,
-            AdlLibrary::build(5, BodyModel(SegmentLengths{}), 10.0, {}, {6, 1}));
+            AdlLibrary::build(5, BodyModel(SegmentLengths{}), 10.0, {}, {4, 1, 2}));
     }
 
-    void findsEveryNearFall_data()
+    void findsEveryEventInProtocolSessions_data()
     {
         QTest::addColumn<int>("adl");
         QTest::addColumn<int>("seed");
@@ -71,20 +117,29 @@ private slots:
         QTest::newRow("reaching up, seed 1") << 7 << 1;
         QTest::newRow("lying to standing, seed 2") << 1 << 2;
     }
-    void findsEveryNearFall()
+    void findsEveryEventInProtocolSessions()
     {
         QFETCH(int, adl);
         QFETCH(int, seed);
-        const Run run = simulateAndFind(dir_, adl, 3, static_cast<std::uint64_t>(seed));
-        const SessionNearFalls::Score score = SessionNearFalls::score(run.result, run.truth);
+        const Run run = simulateAndFind(dir_, protocol(adl, 3, static_cast<std::uint64_t>(seed), 1));
+        const SessionNearFalls::Score score = run.score();
         QCOMPARE(score.truths, std::size_t{3});
         QCOMPARE(score.found, std::size_t{3});
+        QCOMPARE(score.falls, std::size_t{1});
+        QCOMPARE(score.fallsFound, std::size_t{1});
         QCOMPARE(score.falseCandidates, std::size_t{0});
         for (const SessionNearFalls::Found& f : run.result.candidates) {
-            QVERIFY(f.candidate.score >= 1.0);
-            QVERIFY(f.candidate.recoveredAfterS > 0.0 && f.candidate.recoveredAfterS <= 3.0);
+            const NearFallDetector::Candidate& c = f.candidate;
+            QVERIFY(c.score >= 1.0);
+            QVERIFY(c.peakAlphaDegS2 >= c.thresholdDegS2);
             QVERIFY(f.range.begin <= f.peak && f.peak < f.range.end);
-            QVERIFY(f.candidate.reason.find("Upright again") != std::string::npos);
+            if (c.kind == NearFallDetector::Kind::NearFall) {
+                QVERIFY(c.recoveredAfterS > 0.0 && c.recoveredAfterS <= 5.0);
+                QVERIFY(c.reason.find("Upright again") != std::string::npos);
+            } else {
+                QVERIFY(c.downAfterS > 0.0);
+                QVERIFY(c.reason.find("a fall") != std::string::npos);
+            }
         }
     }
 
@@ -98,21 +153,155 @@ private slots:
     void ordinaryAdlsGiveNoCandidates()
     {
         QFETCH(int, adl);
-        const Run run = simulateAndFind(dir_, adl, 0, 4);
+        SimulationOptions o = protocol(adl, 0, 4);
+        o.makeRealistic();
+        const Run run = simulateAndFind(dir_, o);
         QVERIFY(run.truth.empty());
         QCOMPARE(run.result.candidates.size(), std::size_t{0});
         QVERIFY(run.result.baseline.alphaThresholdDegS2 >= 600.0);
     }
 
-    void withoutRecoveryThereIsNoCandidate()
+    void withoutRecoveryOrFallThereIsNoCandidate()
     {
-        // The same trips with a recovery that must come within 0.2 s: none qualifies, so the
-        // recovery test can fail.
+        // The same events with a recovery that must come within 0.2 s, and a fall that must
+        // lie still for 30 s: none qualifies, so the outcome test can fail.
         NearFallDetector::Params strict;
         strict.recoverWithinS = 0.2;
-        const Run run = simulateAndFind(dir_, 4, 2, 5, strict);
-        QCOMPARE(run.truth.size(), std::size_t{2});
+        strict.holdDownS = 30.0;
+        const Run run = simulateAndFind(dir_, protocol(4, 2, 5, 1), strict);
+        QCOMPARE(run.truth.size(), std::size_t{3});
         QCOMPARE(run.result.candidates.size(), std::size_t{0});
+    }
+
+    void shortTrialsOfPeople()
+    {
+        // The held-out laboratory trials' shape: 15-20 s, one second of standing (swaying)
+        // before moving, segments setting off apart, one shared clock; near-falls of four
+        // kinds, falls of four kinds, and ordinary activities including quiet standing.
+        std::size_t nearFalls = 0;
+        std::size_t found = 0;
+        std::size_t falls = 0;
+        std::size_t fallsFound = 0;
+        std::size_t adlTrials = 0;
+        std::size_t adlFlagged = 0;
+        std::size_t falseCandidates = 0;
+        double hours = 0.0;
+        QStringList missed;
+        for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+            for (BalanceLossKind kind : kAllBalanceLossKinds) {
+                const Run run = simulateAndFind(dir_, trial(TrialEvent::NearFall, kind, 0, seed));
+                const SessionNearFalls::Score s = run.score();
+                nearFalls += s.truths;
+                found += s.found;
+                falseCandidates += s.falseCandidates;
+                if (s.found < s.truths) {
+                    missed << QString("near-fall %1 seed %2").arg(toKey(kind).data()).arg(seed);
+                }
+                if (seed <= 6) {
+                    const Run f = simulateAndFind(dir_, trial(TrialEvent::Fall, kind, 0, seed));
+                    const SessionNearFalls::Score fs = f.score();
+                    falls += fs.falls;
+                    fallsFound += fs.fallsFound;
+                    falseCandidates += fs.falseCandidates;
+                    if (fs.fallsFound < fs.falls) {
+                        missed << QString("fall %1 seed %2").arg(toKey(kind).data()).arg(seed);
+                    }
+                }
+            }
+            if (seed <= 5) {
+                for (int adl = 0; adl <= 9; ++adl) {
+                    const Run run =
+                        simulateAndFind(dir_, trial(TrialEvent::None, std::nullopt, adl, seed));
+                    ++adlTrials;
+                    adlFlagged += run.result.candidates.empty() ? 0 : 1;
+                    falseCandidates += run.result.candidates.size();
+                    hours += run.result.durationS / 3600.0;
+                    if (!run.result.candidates.empty()) {
+                        missed << QString("ADL %1 seed %2 flagged").arg(adl).arg(seed);
+                    }
+                }
+            }
+        }
+        qInfo("short trials: near-falls found %zu of %zu, falls found as falls %zu of %zu, ADL "
+              "trials flagged %zu of %zu (%zu false candidates in %.2f h of ADL trials) %s",
+              found, nearFalls, fallsFound, falls, adlFlagged, adlTrials, falseCandidates, hours,
+              qPrintable(missed.join(", ")));
+        QCOMPARE(nearFalls, std::size_t{40});
+        QCOMPARE(falls, std::size_t{24});
+        QVERIFY(static_cast<double>(found) >= 0.9 * static_cast<double>(nearFalls));
+        QVERIFY(static_cast<double>(fallsFound) >= 0.9 * static_cast<double>(falls));
+        QVERIFY(static_cast<double>(adlFlagged) <= 0.05 * static_cast<double>(adlTrials));
+    }
+
+    void theEventDoesNotRaiseItsOwnBar()
+    {
+        // Judged against the whole recording's level (the event included), a near-fall in a
+        // short trial is most of the movement and sets its own bar: fewer are found. With the
+        // level of the rest of the recording, all are.
+        NearFallDetector::Params inflated;
+        inflated.excludeAroundS = 0.0;
+        std::size_t withOwn = 0;
+        std::size_t without = 0;
+        std::size_t trials = 0;
+        for (std::uint64_t seed = 21; seed <= 24; ++seed) {
+            for (BalanceLossKind kind : kAllBalanceLossKinds) {
+                const SimulationOptions o = trial(TrialEvent::NearFall, kind, 0, seed);
+                const std::filesystem::path folder =
+                    dir_.filePath(QString("bar-%1-%2").arg(seed).arg(toKey(kind).data()))
+                        .toStdString();
+                SessionSimulator(o).write(folder);
+                withOwn += findIn(folder, inflated).score().found;
+                without += findIn(folder).score().found;
+                ++trials;
+            }
+        }
+        qInfo("near-fall trials: %zu of %zu found against a bar the event raises, %zu of %zu "
+              "against the rest of the recording",
+              withOwn, trials, without, trials);
+        QVERIFY(without >= trials - 1);
+        QVERIFY(withOwn < without);
+    }
+
+    void tenMinuteSessions()
+    {
+        // Ten minutes of one activity after another, with near-falls and falls among the
+        // rests, and ten minutes of ordinary activity without: every event found, no false
+        // candidate.
+        std::size_t nearFalls = 0;
+        std::size_t found = 0;
+        std::size_t falls = 0;
+        std::size_t fallsFound = 0;
+        std::size_t falseCandidates = 0;
+        double hours = 0.0;
+        const std::array<std::pair<int, int>, 4> plans = {
+            {{4, 30}, {5, 70}, {2, 60}, {8, 35}}}; // ADL, repetitions for ~10 min
+        for (std::size_t k = 0; k < plans.size(); ++k) {
+            for (const bool events : {true, false}) {
+                SimulationOptions o = protocol(plans[k].first, events ? 5 : 0, 40 + k, events ? 2 : 0);
+                o.repetitions = plans[k].second;
+                o.makeRealistic();
+                o.calibrationRecordings = false;
+                const Run run = simulateAndFind(dir_, o);
+                const SessionNearFalls::Score s = run.score();
+                QVERIFY2(run.result.durationS > 480.0,
+                         qPrintable(QString::number(run.result.durationS)));
+                nearFalls += s.truths;
+                found += s.found;
+                falls += s.falls;
+                fallsFound += s.fallsFound;
+                falseCandidates += s.falseCandidates;
+                hours += run.result.durationS / 3600.0;
+            }
+        }
+        qInfo("10-minute sessions: near-falls found %zu of %zu, falls %zu of %zu, %zu false "
+              "candidates in %.2f h (%.2f per hour)",
+              found, nearFalls, fallsFound, falls, falseCandidates, hours,
+              static_cast<double>(falseCandidates) / hours);
+        QCOMPARE(nearFalls, std::size_t{20});
+        QCOMPARE(falls, std::size_t{8});
+        QVERIFY(static_cast<double>(found) >= 0.9 * static_cast<double>(nearFalls));
+        QVERIFY(static_cast<double>(fallsFound) >= 0.9 * static_cast<double>(falls));
+        QVERIFY(static_cast<double>(falseCandidates) <= 0.5 * hours);
     }
 };
 

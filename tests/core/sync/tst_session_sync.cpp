@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include "core/calibration/NodeCalibration.h"
 #include "core/calibration/StreamCalibrator.h"
+#include "core/session/Session.h"
 #include "core/simulate/SessionSimulator.h"
 #include "core/sync/SessionSynchronizer.h"
 #include "core/sync/SlotGrid.h"
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
@@ -448,6 +450,101 @@ private slots:
         QCOMPARE(exact, nodes);
         QVERIFY2(worst < 0.1, qPrintable(QString::number(worst)));
         QVERIFY(trunkRms > 0.5 && trunkRms < 2.5); // of the order of 1 deg/s, as in people
+    }
+
+    void peopleWithStaggeredOnsetsAlignWithinASample()
+    {
+        // Subjects who move like people: they sway, and their segments set off up to 0.5 s
+        // apart (ProceduralMotion::setOnsetStagger). Free-running nodes are aligned by their
+        // counters within one sample; the motion starts, which now disagree by up to half a
+        // second, only cross-check them and refuse nothing.
+        std::size_t nodes = 0;
+        std::size_t within1 = 0;
+        double spreadSum = 0.0;
+        std::size_t sessions = 0;
+        QStringList failures;
+        for (const int adl : {2, 4, 5, 6, 8, 9}) {
+            for (std::uint64_t seed = 1; seed <= (kSeeds >= 200 ? 8 : 2); ++seed) {
+                SimulationOptions o = optionsFor(adl, 900 + seed);
+                o.makeRealistic();
+                Simulated s = simulate(o);
+                // How far apart the segments really set off, s.
+                std::int64_t first = INT64_MAX;
+                std::int64_t last = INT64_MIN;
+                for (std::size_t i = 0; i < s.nodes.size(); ++i) {
+                    const std::int64_t at =
+                        s.startDelay[i] + SessionSimulator::motionStartSample(s.nodes[i]);
+                    first = std::min(first, at);
+                    last = std::max(last, at);
+                }
+                spreadSum += static_cast<double>(last - first) / 50.0;
+                ++sessions;
+                SynchronizedSession out;
+                try {
+                    out = SessionSynchronizer().run(std::move(s.inputs));
+                } catch (const Error& e) {
+                    failures << QString("ADL %1 seed %2: %3").arg(adl).arg(seed).arg(e.what());
+                    nodes += s.nodes.size();
+                    continue;
+                }
+                for (std::size_t i = 0; i < s.nodes.size(); ++i) {
+                    ++nodes;
+                    const std::int64_t off = out.report.nodes[i].delaySamples - s.startDelay[i];
+                    within1 += std::llabs(off) <= 1 ? 1 : 0;
+                }
+            }
+        }
+        qInfo("people with staggered onsets: %zu of %zu nodes within one sample; segments set "
+              "off %.2f s apart on average %s",
+              within1, nodes, spreadSum / static_cast<double>(sessions),
+              qPrintable(failures.join("; ")));
+        QVERIFY(failures.isEmpty());
+        QCOMPARE(within1, nodes);
+        QVERIFY(spreadSum / static_cast<double>(sessions) > 0.2);
+    }
+
+    void shortTrialsOnOneClockAlignExactly()
+    {
+        // Laboratory trials written as Consensys exports (physical units, one shared clock):
+        // 15-20 s, a second of swaying before moving. Read back from disk, every node is where
+        // its time stamps put it, within one sample of the truth.
+        QTemporaryDir dir;
+        std::size_t nodes = 0;
+        std::size_t within1 = 0;
+        for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+            for (const TrialEvent event : {TrialEvent::NearFall, TrialEvent::Fall, TrialEvent::None}) {
+                SimulationOptions o;
+                o.seed = seed;
+                o.makeRealistic();
+                o.trial = TrialPlan{event, std::nullopt, event == TrialEvent::None ? 0 : 5, seed};
+                o.minStartGapS = 0.0;
+                o.maxStartGapS = 0.1;
+                o.rateHz = 128.0;
+                o.format = SimulationOptions::Format::Consensys;
+                const std::filesystem::path folder =
+                    dir.filePath(QString("t%1-%2").arg(seed).arg(int(event))).toStdString();
+                SessionSimulator(o).write(folder);
+                const Session session = Session::open(folder);
+                const SynchronizedSession out =
+                    SessionSynchronizer({}, 128.0).run(SessionSynchronizer::inputsOf(session));
+                const nlohmann::json truth =
+                    nlohmann::json::parse(std::ifstream(folder / "ground_truth" / "truth.json"));
+                std::map<int, std::int64_t> delay;
+                for (const nlohmann::json& n : truth["nodes"]) {
+                    delay[n["id"].get<int>()] = n["start_delay_samples"].get<std::int64_t>();
+                }
+                const std::int64_t refDelay = delay[out.report.nodes.front().id];
+                const std::int64_t refGot = out.report.nodes.front().delaySamples;
+                for (const NodeSyncReport& r : out.report.nodes) {
+                    ++nodes;
+                    QCOMPARE(r.method == SyncMethod::SharedClock || r.method == SyncMethod::Reference,
+                             true);
+                    const std::int64_t off = (r.delaySamples - refGot) - (delay[r.id] - refDelay);
+                    within1 += std::llabs(off) <= 1 ? 1 : 0;
+                }
+            }
+        }
+        QCOMPARE(within1, nodes);
     }
 
     void aSharedClockAlignsExactly()
