@@ -38,7 +38,7 @@ struct SyncOptions {
 
 struct NearFallsOptions {
     std::filesystem::path session;
-    double alphaFactor = 3.0;        ///< NearFallDetector::Params
+    double alphaFactor = 2.0;        ///< NearFallDetector::Params
     double alphaFloorDegS2 = 600.0;  ///< NearFallDetector::Params
     double baselinePercentile = 0.9; ///< NearFallDetector::Params
     bool json = false;

@@ -202,24 +202,39 @@ NearFallDetector::Result NearFallDetector::detect(const Inputs& in, double rateH
     }
 
     const std::size_t merge = std::max<std::size_t>(1, samples(params.mergeS));
-    const std::size_t exclude = samples(params.excludeAroundS);
+    const std::size_t exclude = samples(std::max(0.0, params.excludeAroundS));
     const std::size_t within = samples(params.recoverWithinS);
     const std::size_t holdUp = std::max<std::size_t>(1, samples(params.holdUprightS));
     const std::size_t holdDown = std::max<std::size_t>(1, samples(params.holdDownS));
+    const std::size_t gap = std::max<std::size_t>(1, samples(0.2));
+    auto aboveFloor = [&](std::size_t k) {
+        for (const NodeSignals& s : body) {
+            if (s.alpha[k] >= params.alphaFloorDegS2) {
+                return true;
+            }
+        }
+        return false;
+    };
     std::size_t i = 1;
     while (i + 1 < n) {
-        // Beyond the floor on the trunk or the pelvis: worth judging.
-        double atFloor = 0.0;
-        for (const NodeSignals& s : body) {
-            atFloor = std::max(atFloor, s.alpha[i] / params.alphaFloorDegS2);
-        }
-        if (atFloor < 1.0) {
+        // An excursion beyond the floor on the trunk or the pelvis: from here until both have
+        // stayed under it for 0.2 s (at most `mergeS`). Its largest peak is judged.
+        if (!aboveFloor(i)) {
             ++i;
             continue;
         }
-        const std::size_t windowEnd = std::min(n - 1, i + merge);
-        const std::size_t from = i > exclude ? i - exclude : 0;
-        const std::size_t to = std::min(n, windowEnd + exclude);
+        std::size_t windowEnd = i + 1;
+        for (std::size_t under = 0; windowEnd < std::min(n - 1, i + merge); ++windowEnd) {
+            under = aboveFloor(windowEnd) ? 0 : under + 1;
+            if (under >= gap) {
+                windowEnd += 1 - under;
+                break;
+            }
+        }
+        // Negative: the whole recording's level, the event included (for comparison only).
+        const bool leaveOut = params.excludeAroundS >= 0.0;
+        const std::size_t from = !leaveOut ? 0 : i > exclude ? i - exclude : 0;
+        const std::size_t to = !leaveOut ? 0 : std::min(n, windowEnd + exclude);
         // Each node against its own level outside this stretch.
         std::size_t peak = i;
         std::size_t by = 0;
@@ -259,12 +274,13 @@ NearFallDetector::Result NearFallDetector::detect(const Inputs& in, double rateH
         if (peakOmega < params.omegaFloorDegS) {
             continue;
         }
-        // Where the loss of balance began: back from the peak while any node of the body (and
-        // the legs, which slips and trips move first) was already turning (at most a second).
+        // Where the loss of balance began: back from the peak while the trunk or pelvis was
+        // already speeding up abruptly (a quarter of the bar), or a leg was (slips and trips
+        // move the legs first); at most a second. Voluntary movement before it is not part.
         std::size_t begin = peak;
-        auto moving = [&](std::size_t k) {
+        auto abrupt = [&](std::size_t k) {
             for (const NodeSignals& s : body) {
-                if (s.omega[k] > params.motionDegS) {
+                if (s.alpha[k] > 0.25 * threshold) {
                     return true;
                 }
             }
@@ -275,24 +291,37 @@ NearFallDetector::Result NearFallDetector::detect(const Inputs& in, double rateH
             }
             return false;
         };
-        while (begin > around0 && moving(begin - 1)) {
+        while (begin > around0 && abrupt(begin - 1)) {
             --begin;
         }
-        // The outcome, from the attitudes half a second before it began: upright again and
-        // steady (walking on is steady enough), or down and still.
-        const std::size_t before = begin > second / 2 ? begin - second / 2 : 0;
+        // The outcome, against the attitudes just before it began: upright again and steady
+        // (walking on is steady enough), or down and still.
+        const std::size_t before = begin > second / 10 ? begin - second / 10 : 0;
         std::size_t upRun = 0;
         std::size_t downRun = 0;
         std::size_t end = 0;
         Kind kind = Kind::NearFall;
-        for (std::size_t k = peak; k < std::min(n, peak + within + holdDown); ++k) {
+        // Judged from the fastest turning after the peak on: the body must first have been
+        // thrown, then come back (or down).
+        auto speed = [&](std::size_t k) {
+            double w = 0.0;
+            for (const NodeSignals& s : body) {
+                w = std::max(w, s.omega[k]);
+            }
+            return w;
+        };
+        std::size_t fastest = peak;
+        for (std::size_t k = peak; k < around1; ++k) {
+            fastest = speed(k) > speed(fastest) ? k : fastest;
+        }
+        for (std::size_t k = fastest; k < std::min(n, peak + within + holdDown); ++k) {
             bool upright = true;
-            bool down = false;
+            bool down = true; // lying: the pelvis as well as the trunk (bent over: the trunk)
             bool still = true;
             for (const NodeSignals& s : body) {
                 const double tilt = s.tilt(k, before);
                 upright = upright && tilt < params.uprightDeg && s.omega[k] < params.steadyDegS;
-                down = down || tilt > params.downDeg;
+                down = down && tilt > params.downDeg;
                 still = still && s.omega[k] < params.stillDownDegS;
             }
             for (const NodeSignals& s : thighs) {

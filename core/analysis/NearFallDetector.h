@@ -19,19 +19,20 @@ public:
         double lowPassHz = 5.0;          ///< gyro smoothing before differentiating, Hz
         double motionDegS = 10.0;        ///< |w| above this is movement (the baseline's samples)
         double baselinePercentile = 0.9; ///< of the movement samples: the person's usual level
-        double alphaFactor = 3.0;        ///< angular acceleration beyond this x baseline ...
+        double alphaFactor = 2.0;        ///< angular acceleration beyond this x baseline ...
         double alphaFloorDegS2 = 600.0;  ///< ... and beyond this, deg/s^2
         double omegaFloorDegS = 60.0;    ///< the trunk or pelvis must also turn this fast, deg/s
         double excludeAroundS = 3.0;     ///< the baseline leaves out this much either side, s
+                                         ///< (< 0: leaves out nothing, for comparison)
         double recoverWithinS = 5.0;     ///< upright again within this after the peak, s
         double uprightDeg = 30.0;        ///< trunk and pelvis within this of before the event
         double thighUprightDeg = 45.0;   ///< thighs within this of before (not seated)
         double steadyDegS = 60.0;        ///< ... turning slower than this (walking on is fine)
         double holdUprightS = 0.5;       ///< ... for at least this long, s
-        double downDeg = 50.0;           ///< trunk or pelvis this far from before: on the floor
+        double downDeg = 60.0;           ///< trunk and pelvis this far from before: on the floor
         double stillDownDegS = 30.0;     ///< ... turning slower than this ...
         double holdDownS = 1.0;          ///< ... for this long: a fall, s
-        double mergeS = 2.0;             ///< peaks closer than this are one candidate, s
+        double mergeS = 2.0;             ///< an excursion beyond the floor, judged as one: at most, s
     };
 
     enum class Kind { NearFall, Fall };

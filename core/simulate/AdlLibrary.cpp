@@ -342,7 +342,8 @@ std::string AdlLibrary::name(int adl)
 }
 
 ProceduralMotion AdlLibrary::build(int adl, const BodyModel& m, double leadInS,
-                                   const ManifestProtocol& protocol, const NearFallPlan& nearFalls)
+                                   const ManifestProtocol& protocol, const NearFallPlan& nearFalls,
+                                   Tempo tempo)
 {
     const std::string description = "ADL " + std::to_string(adl) + ": " + name(adl);
     const int reps = protocol.repetitions;
@@ -379,6 +380,8 @@ ProceduralMotion AdlLibrary::build(int adl, const BodyModel& m, double leadInS,
         const BalanceLossKind kind = kAllBalanceLossKinds[std::uniform_int_distribution<std::size_t>(
             0, kAllBalanceLossKinds.size() - 1)(rng)];
         const Posture before = b.current();
+        // Standing, at the start of the rest: a moment after the repetition ends.
+        b.hold(std::uniform_real_distribution<double>(0.3, 0.8)(rng), "rest");
         if (it->second) {
             BalanceLoss::appendFall(b, kind, 3.0, rng);
             BalanceLoss::appendGetUp(b, before[Dof::Heading]);
@@ -391,6 +394,7 @@ ProceduralMotion AdlLibrary::build(int adl, const BodyModel& m, double leadInS,
 
     if (adl == 10) {
         MotionBuilder b(m, stand);
+        b.setTempo(tempo.tempo);
         b.hold(leadInS, "still");
         lieDown(b);
         b.hold(3.0, "lie still");
@@ -425,6 +429,7 @@ ProceduralMotion AdlLibrary::build(int adl, const BodyModel& m, double leadInS,
         restPose = seated(m);
     }
     MotionBuilder b(m, restPose);
+    b.setTempo(tempo.tempo);
     b.hold(leadInS, "still");
     for (int r = 1; r <= reps; ++r) {
         switch (adl) {
@@ -448,7 +453,8 @@ ProceduralMotion AdlLibrary::build(int adl, const BodyModel& m, double leadInS,
 
 namespace inertialab {
 
-ProceduralMotion AdlLibrary::buildTrial(const TrialPlan& plan, const BodyModel& m, double leadInS)
+ProceduralMotion AdlLibrary::buildTrial(const TrialPlan& plan, const BodyModel& m, double leadInS,
+                                        Tempo tempo)
 {
     if (plan.adl < 0 || plan.adl > 9) {
         throw std::out_of_range("trials hold ADLs 1 to 9, or 0 for standing quietly");
@@ -465,6 +471,7 @@ ProceduralMotion AdlLibrary::buildTrial(const TrialPlan& plan, const BodyModel& 
         start = seated(m);
     }
     MotionBuilder b(m, start);
+    b.setTempo(tempo.tempo);
     b.hold(leadInS, "still");
     if (plan.event == TrialEvent::None) {
         if (plan.adl == 0) {
@@ -486,7 +493,8 @@ ProceduralMotion AdlLibrary::buildTrial(const TrialPlan& plan, const BodyModel& 
         description = std::string(fall ? "a fall" : "a near-fall") + " (" +
                       std::string(toKey(kind)) + ")";
         // Trips, slips and missteps happen while walking; a sideways loss half the time.
-        if (kind != BalanceLossKind::Lateral || unit(rng) < 0.5) {
+        const double coin = unit(rng);
+        if (plan.walking.value_or(kind != BalanceLossKind::Lateral || coin < 0.5)) {
             const double metres = 1.5 + 1.5 * unit(rng);
             Posture ahead = stand;
             ahead[Dof::RootX] += metres;

@@ -21,6 +21,12 @@ struct NearFallPlan {
     int falls = 0;
 };
 
+/// How briskly the person moves: voluntary movements take `tempo` times the protocol's time
+/// (MotionBuilder::setTempo); reactions to a loss of balance keep theirs.
+struct Tempo {
+    double tempo = 1.0;
+};
+
 /// What a short laboratory trial holds.
 enum class TrialEvent {
     None,     ///< an ordinary activity only
@@ -36,6 +42,9 @@ struct TrialPlan {
     std::optional<BalanceLossKind> kind; ///< drawn from the seed when empty
     int adl = 0; ///< for TrialEvent::None: 1-9, or 0 for standing quietly
     std::uint64_t seed = 1;
+    /// The event ends a few steps of walking (true) or comes from standing (false); empty:
+    /// walking, except for half the sideways losses.
+    std::optional<bool> walking;
 };
 
 /// The thesis's ten activities of daily living (5.4) as procedural motion, each following the
@@ -51,11 +60,11 @@ public:
     /// ADL cannot hold (more than its repetitions; ADL 3 rests seated, ADL 10 has no rests).
     static ProceduralMotion build(int adl, const BodyModel& model, double leadInS,
                                   const ManifestProtocol& protocol = {},
-                                  const NearFallPlan& nearFalls = {});
+                                  const NearFallPlan& nearFalls = {}, Tempo tempo = {});
     /// A short trial: `leadInS` still (the nodes starting and about a second of standing), then
     /// the plan, 15-20 s in all. Throws std::out_of_range for an ADL outside 0..9.
     static ProceduralMotion buildTrial(const TrialPlan& plan, const BodyModel& model,
-                                       double leadInS);
+                                       double leadInS, Tempo tempo = {});
 };
 
 } // namespace inertialab

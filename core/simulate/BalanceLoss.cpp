@@ -122,8 +122,29 @@ std::string_view toKey(BalanceLossKind kind)
     return "trip";
 }
 
+namespace {
+/// Reactions keep their own timing, whatever the person's tempo for voluntary movement.
+class OwnTempo {
+public:
+    explicit OwnTempo(MotionBuilder& b)
+        : b_(b)
+        , tempo_(b.tempo())
+    {
+        b.setTempo(1.0);
+    }
+    ~OwnTempo() { b_.setTempo(tempo_); }
+    OwnTempo(const OwnTempo&) = delete;
+    OwnTempo& operator=(const OwnTempo&) = delete;
+
+private:
+    MotionBuilder& b_;
+    double tempo_;
+};
+} // namespace
+
 void BalanceLoss::appendNearFall(MotionBuilder& b, BalanceLossKind kind, std::mt19937_64& rng)
 {
+    const OwnTempo own(b);
     const BodyModel& m = b.model();
     const Posture stand = b.current();
     const double h = stand[Dof::Heading];
@@ -191,6 +212,7 @@ void BalanceLoss::appendNearFall(MotionBuilder& b, BalanceLossKind kind, std::mt
 void BalanceLoss::appendFall(MotionBuilder& b, BalanceLossKind kind, double lyingS,
                              std::mt19937_64& rng)
 {
+    const OwnTempo own(b);
     const Posture stand = b.current();
     const double h = stand[Dof::Heading];
     const Lost lost = lossOfBalance(stand, kind, 1.2, rng);

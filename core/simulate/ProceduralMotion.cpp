@@ -283,6 +283,9 @@ MotionBuilder& MotionBuilder::moveTo(const Posture& target, double seconds,
     keys_.back().gaitToNext = gait;
     keys_.back().labelToNext = label;
     const bool moves = target.dof != current().dof;
+    if (moves) {
+        seconds *= tempo_;
+    }
     const bool afterHold =
         keys_.size() == 1 || keys_[keys_.size() - 2].posture.dof == current().dof;
     keys_.back().fromRest = moves && seconds > 0.0 && afterHold;

@@ -82,6 +82,10 @@ public:
                           Gait gait = Gait::None);
     /// moveTo with the target's feet planted where the current posture's are.
     MotionBuilder& moveInPlace(Posture target, double seconds, const std::string& label);
+    /// Voluntary movements take `tempo` times their stated time (a brisk person < 1, a slow
+    /// one > 1); holds keep theirs. 1 by default.
+    void setTempo(double tempo) { tempo_ = tempo; }
+    double tempo() const { return tempo_; }
     const Posture& current() const { return keys_.back().posture; }
     double time() const { return keys_.back().time; }
     const BodyModel& model() const { return model_; }
@@ -90,6 +94,7 @@ public:
 private:
     const BodyModel& model_;
     std::vector<ProceduralMotion::Key> keys_;
+    double tempo_ = 1.0;
 };
 
 } // namespace inertialab

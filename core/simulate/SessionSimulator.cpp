@@ -153,14 +153,20 @@ std::unique_ptr<MotionSource> SessionSimulator::makeMotion(double leadInS) const
     ManifestProtocol protocol;
     protocol.repetitions = options_.repetitions;
     std::unique_ptr<ProceduralMotion> motion;
+    std::mt19937_64 rng(streamSeed(options_.seed, 10));
+    const Tempo tempo{options_.tempoMax > options_.tempoMin
+                          ? std::uniform_real_distribution<double>(options_.tempoMin,
+                                                                   options_.tempoMax)(rng)
+                          : options_.tempoMin};
     if (options_.trial) {
         TrialPlan plan = *options_.trial;
         plan.seed = streamSeed(options_.seed, 9);
-        motion = std::make_unique<ProceduralMotion>(AdlLibrary::buildTrial(plan, model, leadInS));
-    } else {
         motion = std::make_unique<ProceduralMotion>(
-            AdlLibrary::build(options_.adl, model, leadInS, protocol,
-                              {options_.nearFalls, options_.seed * 7919 + 17, options_.falls}));
+            AdlLibrary::buildTrial(plan, model, leadInS, tempo));
+    } else {
+        motion = std::make_unique<ProceduralMotion>(AdlLibrary::build(
+            options_.adl, model, leadInS, protocol,
+            {options_.nearFalls, options_.seed * 7919 + 17, options_.falls}, tempo));
     }
     if (options_.sway) {
         motion->setSway(PosturalSway(options_.swayParams, streamSeed(options_.seed, 7)));

@@ -43,6 +43,10 @@ struct SimulationOptions {
     bool sway = false; ///< postural sway while "still" (PosturalSway; procedural ADLs only)
     PosturalSwayParams swayParams;
     double onsetStaggerS = 0.0; ///< segments set off up to this far apart, s (procedural only)
+    /// The person's tempo, drawn per session in [min, max]: voluntary movements take that many
+    /// times the protocol's time (people differ by about a third either way).
+    double tempoMin = 1.0;
+    double tempoMax = 1.0;
     /// A short laboratory trial instead of the protocol's ADL (AdlLibrary::buildTrial): the
     /// activity starts `trialQuietS` after the last node.
     std::optional<TrialPlan> trial;
@@ -52,11 +56,14 @@ struct SimulationOptions {
     enum class Format { ShimmerCsv, Consensys } format = Format::ShimmerCsv;
     std::int64_t unixStartMs = 1'700'000'000'000; ///< Consensys: the clock at session time 0
 
-    /// Sway and onset stagger on: a subject who moves like people (docs/simulator.md).
+    /// Sway, onset stagger and a tempo of their own: a subject who moves like people
+    /// (docs/simulator.md).
     void makeRealistic()
     {
         sway = true;
         onsetStaggerS = 0.5;
+        tempoMin = 0.7;
+        tempoMax = 1.3;
     }
 };
 

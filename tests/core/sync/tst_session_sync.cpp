@@ -461,6 +461,7 @@ private slots:
         std::size_t nodes = 0;
         std::size_t within1 = 0;
         double spreadSum = 0.0;
+        double spreadMax = 0.0;
         std::size_t sessions = 0;
         QStringList failures;
         for (const int adl : {2, 4, 5, 6, 8, 9}) {
@@ -478,6 +479,7 @@ private slots:
                     last = std::max(last, at);
                 }
                 spreadSum += static_cast<double>(last - first) / 50.0;
+                spreadMax = std::max(spreadMax, static_cast<double>(last - first) / 50.0);
                 ++sessions;
                 SynchronizedSession out;
                 try {
@@ -494,13 +496,16 @@ private slots:
                 }
             }
         }
-        qInfo("people with staggered onsets: %zu of %zu nodes within one sample; segments set "
-              "off %.2f s apart on average %s",
-              within1, nodes, spreadSum / static_cast<double>(sessions),
+        qInfo("people with staggered onsets: %zu of %zu nodes within one sample; the nodes' "
+              "motion starts %.2f s apart on average, at most %.2f %s",
+              within1, nodes, spreadSum / static_cast<double>(sessions), spreadMax,
               qPrintable(failures.join("; ")));
         QVERIFY(failures.isEmpty());
         QCOMPARE(within1, nodes);
-        QVERIFY(spreadSum / static_cast<double>(sessions) > 0.2);
+        // A node starts with the first of the segments it hangs from (a thigh turns with the
+        // pelvis), so the nodes' spread is less than the segments' delays.
+        QVERIFY(spreadSum / static_cast<double>(sessions) > 0.08);
+        QVERIFY(spreadMax > 0.25);
     }
 
     void shortTrialsOnOneClockAlignExactly()
