@@ -327,7 +327,9 @@ bool AnnotationController::accept(const std::string& id)
     }
     Annotation a = *old;
     a.tier = kReviewTier;
-    a.label = AnnotationVocabulary::kNearFall;
+    // A fall stays a fall; anything else proposed here is a near-fall.
+    a.label = old->label == AnnotationVocabulary::kFall ? AnnotationVocabulary::kFall
+                                                         : AnnotationVocabulary::kNearFall;
     stamp(a, false);
     return attempt(tr("Accept near-fall candidate"), [&](AnnotationSet& s) {
         s.addTier(a.tier);

@@ -18,26 +18,28 @@ NearFallReviewPanel::NearFallReviewPanel(QWidget* parent)
     , accept_(new QPushButton(tr("Accept"), this))
     , reject_(new QPushButton(tr("Reject"), this))
     , edit_(new QPushButton(tr("Adjust..."), this))
-    , table_(new QTableWidget(0, 4, this))
+    , table_(new QTableWidget(0, 5, this))
     , status_(new QLabel(this))
 {
     setObjectName("nearFallReview");
     find_->setObjectName("nearFallFind");
-    find_->setToolTip(tr("Look for sudden losses of balance followed by recovery, from the "
-                         "trunk and waist nodes (docs/near-falls.md); earlier candidates are "
-                         "replaced, reviewed ones kept"));
+    find_->setToolTip(tr("Look for sudden losses of balance followed by a recovery (near-falls) "
+                         "or by lying on the floor (falls), from the trunk, waist and leg nodes "
+                         "(docs/near-falls.md); earlier candidates are replaced, reviewed ones "
+                         "kept"));
     accept_->setObjectName("nearFallAccept");
-    accept_->setToolTip(tr("It is a near-fall: keep it as a near-fall annotation in the tier "
-                           "\"near-fall review\""));
+    accept_->setToolTip(tr("It is what it says (a near-fall, or a fall): keep it as an annotation "
+                           "of that kind in the tier \"near-fall review\""));
     reject_->setObjectName("nearFallReject");
-    reject_->setToolTip(tr("It is not a near-fall: delete the candidate"));
+    reject_->setToolTip(tr("It is neither: delete the candidate"));
     edit_->setObjectName("nearFallAdjust");
     edit_->setToolTip(tr("Change its begin and end (or drag its edges in the track)"));
     for (auto* b : {find_, accept_, reject_, edit_}) {
         b->setFocusPolicy(Qt::NoFocus);
     }
     table_->setObjectName("nearFallTable");
-    table_->setHorizontalHeaderLabels({tr("Begin"), tr("Length (s)"), tr("Score"), tr("Reason")});
+    table_->setHorizontalHeaderLabels(
+        {tr("Begin"), tr("Kind"), tr("Length (s)"), tr("Score"), tr("Reason")});
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setStretchLastSection(true);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -126,6 +128,7 @@ void NearFallReviewPanel::setAnnotations(const AnnotationSet* set)
             const int row = table_->rowCount();
             table_->insertRow(row);
             const QStringList cells = {QString::fromStdString(formatTime(a.begin)),
+                                       QString::fromStdString(a.label),
                                        QString::number(toSeconds(a.end - a.begin), 'f', 2), score,
                                        reason};
             for (int c = 0; c < cells.size(); ++c) {

@@ -328,7 +328,9 @@ NearFallDetector::Result NearFallDetector::detect(const Inputs& in, double rateH
                 upright = upright && s.tilt(k, before) < params.thighUprightDeg;
             }
             upRun = upright ? upRun + 1 : 0;
-            downRun = down && still ? downRun + 1 : 0;
+            // Lying down on purpose is slower than falling (falls turn the trunk faster than
+            // ~180 deg/s: Bourke & Lyons 2008).
+            downRun = down && still && peakOmega >= params.fallOmegaDegS ? downRun + 1 : 0;
             if (upRun >= holdUp && k + 1 - upRun <= peak + within) {
                 end = k + 1 - upRun;
                 break;

@@ -32,6 +32,7 @@ public:
         double downDeg = 60.0;           ///< trunk and pelvis this far from before: on the floor
         double stillDownDegS = 30.0;     ///< ... turning slower than this ...
         double holdDownS = 1.0;          ///< ... for this long: a fall, s
+        double fallOmegaDegS = 150.0;    ///< ... after turning at least this fast, deg/s
         double mergeS = 2.0;             ///< an excursion beyond the floor, judged as one: at most, s
     };
 

@@ -30,7 +30,7 @@ struct NodeWork {
 struct Alignment {
     std::int64_t delay = 0;
     std::size_t matched = 0;  ///< reference starts with a node start within the tolerance
-    std::size_t compared = 0; ///< starts of the node with more of them, while both recorded
+    std::size_t compared = 0; ///< starts of the node with fewer of them, while both recorded
     double residual = 0.0;    ///< sum of |offset| of the matched starts, samples
     std::vector<std::pair<std::size_t, std::size_t>> pairs; ///< (reference, node) samples
     bool firstStartsPair = false; ///< the two first starts are matched with each other
@@ -79,7 +79,10 @@ Alignment align(const NodeWork& ref, const NodeWork& node, std::int64_t delay, s
         const std::int64_t t = static_cast<std::int64_t>(n.sample) + delay;
         nodeIn += t >= 0 && t < refLen ? 1 : 0;
     }
-    a.compared = std::max(refIn, nodeIn);
+    // Of the node with fewer: a segment may start more often than another (an arm fidgets,
+    // the pelvis stays quiet in straight walking while the thighs never stop), so the busier
+    // node's extra starts are no evidence against the recording; the offsets' spread is.
+    a.compared = std::min(refIn, nodeIn);
     return a;
 }
 
@@ -180,16 +183,7 @@ std::optional<double> lagAt(const NodeWork& ref, const NodeWork& node, std::int6
 std::vector<double> restRateSum(const CalibratedStream& stream)
 {
     constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-    Eigen::Vector3d median;
-    std::vector<double> axis(stream.size());
-    for (int a = 0; a < 3; ++a) {
-        for (std::size_t i = 0; i < axis.size(); ++i) {
-            axis[i] = stream.gyr[i][a];
-        }
-        const auto mid = axis.begin() + static_cast<std::ptrdiff_t>(axis.size() / 2);
-        std::nth_element(axis.begin(), mid, axis.end());
-        median[a] = *mid;
-    }
+    const Eigen::Vector3d median = ZeroErrorReport::medianRate(stream);
     std::vector<double> s(stream.size());
     for (std::size_t i = 0; i < s.size(); ++i) {
         s[i] = (stream.gyr[i] - median).cwiseAbs().sum() * kDegPerRad;
@@ -543,7 +537,9 @@ SynchronizedSession SessionSynchronizer::run(std::vector<SyncInput> inputs,
             }
             meanResidualS /= static_cast<double>(offsets.size()) * rateHz_;
         }
-        if (best.compared == 0 ||
+        // With two or more starts each, at least two must pair, or their spread says nothing.
+        const std::size_t needed = std::min<std::size_t>(2, best.compared);
+        if (best.compared == 0 || best.matched < needed ||
             static_cast<double>(best.matched) <
                 params_.minMatchedFraction * static_cast<double>(best.compared) ||
             meanResidualS > params_.maxMeanOffsetS) {

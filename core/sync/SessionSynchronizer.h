@@ -23,7 +23,7 @@ struct SyncParams {
     double restS = 2.0;              ///< s at or below H1 that separate two motion starts
     double matchToleranceS = 0.9;    ///< s; motion starts this close count as one event. Under
                                      ///< half a counter wrap (1 s), so a wrap is never in doubt
-    double minMatchedFraction = 0.5; ///< of the motion starts (of the node with more) that
+    double minMatchedFraction = 0.5; ///< of the motion starts (of the node with fewer) that
                                      ///< must match, else the node is from another recording
     double maxMeanOffsetS = 0.25;    ///< s; matched starts' offsets further from their median
                                      ///< on average: the same verdict. About the median, not the

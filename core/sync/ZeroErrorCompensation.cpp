@@ -23,21 +23,6 @@ Eigen::Vector3d meanRate(const CalibratedStream& s, std::size_t begin, std::size
     return end > begin ? Eigen::Vector3d(sum / static_cast<double>(end - begin)) : sum;
 }
 
-Eigen::Vector3d medianRate(const CalibratedStream& s)
-{
-    Eigen::Vector3d m;
-    std::vector<double> axis(s.size());
-    for (int a = 0; a < 3; ++a) {
-        for (std::size_t i = 0; i < s.size(); ++i) {
-            axis[i] = s.gyr[i][a];
-        }
-        const auto mid = axis.begin() + static_cast<std::ptrdiff_t>(axis.size() / 2);
-        std::nth_element(axis.begin(), mid, axis.end());
-        m[a] = *mid;
-    }
-    return m;
-}
-
 /// Whether the second [begin, end) is quiet: the rate and the acceleration spread little about
 /// their means, and the mean rate is near the resting rate (the recording's median: no steady
 /// turn).
@@ -348,6 +333,21 @@ CalibratedStream ZeroErrorReport::apply(const CalibratedStream& stream) const
         w -= offset;
     }
     return out;
+}
+
+Eigen::Vector3d ZeroErrorReport::medianRate(const CalibratedStream& s)
+{
+    Eigen::Vector3d m;
+    std::vector<double> axis(s.size());
+    for (int a = 0; a < 3; ++a) {
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            axis[i] = s.gyr[i][a];
+        }
+        const auto mid = axis.begin() + static_cast<std::ptrdiff_t>(axis.size() / 2);
+        std::nth_element(axis.begin(), mid, axis.end());
+        m[a] = *mid;
+    }
+    return m;
 }
 
 } // namespace inertialab

@@ -54,6 +54,9 @@ struct ZeroErrorReport {
                                    double rateHz, const ZeroErrorParams& params = {});
     /// The stream with `offset` subtracted from every gyro sample.
     CalibratedStream apply(const CalibratedStream& stream) const;
+    /// The median gyro rate of each axis over the whole stream, rad/s: the resting rate of a
+    /// recording that rests at least half the time.
+    static Eigen::Vector3d medianRate(const CalibratedStream& stream);
 };
 
 } // namespace inertialab

@@ -85,7 +85,7 @@ class TstAnnotationWorkbench : public QObject {
     Q_OBJECT
 private:
     QTemporaryDir dir_;
-    QString session_; ///< ADL 1 with 3 simulated near-falls
+    QString session_; ///< ADL 1 with 3 simulated near-falls and a fall
 
     /// A fresh copy of the simulated session (each test edits its own).
     QString copy(const QString& name)
@@ -144,7 +144,8 @@ private slots:
         o.adl = 1;
         o.seed = 4;
         o.nearFalls = 3;
-        session_ = dir_.filePath("adl1-nf3");
+        o.falls = 1;
+        session_ = dir_.filePath("adl1-nf3-f1");
         SessionSimulator(o).write(session_.toStdString());
     }
 
@@ -418,26 +419,33 @@ private slots:
         QSignalSpy settled(w->annotations(), &AnnotationWorkspace::proposalsSettled);
         QTest::mouseClick(review->findButton(), Qt::LeftButton);
         QVERIFY(settled.wait(30000));
-        // The simulator's three near-falls, each found, nothing else.
+        // The simulator's three near-falls and its fall, each found as what it is, nothing else.
         const Session session = Session::open(folder.toStdString());
         const SynchronizedSession synced =
             SessionSynchronizer({}, 50.0).run(SessionSynchronizer::inputsOf(session));
-        const std::vector<TimeRange> truth =
-            SessionNearFalls::truthIn(folder.toStdString(), synced);
-        QCOMPARE(truth.size(), std::size_t(3));
-        QCOMPARE(review->table()->rowCount(), 3);
+        const std::vector<SessionNearFalls::TruthEvent> truth =
+            SessionNearFalls::eventsIn(folder.toStdString(), synced);
+        QCOMPARE(truth.size(), std::size_t(4));
+        QCOMPARE(review->table()->rowCount(), 4);
         std::vector<std::string> ids;
         for (const Annotation& a : c->set().annotations()) {
             QCOMPARE(a.tier, std::string(AnnotationProposals::kNearFallTier));
             bool overlaps = false;
-            for (const TimeRange& r : truth) {
-                overlaps = overlaps || (a.begin <= r.end && r.begin <= a.end);
+            for (const SessionNearFalls::TruthEvent& r : truth) {
+                overlaps = overlaps || (a.begin <= r.range.end && r.range.begin <= a.end &&
+                                        a.label == toKey(r.kind));
             }
             QVERIFY2(overlaps, a.id.c_str());
             ids.push_back(a.id);
         }
-        QVERIFY(review->table()->item(0, 2)->text().toDouble() > 0.0); // the score
-        QVERIFY(!review->table()->item(0, 3)->text().isEmpty());       // the reason
+        QStringList kinds;
+        for (int row = 0; row < review->table()->rowCount(); ++row) {
+            kinds << review->table()->item(row, 1)->text();
+        }
+        QCOMPARE(kinds.count("fall"), 1);
+        QCOMPARE(kinds.count("near-fall"), 3);
+        QVERIFY(review->table()->item(0, 3)->text().toDouble() > 0.0); // the score
+        QVERIFY(!review->table()->item(0, 4)->text().isEmpty());       // the reason
 
         review->table()->selectRow(0);
         QCOMPARE(c->selected(), ids[0]);
@@ -446,19 +454,19 @@ private slots:
         const Annotation* accepted = c->set().find(ids[0]);
         QVERIFY(accepted != nullptr);
         QCOMPARE(accepted->tier, std::string(AnnotationController::kReviewTier));
-        QCOMPARE(accepted->label, std::string("near-fall"));
-        QCOMPARE(review->table()->rowCount(), 2);
+        QCOMPARE(accepted->label, kinds[0].toStdString());
+        QCOMPARE(review->table()->rowCount(), 3);
 
         review->table()->selectRow(0);
         QCOMPARE(c->selected(), ids[1]);
         QTest::mouseClick(review->rejectButton(), Qt::LeftButton);
         QVERIFY(c->set().find(ids[1]) == nullptr);
-        QCOMPARE(review->table()->rowCount(), 1);
+        QCOMPARE(review->table()->rowCount(), 2);
 
         // Finding again keeps the accepted one and does not propose it twice.
         QTest::mouseClick(review->findButton(), Qt::LeftButton);
         QVERIFY(settled.wait(30000));
-        QCOMPARE(review->table()->rowCount(), 2);
+        QCOMPARE(review->table()->rowCount(), 3);
         QVERIFY(c->set().find(ids[0]) != nullptr);
 
         w->undoStack()->undo(); // the second search
@@ -466,6 +474,14 @@ private slots:
         QVERIFY(c->set().find(ids[1]) != nullptr);
         w->undoStack()->undo(); // the acceptance
         QCOMPARE(c->set().find(ids[0])->tier, std::string(AnnotationProposals::kNearFallTier));
+
+        // Accepting the fall keeps it a fall.
+        const int fallRow = static_cast<int>(kinds.indexOf("fall"));
+        review->table()->selectRow(fallRow);
+        const std::string fallId = c->selected();
+        QTest::mouseClick(review->acceptButton(), Qt::LeftButton);
+        QCOMPARE(c->set().find(fallId)->label, std::string("fall"));
+        QCOMPARE(c->set().find(fallId)->tier, std::string(AnnotationController::kReviewTier));
     }
 
     void proposeRepetitions()

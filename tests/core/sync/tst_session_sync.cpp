@@ -516,6 +516,9 @@ private slots:
         QTemporaryDir dir;
         std::size_t nodes = 0;
         std::size_t within1 = 0;
+        double worst = 0.0; // zero error against the truth, deg/s
+        double sumSquares = 0.0;
+        std::size_t axes = 0;
         for (std::uint64_t seed = 1; seed <= 4; ++seed) {
             for (const TrialEvent event : {TrialEvent::NearFall, TrialEvent::Fall, TrialEvent::None}) {
                 SimulationOptions o;
@@ -535,8 +538,17 @@ private slots:
                 const nlohmann::json truth =
                     nlohmann::json::parse(std::ifstream(folder / "ground_truth" / "truth.json"));
                 std::map<int, std::int64_t> delay;
+                std::map<int, Eigen::Vector3d> bias;
                 for (const nlohmann::json& n : truth["nodes"]) {
                     delay[n["id"].get<int>()] = n["start_delay_samples"].get<std::int64_t>();
+                    const auto b = n["gyro_bias_rad_s"].get<std::vector<double>>();
+                    bias[n["id"].get<int>()] = Eigen::Vector3d(b[0], b[1], b[2]);
+                }
+                for (const NodeSyncReport& r : out.report.nodes) {
+                    const Eigen::Vector3d e = (r.zeroError.offset - bias[r.id]) * kDegPerRad;
+                    worst = std::max(worst, e.cwiseAbs().maxCoeff());
+                    sumSquares += e.squaredNorm();
+                    axes += 3;
                 }
                 const std::int64_t refDelay = delay[out.report.nodes.front().id];
                 const std::int64_t refGot = out.report.nodes.front().delaySamples;
@@ -549,7 +561,11 @@ private slots:
                 }
             }
         }
+        qInfo("short trials on one clock: %zu of %zu nodes within one sample; zero error RMS "
+              "%.4f deg/s, worst %.4f",
+              within1, nodes, std::sqrt(sumSquares / static_cast<double>(axes)), worst);
         QCOMPARE(within1, nodes);
+        QVERIFY2(worst < 0.1, qPrintable(QString::number(worst)));
     }
 
     void aSharedClockAlignsExactly()
