@@ -329,7 +329,7 @@ bool AnnotationController::accept(const std::string& id)
     a.tier = kReviewTier;
     // A fall stays a fall; anything else proposed here is a near-fall.
     a.label = old->label == AnnotationVocabulary::kFall ? AnnotationVocabulary::kFall
-                                                         : AnnotationVocabulary::kNearFall;
+                                                        : AnnotationVocabulary::kNearFall;
     stamp(a, false);
     return attempt(tr("Accept near-fall candidate"), [&](AnnotationSet& s) {
         s.addTier(a.tier);

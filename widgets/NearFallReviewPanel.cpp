@@ -127,10 +127,9 @@ void NearFallReviewPanel::setAnnotations(const AnnotationSet* set)
             }
             const int row = table_->rowCount();
             table_->insertRow(row);
-            const QStringList cells = {QString::fromStdString(formatTime(a.begin)),
-                                       QString::fromStdString(a.label),
-                                       QString::number(toSeconds(a.end - a.begin), 'f', 2), score,
-                                       reason};
+            const QStringList cells = {
+                QString::fromStdString(formatTime(a.begin)), QString::fromStdString(a.label),
+                QString::number(toSeconds(a.end - a.begin), 'f', 2), score, reason};
             for (int c = 0; c < cells.size(); ++c) {
                 auto* item = new QTableWidgetItem(cells[c]);
                 item->setData(Qt::UserRole, QString::fromStdString(a.id));

@@ -77,8 +77,8 @@ int runNearFalls(const NearFallsOptions& options)
               << TextTable::number(result.baseline.alphaDegS2, 0) << " deg/s^2)\n";
     for (const SessionNearFalls::Found& f : result.candidates) {
         std::cout << "  " << formatTime(f.range.begin) << " - " << formatTime(f.range.end) << "  "
-                  << toKey(f.candidate.kind) << "  score " << TextTable::number(f.candidate.score, 2)
-                  << "  " << f.candidate.reason << '\n';
+                  << toKey(f.candidate.kind) << "  score "
+                  << TextTable::number(f.candidate.score, 2) << "  " << f.candidate.reason << '\n';
     }
     if (hasTruth) {
         std::cout << "Ground truth: " << score.found << " of " << score.truths

@@ -170,6 +170,7 @@ NearFallDetector::Result NearFallDetector::detect(const Inputs& in, double rateH
         }
     }
     std::vector<LeaveOutPercentile> levels;
+    levels.reserve(body.size());
     for (const NodeSignals& s : body) {
         levels.emplace_back(s, params.motionDegS);
     }
@@ -370,9 +371,8 @@ NearFallDetector::Result NearFallDetector::detect(const Inputs& in, double rateH
         if (!legs.empty()) {
             c.reason += format("; the legs turned at up to %.0f deg/s", peakLeg);
         }
-        c.reason += kind == Kind::Fall
-                        ? format(". Down and still %.1f s later: a fall.", after)
-                        : format(". Upright again %.1f s later.", after);
+        c.reason += kind == Kind::Fall ? format(". Down and still %.1f s later: a fall.", after)
+                                       : format(". Upright again %.1f s later.", after);
         i = std::max(i, c.end); // a second jolt before the outcome is the same event
         result.candidates.push_back(std::move(c));
     }

@@ -33,7 +33,7 @@ public:
         double stillDownDegS = 30.0;     ///< ... turning slower than this ...
         double holdDownS = 1.0;          ///< ... for this long: a fall, s
         double fallOmegaDegS = 150.0;    ///< ... after turning at least this fast, deg/s
-        double mergeS = 2.0;             ///< an excursion beyond the floor, judged as one: at most, s
+        double mergeS = 2.0; ///< an excursion beyond the floor, judged as one: at most, s
     };
 
     enum class Kind { NearFall, Fall };
@@ -46,13 +46,13 @@ public:
         double score = 0.0;    ///< that acceleration over its threshold (>= 1)
         std::string trigger;   ///< "trunk" or "pelvis": which node's acceleration decided
         double peakAlphaDegS2 = 0.0;
-        double peakOmegaDegS = 0.0;   ///< the trunk's (or the pelvis's) largest angular speed
-        double peakWaistAccG = 0.0;   ///< largest | |a| - 1 g | at the waist, g (0: no waist)
+        double peakOmegaDegS = 0.0;    ///< the trunk's (or the pelvis's) largest angular speed
+        double peakWaistAccG = 0.0;    ///< largest | |a| - 1 g | at the waist, g (0: no waist)
         double peakLegOmegaDegS = 0.0; ///< the fastest leg segment around it (a step), deg/s
-        double thresholdDegS2 = 0.0;  ///< the threshold this peak was judged against
-        double recoveredAfterS = 0.0; ///< peak to upright again (near-falls), s
-        double downAfterS = 0.0;      ///< peak to down and still (falls), s
-        std::string reason;           ///< the evidence in words, for the review panel
+        double thresholdDegS2 = 0.0;   ///< the threshold this peak was judged against
+        double recoveredAfterS = 0.0;  ///< peak to upright again (near-falls), s
+        double downAfterS = 0.0;       ///< peak to down and still (falls), s
+        std::string reason;            ///< the evidence in words, for the review panel
     };
 
     /// The person's level over the whole recording (the review panel's context); each

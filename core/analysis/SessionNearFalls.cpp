@@ -96,14 +96,14 @@ SessionNearFalls::eventsIn(const std::filesystem::path& sessionFolder,
         } else if (!prefix.empty()) {
             TruthEvent ev;
             ev.range = {b, e};
-            ev.kind = prefix == fall ? NearFallDetector::Kind::Fall
-                                     : NearFallDetector::Kind::NearFall;
+            ev.kind =
+                prefix == fall ? NearFallDetector::Kind::Fall : NearFallDetector::Kind::NearFall;
             // "near-fall: trip: loss of balance" -> "trip"; older sessions name no kind.
             const std::string rest = p.label.substr(prefix.size());
             const std::size_t colon = rest.find(':');
             if (colon != std::string::npos) {
-                ev.how = rest.substr(rest.find_first_not_of(' '),
-                                     colon - rest.find_first_not_of(' '));
+                ev.how =
+                    rest.substr(rest.find_first_not_of(' '), colon - rest.find_first_not_of(' '));
             }
             out.push_back(ev);
         }
@@ -162,6 +162,7 @@ SessionNearFalls::Score SessionNearFalls::score(const Result& result,
                                                 const std::vector<TimeRange>& nearFalls)
 {
     std::vector<TruthEvent> events;
+    events.reserve(nearFalls.size());
     for (const TimeRange& r : nearFalls) {
         events.push_back({r, NearFallDetector::Kind::NearFall, {}});
     }

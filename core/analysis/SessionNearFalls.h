@@ -47,13 +47,13 @@ public:
                                           const SynchronizedSession& synced);
 
     struct Score {
-        std::size_t truths = 0;          ///< near-falls in the ground truth
-        std::size_t found = 0;           ///< of them, overlapped by a near-fall candidate
-        std::size_t foundAsFalls = 0;    ///< ... overlapped only by a fall candidate
-        std::size_t falls = 0;           ///< falls in the ground truth
-        std::size_t fallsFound = 0;      ///< of them, overlapped by a fall candidate
+        std::size_t truths = 0;           ///< near-falls in the ground truth
+        std::size_t found = 0;            ///< of them, overlapped by a near-fall candidate
+        std::size_t foundAsFalls = 0;     ///< ... overlapped only by a fall candidate
+        std::size_t falls = 0;            ///< falls in the ground truth
+        std::size_t fallsFound = 0;       ///< of them, overlapped by a fall candidate
         std::size_t fallsAsNearFalls = 0; ///< ... overlapped only by a near-fall candidate
-        std::size_t falseCandidates = 0; ///< candidates overlapping no event
+        std::size_t falseCandidates = 0;  ///< candidates overlapping no event
         double hours = 0.0;
         double recall() const { return truths > 0 ? double(found) / double(truths) : 1.0; }
         double fallRecall() const { return falls > 0 ? double(fallsFound) / double(falls) : 1.0; }

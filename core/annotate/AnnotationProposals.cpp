@@ -51,8 +51,9 @@ std::vector<Annotation> AnnotationProposals::nearFalls(const SessionNearFalls::R
     for (const SessionNearFalls::Found& f : found.candidates) {
         Annotation a;
         a.tier = kNearFallTier;
-        a.label = f.candidate.kind == NearFallDetector::Kind::Fall ? AnnotationVocabulary::kFall
-                                                                   : AnnotationVocabulary::kNearFall;
+        a.label = f.candidate.kind == NearFallDetector::Kind::Fall
+                      ? AnnotationVocabulary::kFall
+                      : AnnotationVocabulary::kNearFall;
         a.begin = f.range.begin;
         a.end = f.range.end;
         char score[32];

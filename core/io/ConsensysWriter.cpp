@@ -24,11 +24,10 @@ std::string ConsensysWriter::text(const CalibratedStream& stream,
         const std::int64_t micros = ns / 1000;
         const Eigen::Vector3d& a = stream.acc[i];
         const Eigen::Vector3d w = stream.gyr[i] * kDegPerRad;
-        const int n = std::snprintf(line, sizeof line,
-                                    "%lld.%03lld\t%.4f\t%.4f\t%.4f\t%.4f\t%.4f\t%.4f\t\n",
-                                    static_cast<long long>(micros / 1000),
-                                    static_cast<long long>(micros % 1000), a.x(), a.y(), a.z(),
-                                    w.x(), w.y(), w.z());
+        const int n = std::snprintf(
+            line, sizeof line, "%lld.%03lld\t%.4f\t%.4f\t%.4f\t%.4f\t%.4f\t%.4f\t\n",
+            static_cast<long long>(micros / 1000), static_cast<long long>(micros % 1000), a.x(),
+            a.y(), a.z(), w.x(), w.y(), w.z());
         out.append(line, static_cast<std::size_t>(n));
     }
     return out;

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <random>
-#include <map>
 #include <stdexcept>
 
 namespace inertialab {
@@ -377,8 +377,9 @@ ProceduralMotion AdlLibrary::build(int adl, const BodyModel& m, double leadInS,
         if (it == eventAt.end()) {
             return;
         }
-        const BalanceLossKind kind = kAllBalanceLossKinds[std::uniform_int_distribution<std::size_t>(
-            0, kAllBalanceLossKinds.size() - 1)(rng)];
+        const BalanceLossKind kind =
+            kAllBalanceLossKinds[std::uniform_int_distribution<std::size_t>(
+                0, kAllBalanceLossKinds.size() - 1)(rng)];
         const Posture before = b.current();
         // Standing, at the start of the rest: a moment after the repetition ends.
         b.hold(std::uniform_real_distribution<double>(0.3, 0.8)(rng), "rest");
@@ -490,8 +491,8 @@ ProceduralMotion AdlLibrary::buildTrial(const TrialPlan& plan, const BodyModel& 
                       : kAllBalanceLossKinds[std::uniform_int_distribution<std::size_t>(
                             0, kAllBalanceLossKinds.size() - 1)(rng)];
         const bool fall = plan.event == TrialEvent::Fall;
-        description = std::string(fall ? "a fall" : "a near-fall") + " (" +
-                      std::string(toKey(kind)) + ")";
+        description =
+            std::string(fall ? "a fall" : "a near-fall") + " (" + std::string(toKey(kind)) + ")";
         // Trips, slips and missteps happen while walking; a sideways loss half the time.
         const double coin = unit(rng);
         if (plan.walking.value_or(kind != BalanceLossKind::Lateral || coin < 0.5)) {

@@ -40,7 +40,7 @@ enum class TrialEvent {
 struct TrialPlan {
     TrialEvent event = TrialEvent::NearFall;
     std::optional<BalanceLossKind> kind; ///< drawn from the seed when empty
-    int adl = 0; ///< for TrialEvent::None: 1-9, or 0 for standing quietly
+    int adl = 0;                         ///< for TrialEvent::None: 1-9, or 0 for standing quietly
     std::uint64_t seed = 1;
     /// The event ends a few steps of walking (true) or comes from standing (false); empty:
     /// walking, except for half the sideways losses.
@@ -53,7 +53,6 @@ struct TrialPlan {
 class AdlLibrary {
 public:
     static constexpr int kCount = 10;
-
 
     static std::string name(int adl);
     /// Throws std::out_of_range for adl outside 1..10, std::invalid_argument for near-falls an

@@ -157,8 +157,8 @@ Posture ProceduralMotion::blended(double t) const
     };
     Posture p;
     for (std::size_t i = 0; i < kDofCount; ++i) {
-        p.dof[i] = a.posture.dof[i] + (b.posture.dof[i] - a.posture.dof[i]) *
-                                          minimumJerk(progress(i));
+        p.dof[i] =
+            a.posture.dof[i] + (b.posture.dof[i] - a.posture.dof[i]) * minimumJerk(progress(i));
     }
     const double u = progress(static_cast<std::size_t>(Dof::RootX)); // the gait follows the root
     const double s = minimumJerk(u);
@@ -182,8 +182,7 @@ Posture ProceduralMotion::blended(double t) const
             const double since = t - k->time;
             const auto key = static_cast<std::size_t>(k - keys_.begin());
             addPosturalAdjustment(p, [&](Dof d) {
-                return (since - delayOf(key, static_cast<std::size_t>(d))) /
-                       kPosturalAdjustmentS;
+                return (since - delayOf(key, static_cast<std::size_t>(d))) / kPosturalAdjustmentS;
             });
             break;
         }

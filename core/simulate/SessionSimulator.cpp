@@ -154,15 +154,15 @@ std::unique_ptr<MotionSource> SessionSimulator::makeMotion(double leadInS) const
     protocol.repetitions = options_.repetitions;
     std::unique_ptr<ProceduralMotion> motion;
     std::mt19937_64 rng(streamSeed(options_.seed, 10));
-    const Tempo tempo{options_.tempoMax > options_.tempoMin
-                          ? std::uniform_real_distribution<double>(options_.tempoMin,
-                                                                   options_.tempoMax)(rng)
-                          : options_.tempoMin};
+    const Tempo tempo{
+        options_.tempoMax > options_.tempoMin
+            ? std::uniform_real_distribution<double>(options_.tempoMin, options_.tempoMax)(rng)
+            : options_.tempoMin};
     if (options_.trial) {
         TrialPlan plan = *options_.trial;
         plan.seed = streamSeed(options_.seed, 9);
-        motion = std::make_unique<ProceduralMotion>(
-            AdlLibrary::buildTrial(plan, model, leadInS, tempo));
+        motion =
+            std::make_unique<ProceduralMotion>(AdlLibrary::buildTrial(plan, model, leadInS, tempo));
     } else {
         motion = std::make_unique<ProceduralMotion>(AdlLibrary::build(
             options_.adl, model, leadInS, protocol,
@@ -235,7 +235,8 @@ void SessionSimulator::writeStaticRecording(const std::filesystem::path& file, d
     writer.close();
 }
 
-void SessionSimulator::writeConsensys(const SimulatedNode& n, const std::filesystem::path& file) const
+void SessionSimulator::writeConsensys(const SimulatedNode& n,
+                                      const std::filesystem::path& file) const
 {
     // What Consensys exports: the counts in physical units through the unit's own calibration
     // (its true levels), every sample stamped by the one clock the nodes share.
@@ -389,7 +390,8 @@ double SessionSimulator::write(const std::filesystem::path& folder, const Progre
     }
     manifest.protocol.description =
         motion->description() + " (simulated, seed " + std::to_string(options_.seed) + ")";
-    manifest.protocol.nodeStartStillS = options_.trial ? leadIn - options_.trialQuietS : leadIn - 5.0;
+    manifest.protocol.nodeStartStillS =
+        options_.trial ? leadIn - options_.trialQuietS : leadIn - 5.0;
     manifest.protocol.zeroErrorStillS = options_.trial ? options_.trialQuietS : 5.0;
     manifest.protocol.repetitions =
         options_.adl == 10 || options_.bvh || options_.trial ? 1 : options_.repetitions;

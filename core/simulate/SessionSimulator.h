@@ -2,8 +2,8 @@
 
 #include "core/io/RawStream.h"
 #include "core/io/SegmentLengths.h"
-#include "core/simulate/AdlLibrary.h"
 #include "core/session/SessionManifest.h"
+#include "core/simulate/AdlLibrary.h"
 #include "core/simulate/IdealSample.h"
 #include "core/simulate/MotionSource.h"
 #include "core/simulate/NodeClock.h"

@@ -27,14 +27,13 @@ struct Run {
 Run findIn(const std::filesystem::path& folder, const NearFallDetector::Params& params = {})
 {
     const Session session = Session::open(folder);
-    const SynchronizedSession synced =
-        SessionSynchronizer({}, session.manifest().samplingRateHz)
-            .run(SessionSynchronizer::inputsOf(session));
+    const SynchronizedSession synced = SessionSynchronizer({}, session.manifest().samplingRateHz)
+                                           .run(SessionSynchronizer::inputsOf(session));
     return {SessionNearFalls::find(session, synced, params),
             SessionNearFalls::eventsIn(folder, synced)};
 }
 
-Run simulateAndFind(const QTemporaryDir& dir, SimulationOptions o,
+Run simulateAndFind(const QTemporaryDir& dir, const SimulationOptions& o,
                     const NearFallDetector::Params& params = {})
 {
     static int count = 0;
@@ -94,8 +93,7 @@ private slots:
                 // Loss of balance and the descent: 0.6 to 1.1 s.
                 QVERIFY2(s > 0.6 && s < 1.1, qPrintable(QString::number(s)));
             }
-            QVERIFY2(t.how == "trip" || t.how == "slip" || t.how == "misstep" ||
-                         t.how == "lateral",
+            QVERIFY2(t.how == "trip" || t.how == "slip" || t.how == "misstep" || t.how == "lateral",
                      t.how.c_str());
         }
         QCOMPARE(nearFalls, std::size_t{3});
@@ -121,7 +119,8 @@ private slots:
     {
         QFETCH(int, adl);
         QFETCH(int, seed);
-        const Run run = simulateAndFind(dir_, protocol(adl, 3, static_cast<std::uint64_t>(seed), 1));
+        const Run run =
+            simulateAndFind(dir_, protocol(adl, 3, static_cast<std::uint64_t>(seed), 1));
         const SessionNearFalls::Score score = run.score();
         QCOMPARE(score.truths, std::size_t{3});
         QCOMPARE(score.found, std::size_t{3});
@@ -290,7 +289,8 @@ private slots:
             {{4, 34}, {5, 75}, {2, 65}, {8, 38}}}; // ADL, repetitions: 8-12 min
         for (std::size_t k = 0; k < plans.size(); ++k) {
             for (const bool events : {true, false}) {
-                SimulationOptions o = protocol(plans[k].first, events ? 5 : 0, 40 + k, events ? 2 : 0);
+                SimulationOptions o =
+                    protocol(plans[k].first, events ? 5 : 0, 40 + k, events ? 2 : 0);
                 o.repetitions = plans[k].second;
                 o.makeRealistic();
                 o.calibrationRecordings = false;

@@ -520,7 +520,8 @@ private slots:
         double sumSquares = 0.0;
         std::size_t axes = 0;
         for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-            for (const TrialEvent event : {TrialEvent::NearFall, TrialEvent::Fall, TrialEvent::None}) {
+            for (const TrialEvent event :
+                 {TrialEvent::NearFall, TrialEvent::Fall, TrialEvent::None}) {
                 SimulationOptions o;
                 o.seed = seed;
                 o.makeRealistic();
@@ -554,7 +555,8 @@ private slots:
                 const std::int64_t refGot = out.report.nodes.front().delaySamples;
                 for (const NodeSyncReport& r : out.report.nodes) {
                     ++nodes;
-                    QCOMPARE(r.method == SyncMethod::SharedClock || r.method == SyncMethod::Reference,
+                    QCOMPARE(r.method == SyncMethod::SharedClock ||
+                                 r.method == SyncMethod::Reference,
                              true);
                     const std::int64_t off = (r.delaySamples - refGot) - (delay[r.id] - refDelay);
                     within1 += std::llabs(off) <= 1 ? 1 : 0;
