@@ -62,7 +62,7 @@ void SessionLoader::load(const QString& folder)
                     },
                     Qt::QueuedConnection);
             };
-            return {SessionDocument::load(path, onProgress, cancel.get()), {}};
+            return {openForWorkbench(path, onProgress, cancel.get()), {}};
         } catch (const SessionDocument::Cancelled&) {
             return {nullptr, {}, true};
         } catch (const std::exception& e) {

@@ -65,6 +65,7 @@ add_library(inertialab_core STATIC
   orientation/SessionOrientation.cpp
   orientation/RotationOrder.cpp
   orientation/SingleOrderEstimator.cpp
+  pipeline/ProcessedSession.cpp
   simulate/AdlLibrary.cpp
   simulate/BalanceLoss.cpp
   simulate/BvhMotion.cpp

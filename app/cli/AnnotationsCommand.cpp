@@ -6,8 +6,8 @@
 #include "core/annotate/AnnotationImport.h"
 #include "core/annotate/AnnotationProposals.h"
 #include "core/annotate/ElanFile.h"
+#include "core/pipeline/ProcessedSession.h"
 #include "core/session/Session.h"
-#include "core/sync/SessionSynchronizer.h"
 #include "core/video/VideoSyncSettings.h"
 
 #include <iostream>
@@ -52,21 +52,22 @@ std::vector<ElanFile::Media> mediaFor(const Session& session, const Synchronized
 
 int runAnnotations(const AnnotationsOptions& options)
 {
-    const Session session = Session::open(options.session);
+    const ProcessedSession processed = ProcessedSession::open(options.session);
+    const Session& session = processed.session;
     const std::filesystem::path file = AnnotationFile::pathIn(session.folder());
     AnnotationSet set = AnnotationFile::load(file);
     bool changed = false;
 
-    std::optional<SynchronizedSession> synced;
+    bool warned = false;
     auto sync = [&]() -> const SynchronizedSession& {
-        if (!synced) {
-            synced = SessionSynchronizer({}, session.manifest().samplingRateHz)
-                         .run(SessionSynchronizer::inputsOf(session));
-            for (const std::string& w : synced->report.warningLines()) {
+        const SynchronizedSession& synced = processed.requireSynced();
+        if (!warned) {
+            for (const std::string& w : synced.report.warningLines()) {
                 std::cerr << "warning: " << w << '\n';
             }
+            warned = true;
         }
-        return *synced;
+        return synced;
     };
     for (const std::filesystem::path& in : options.imports) {
         AnnotationImport::read(in, set);

@@ -4,8 +4,8 @@
 #include "core/annotate/AnnotationFile.h"
 #include "core/body/MountingSettings.h"
 #include "core/body/SessionPose.h"
+#include "core/pipeline/ProcessedSession.h"
 #include "core/session/Session.h"
-#include "core/sync/SessionSynchronizer.h"
 #include "core/video/VideoSyncSettings.h"
 #include "widgets/lab/ClipExporter.h"
 
@@ -78,7 +78,8 @@ int runExportClip(const ExportClipOptions& options)
 {
     std::signal(SIGTERM, requestStop);
     std::signal(SIGINT, requestStop);
-    const Session session = Session::open(options.session);
+    const ProcessedSession processed = ProcessedSession::open(options.session);
+    const Session& session = processed.session;
     // The settings first, so that a bad file fails before the minutes of synchronizing. Given
     // files must be read; the session's own video-sync file may be bad, with a warning.
     SessionPoseOptions poseOptions;
@@ -109,8 +110,7 @@ int runExportClip(const ExportClipOptions& options)
             std::cerr << "warning: " << e.what() << " The manifest's video offsets are used.\n";
         }
     }
-    const SynchronizedSession synced = SessionSynchronizer({}, session.manifest().samplingRateHz)
-                                           .run(SessionSynchronizer::inputsOf(session));
+    const SynchronizedSession& synced = processed.requireSynced();
     for (const std::string& w : synced.report.warningLines()) {
         std::cerr << "warning: " << w << '\n';
     }

@@ -2,8 +2,8 @@
 #include "app/cli/TextTable.h"
 #include "core/analysis/SessionNearFalls.h"
 #include "core/io/GroundTruth.h"
+#include "core/pipeline/ProcessedSession.h"
 #include "core/session/Session.h"
-#include "core/sync/SessionSynchronizer.h"
 
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -12,9 +12,9 @@ namespace inertialab::cli {
 
 int runNearFalls(const NearFallsOptions& options)
 {
-    const Session session = Session::open(options.session);
-    const SynchronizedSession synced = SessionSynchronizer({}, session.manifest().samplingRateHz)
-                                           .run(SessionSynchronizer::inputsOf(session));
+    const ProcessedSession processed = ProcessedSession::open(options.session);
+    const Session& session = processed.session;
+    const SynchronizedSession& synced = processed.requireSynced();
     for (const std::string& w : synced.report.warningLines()) {
         std::cerr << "warning: " << w << '\n';
     }

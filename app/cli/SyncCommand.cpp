@@ -1,8 +1,8 @@
 #include "app/cli/Commands.h"
 #include "app/cli/TextTable.h"
 #include "core/Error.h"
+#include "core/pipeline/ProcessedSession.h"
 #include "core/session/Session.h"
-#include "core/sync/SessionSynchronizer.h"
 
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -12,8 +12,6 @@ namespace inertialab::cli {
 
 int runSync(const SyncOptions& options)
 {
-    const Session session = Session::open(options.session);
-    const double rate = session.manifest().samplingRateHz;
     SyncParams params;
     if (options.reference) {
         const auto location = bodyLocationFromKey(*options.reference);
@@ -23,8 +21,10 @@ int runSync(const SyncOptions& options)
         }
         params.reference = *location;
     }
-    const SynchronizedSession synced =
-        SessionSynchronizer(params, rate).run(SessionSynchronizer::inputsOf(session));
+    const ProcessedSession processed = ProcessedSession::open(options.session, params);
+    const Session& session = processed.session;
+    const double rate = session.manifest().samplingRateHz;
+    const SynchronizedSession& synced = processed.requireSynced();
     const SyncReport& report = synced.report;
     std::string savedTo;
     if (!options.noSave) {

@@ -1,7 +1,7 @@
 #include "core/analysis/TruthAlignedSession.h"
 
 #include "core/Error.h"
-#include "core/session/Session.h"
+#include "core/pipeline/ProcessedSession.h"
 
 #include <cmath>
 
@@ -9,7 +9,8 @@ namespace inertialab {
 
 TruthAlignedSession TruthAlignedSession::open(const std::filesystem::path& sessionFolder)
 {
-    const Session session = Session::open(sessionFolder);
+    const ProcessedSession processed = ProcessedSession::open(sessionFolder);
+    const Session& session = processed.session;
     if (!GroundTruth::existsIn(session.folder())) {
         throw FormatError("the session has no ground_truth/truth.json, so there is nothing to "
                           "score the orientations against (simulated sessions have one).",
@@ -27,7 +28,7 @@ TruthAlignedSession TruthAlignedSession::open(const std::filesystem::path& sessi
                               std::to_string(rate) + " Hz.",
                           truthFile);
     }
-    a.synced = SessionSynchronizer({}, rate).run(SessionSynchronizer::inputsOf(session));
+    a.synced = processed.requireSynced();
     const double truthEndS = static_cast<double>(a.truth.frames() - 1) / a.truth.rateHz();
     for (std::size_t i = 0; i < a.synced.nodes.size(); ++i) {
         const SynchronizedNode& s = a.synced.nodes[i];

@@ -295,13 +295,26 @@ void alignBySharedClock(const NodeWork& ref, NodeWork& node, std::int64_t refSta
 
 std::vector<SyncInput> SessionSynchronizer::inputsOf(const Session& session)
 {
-    std::vector<SyncInput> out;
+    std::vector<CalibratedStream> calibrated;
+    calibrated.reserve(session.nodes().size());
     for (const SessionNode& n : session.nodes()) {
+        calibrated.push_back(StreamCalibrator::apply(n.recording, n.calibration));
+    }
+    return inputsOf(session, std::move(calibrated));
+}
+
+std::vector<SyncInput> SessionSynchronizer::inputsOf(const Session& session,
+                                                     std::vector<CalibratedStream> calibrated)
+{
+    std::vector<SyncInput> out;
+    for (std::size_t i = 0; i < session.nodes().size(); ++i) {
+        const SessionNode& n = session.nodes()[i];
         SyncInput in;
         in.id = n.entry.id;
         in.location = n.entry.location;
         in.file = n.entry.dataFile;
-        in.stream = StreamCalibrator::apply(n.recording, n.calibration);
+        in.stream = i < calibrated.size() ? std::move(calibrated[i])
+                                          : StreamCalibrator::apply(n.recording, n.calibration);
         if (n.recording.raw && !n.recording.raw->counter.empty()) {
             in.firstCounter = n.recording.raw->counter.front();
         }

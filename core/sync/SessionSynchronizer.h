@@ -96,6 +96,10 @@ public:
     SynchronizedSession run(std::vector<SyncInput> inputs, const Progress& progress = {}) const;
     /// The session's nodes, calibrated.
     static std::vector<SyncInput> inputsOf(const Session& session);
+    /// The same with the nodes' streams already calibrated (same order as session.nodes()),
+    /// so that nothing is calibrated twice.
+    static std::vector<SyncInput> inputsOf(const Session& session,
+                                           std::vector<CalibratedStream> calibrated);
 
 private:
     SyncParams params_;

@@ -8,6 +8,7 @@
 #include "core/annotate/AnnotationFile.h"
 #include "core/annotate/AnnotationProposals.h"
 #include "core/body/MountingSettings.h"
+#include "core/pipeline/ProcessedSession.h"
 #include "core/session/Session.h"
 #include "core/simulate/SessionSimulator.h"
 #include "core/sync/SessionSynchronizer.h"
@@ -420,9 +421,8 @@ private slots:
         QTest::mouseClick(review->findButton(), Qt::LeftButton);
         QVERIFY(settled.wait(30000));
         // The simulator's three near-falls and its fall, each found as what it is, nothing else.
-        const Session session = Session::open(folder.toStdString());
-        const SynchronizedSession synced =
-            SessionSynchronizer({}, 50.0).run(SessionSynchronizer::inputsOf(session));
+        const ProcessedSession processed = ProcessedSession::open(folder.toStdString());
+        const SynchronizedSession& synced = processed.requireSynced();
         const std::vector<SessionNearFalls::TruthEvent> truth =
             SessionNearFalls::eventsIn(folder.toStdString(), synced);
         QCOMPARE(truth.size(), std::size_t(4));

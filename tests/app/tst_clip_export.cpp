@@ -3,6 +3,7 @@
 // the frame the sensors' time asks for.
 #include "core/annotate/AnnotationFile.h"
 #include "core/body/MountingSettings.h"
+#include "core/pipeline/ProcessedSession.h"
 #include "core/session/Session.h"
 #include "core/sync/SessionSynchronizer.h"
 #include "core/video/ClipLayout.h"
@@ -71,9 +72,9 @@ private:
                             const std::vector<std::size_t>& frames,
                             const std::optional<VideoSyncSettings>& offsets = std::nullopt)
     {
-        const Session session = Session::open(session_.toStdString());
-        const SynchronizedSession synced =
-            SessionSynchronizer({}, 50.0).run(SessionSynchronizer::inputsOf(session));
+        const ProcessedSession processed = ProcessedSession::open(session_.toStdString());
+        const Session& session = processed.session;
+        const SynchronizedSession& synced = processed.requireSynced();
         const auto videos =
             offsets ? offsets->appliedTo(session.manifest().videos)
                     : VideoSyncSettings::applied(session.folder(), session.manifest().videos);

@@ -1,5 +1,6 @@
 // inertialab-cli render-video, end to end: a simulated session filmed by the lab's cameras,
 // read back frame-exact through the burned-in counter, and aligned again on an event.
+#include "core/pipeline/ProcessedSession.h"
 #include "core/session/Session.h"
 #include "core/session/SessionManifest.h"
 #include "core/sync/SessionSynchronizer.h"
@@ -107,9 +108,8 @@ private slots:
         QFETCH(QString, file);
         QFETCH(qint64, offset);
         // The data's event: the first motion start the synchronizer found (eq 6.1).
-        const Session session = Session::open(session_.toStdString());
-        const SynchronizedSession synced =
-            SessionSynchronizer({}, 50.0).run(SessionSynchronizer::inputsOf(session));
+        const ProcessedSession processed = ProcessedSession::open(session_.toStdString());
+        const SynchronizedSession& synced = processed.requireSynced();
         TimeNs event = std::numeric_limits<TimeNs>::max();
         for (const NodeSyncReport& n : synced.report.nodes) {
             event = std::min(event, synced.report.motionStartTime(n));

@@ -6,6 +6,7 @@
 // none, and a recovery or a fall is required (a sudden movement that ends otherwise is neither).
 #include "core/Error.h"
 #include "core/analysis/SessionNearFalls.h"
+#include "core/pipeline/ProcessedSession.h"
 #include "core/session/Session.h"
 #include "core/simulate/AdlLibrary.h"
 #include "core/simulate/SessionSimulator.h"
@@ -26,10 +27,9 @@ struct Run {
 
 Run findIn(const std::filesystem::path& folder, const NearFallDetector::Params& params = {})
 {
-    const Session session = Session::open(folder);
-    const SynchronizedSession synced = SessionSynchronizer({}, session.manifest().samplingRateHz)
-                                           .run(SessionSynchronizer::inputsOf(session));
-    return {SessionNearFalls::find(session, synced, params),
+    const ProcessedSession processed = ProcessedSession::open(folder);
+    const SynchronizedSession& synced = processed.requireSynced();
+    return {SessionNearFalls::find(processed.session, synced, params),
             SessionNearFalls::eventsIn(folder, synced)};
 }
 

@@ -3,6 +3,7 @@
 #include "core/annotate/AnnotationProposals.h"
 #include "core/annotate/AnnotationSet.h"
 #include "core/io/GroundTruth.h"
+#include "core/pipeline/ProcessedSession.h"
 #include "core/session/Session.h"
 #include "core/simulate/SessionSimulator.h"
 #include "core/sync/SessionSynchronizer.h"
@@ -33,9 +34,9 @@ private slots:
         o.seed = 6;
         const std::filesystem::path folder = dir_.filePath(QString("adl%1").arg(adl)).toStdString();
         SessionSimulator(o).write(folder);
-        const Session session = Session::open(folder);
-        const SynchronizedSession synced =
-            SessionSynchronizer({}, 50.0).run(SessionSynchronizer::inputsOf(session));
+        const ProcessedSession processed = ProcessedSession::open(folder);
+        const Session& session = processed.session;
+        const SynchronizedSession& synced = processed.requireSynced();
         const std::vector<Annotation> proposed = AnnotationProposals::repetitions(session, synced);
 
         // The truth: what lies between the phases labelled "still" (lead-in, end) and "rest".

@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include "core/calibration/NodeCalibration.h"
 #include "core/calibration/StreamCalibrator.h"
+#include "core/pipeline/ProcessedSession.h"
 #include "core/session/Session.h"
 #include "core/simulate/SessionSimulator.h"
 #include "core/sync/SessionSynchronizer.h"
@@ -533,9 +534,8 @@ private slots:
                 const std::filesystem::path folder =
                     dir.filePath(QString("t%1-%2").arg(seed).arg(int(event))).toStdString();
                 SessionSimulator(o).write(folder);
-                const Session session = Session::open(folder);
-                const SynchronizedSession out =
-                    SessionSynchronizer({}, 128.0).run(SessionSynchronizer::inputsOf(session));
+                const ProcessedSession processed = ProcessedSession::open(folder);
+                const SynchronizedSession& out = processed.requireSynced();
                 const nlohmann::json truth =
                     nlohmann::json::parse(std::ifstream(folder / "ground_truth" / "truth.json"));
                 std::map<int, std::int64_t> delay;
