@@ -61,7 +61,7 @@ SimulationOptions trial(TrialEvent event, std::optional<BalanceLossKind> kind, i
     SimulationOptions o;
     o.seed = seed;
     o.makeRealistic();
-    o.trial = TrialPlan{event, kind, adl, seed};
+    o.trial = TrialPlan{event, kind, adl, seed, std::nullopt};
     o.minStartGapS = 0.0;
     o.maxStartGapS = 0.1;
     o.calibrationRecordings = false;

@@ -465,8 +465,10 @@ private slots:
         double spreadMax = 0.0;
         std::size_t sessions = 0;
         QStringList failures;
+        // The same 48 sessions in every build: the spread asserted below is a property of
+        // these seeds, and two seeds per ADL (12 sessions) are too few to show it.
         for (const int adl : {2, 4, 5, 6, 8, 9}) {
-            for (std::uint64_t seed = 1; seed <= (kSeeds >= 200 ? 8 : 2); ++seed) {
+            for (std::uint64_t seed = 1; seed <= 8; ++seed) {
                 SimulationOptions o = optionsFor(adl, 900 + seed);
                 o.makeRealistic();
                 Simulated s = simulate(o);
@@ -526,7 +528,8 @@ private slots:
                 SimulationOptions o;
                 o.seed = seed;
                 o.makeRealistic();
-                o.trial = TrialPlan{event, std::nullopt, event == TrialEvent::None ? 0 : 5, seed};
+                o.trial = TrialPlan{event, std::nullopt, event == TrialEvent::None ? 0 : 5, seed,
+                                    std::nullopt};
                 o.minStartGapS = 0.0;
                 o.maxStartGapS = 0.1;
                 o.rateHz = 128.0;
