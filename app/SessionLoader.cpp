@@ -11,7 +11,12 @@ SessionLoader::SessionLoader(QObject* parent)
 {
     connect(&watcher_, &QFutureWatcher<Outcome>::finished, this, [this] {
         const Outcome outcome = watcher_.result();
-        if (outcome.cancelled) {
+        const bool stopped = outcome.cancelled || (cancel_ && cancel_->load());
+        cancel_.reset();
+        // A cancel the user asked for wins even when it came after the last check the worker
+        // made (while synchronizing, or with the result already queued): the window said
+        // "cancelling", so no session may appear.
+        if (stopped) {
             emit cancelled(folder_);
         } else if (outcome.document) {
             emit loaded(outcome.document, folder_);
@@ -40,12 +45,13 @@ void SessionLoader::cancel()
 
 bool SessionLoader::isRunning() const
 {
-    return watcher_.isRunning();
+    // Until the outcome is delivered: the worker may be done while its result is queued.
+    return cancel_ != nullptr;
 }
 
 void SessionLoader::load(const QString& folder)
 {
-    if (watcher_.isRunning()) {
+    if (isRunning()) {
         return;
     }
     folder_ = folder;

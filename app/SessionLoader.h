@@ -19,11 +19,12 @@ public:
     explicit SessionLoader(QObject* parent = nullptr);
     /// Waits for a load still running: its worker reports progress through this object.
     ~SessionLoader() override;
+    /// From load() until its outcome (loaded, failed or cancelled) has been emitted.
     bool isRunning() const;
 
 public slots:
     void load(const QString& folder);
-    /// Stops the load after the node being read; cancelled() follows.
+    /// Stops the load at its next check; cancelled() follows, whatever the worker returns.
     void cancel();
 
 signals:

@@ -16,7 +16,9 @@ function(inertialab_add_test name source)
     ENVIRONMENT "INERTIALAB_CLI=$<TARGET_FILE:inertialab-cli>;QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
 endfunction()
 
+# Qt refuses a runtime directory others may read (and says so in every GUI test's output).
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg-runtime)
+file(CHMOD ${CMAKE_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
 add_test(NAME core_includes_no_qt_or_vtk
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core
@@ -61,6 +63,11 @@ if(INERTIALAB_BUILD_GUI)
   set_property(TEST tst_annotation_workbench APPEND PROPERTY ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   add_dependencies(tst_annotation_workbench inertialab-cli)
+  # Both suites type keys into an active window, and all tests share xvfb-run's one X server:
+  # a window the other suite activates takes the keyboard focus, and a shortcut sent in that
+  # moment goes nowhere. One at a time, then.
+  set_tests_properties(tst_main_window tst_annotation_workbench PROPERTIES
+    RESOURCE_LOCK keyboard_focus)
 endif()
 
 if(INERTIALAB_BUILD_BENCHMARKS)

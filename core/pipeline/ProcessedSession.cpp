@@ -67,6 +67,7 @@ ProcessedSession ProcessedSession::open(const std::filesystem::path& folder,
             p.calibrated.push_back(StreamCalibrator::apply(node.recording, node.calibration));
         }
     }
+    check();
     return p;
 }
 
