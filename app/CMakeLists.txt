@@ -30,6 +30,7 @@ if(INERTIALAB_BUILD_GUI)
     MainWindow.cpp
     MountingEditCommand.cpp
     ScreenshotTaker.cpp
+    OpenBenchmark.cpp
     ScrubBenchmark.cpp
     SessionDocument.cpp
     SyncReportDialog.cpp

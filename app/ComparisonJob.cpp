@@ -92,9 +92,7 @@ void ComparisonJob::launch(const Request& r)
                 SessionPoseOptions o = options;
                 o.estimator = what.toStdString();
                 o.orientation.cancel = cancel.get();
-                SessionPose p =
-                    SessionPose::run(*document->synced, document->session.manifest(), o);
-                *track = std::move(p.pose.poses);
+                *track = document->pose(o)->pose.poses;
             }
             out.track = std::move(track);
         } catch (const std::exception& e) {

@@ -13,7 +13,10 @@
 #include "core/analysis/RestPhases.h"
 #include "core/body/MountingSettings.h"
 #include "core/body/NodePlacement.h"
+#include "core/body/SegmentAngles.h"
 #include "core/io/GroundTruth.h"
+#include "core/orientation/EstimatorRegistry.h"
+#include "core/pipeline/ProcessingSettings.h"
 #include "core/video/VideoSyncSettings.h"
 #include "widgets/AnnotationPanel.h"
 #include "widgets/MountingPanel.h"
@@ -69,19 +72,12 @@ constexpr int kMaxRecent = 8;
 constexpr const char* kRecentKey = "session/recent";
 
 /// The estimators offered, with the id EstimatorRegistry knows them by.
-const std::vector<std::pair<QString, QString>>& estimatorChoices()
+std::vector<std::pair<QString, QString>> estimatorChoices()
 {
-    static const std::vector<std::pair<QString, QString>> choices = {
-        {"smoother", QObject::tr("Smoother (whole recording)")},
-        {"filter", QObject::tr("Filter (causal)")},
-        {"optimal", QObject::tr("Thesis: optimal")},
-        {"exact", QObject::tr("Gyroscope only (exact)")},
-        {"single", QObject::tr("Thesis: single, Z-X-Y")},
-        {"single:Z-Y-X", QObject::tr("Thesis: single, Z-Y-X")},
-        {"single:X-Y-Z", QObject::tr("Thesis: single, X-Y-Z")},
-        {"single:X-Z-Y", QObject::tr("Thesis: single, X-Z-Y")},
-        {"single:Y-X-Z", QObject::tr("Thesis: single, Y-X-Z")},
-        {"single:Y-Z-X", QObject::tr("Thesis: single, Y-Z-X")}};
+    std::vector<std::pair<QString, QString>> choices;
+    for (const EstimatorRegistry::Choice& c : EstimatorRegistry::choices()) {
+        choices.emplace_back(QString::fromStdString(c.id), QString::fromStdString(c.label));
+    }
     return choices;
 }
 
@@ -752,20 +748,18 @@ QStringList MainWindow::shownSettingsIn(const QString& folder) const
     // The avatar as shown (while a new pose is computed, the one still on screen); the videos
     // at their offsets now. Written even when saved: the clip never depends on what is on disk.
     const SessionPoseOptions pose = shownPoseOptions_ ? *shownPoseOptions_ : poseOptions();
-    QStringList args = {"--estimator", QString::fromStdString(pose.estimator), "--root",
-                        pose.root == RootMotion::FootContact ? "feet" : "fixed"};
-    if (!document_) {
-        return args;
-    }
-    const QString mounting = QDir(folder).filePath("mounting.json");
-    MountingSettings{pose.corrections}.save(mounting.toStdString());
-    args << "--mounting" << mounting;
+    ProcessingSettings settings;
+    settings.estimator = pose.estimator;
+    settings.root = pose.root;
+    settings.estimateMounting = pose.estimateMounting;
+    settings.hingeHeading = pose.hingeHeading;
+    settings.corrections = pose.corrections;
     if (video_->cameraCount() > 0) {
-        const QString sync = QDir(folder).filePath("video-sync.json");
-        VideoSyncSettings{video_->offsets()}.save(sync.toStdString());
-        args << "--video-sync" << sync;
+        settings.videoOffsets = video_->offsets();
     }
-    return args;
+    const QString file = QDir(folder).filePath("settings.json");
+    settings.save(file.toStdString());
+    return {"--settings", file};
 }
 
 void MainWindow::applyCorrections(const std::map<int, MountingCorrection>& corrections)
@@ -787,7 +781,7 @@ void MainWindow::applyCorrections(const std::map<int, MountingCorrection>& corre
     }
     // Only the body step again, on the orientations already estimated.
     poseSettled_ = false;
-    poseJob_->start(document_, poseOptions(), pose_, poseEstimator_);
+    poseJob_->start(document_, poseOptions());
 }
 
 void MainWindow::editCorrection(int nodeId, const MountingCorrection& c, bool final)
@@ -1098,14 +1092,11 @@ void MainWindow::showNode(int index)
         const auto m = std::min(n, static_cast<qsizetype>(comparison_->size()));
         for (std::size_t k = 0; k < nodes.size(); ++k) {
             const Segment s = NodePlacement::segmentOf(nodes[k].entry.location);
-            QVector<double> y(m);
-            for (qsizetype i = 0; i < m; ++i) {
-                const auto f = static_cast<std::size_t>(i);
-                y[i] = track.poses[f][s].angularDistance((*comparison_)[f][s]) * 180.0 /
-                       std::numbers::pi;
-            }
+            const std::vector<double> y =
+                SegmentAngles::differenceDeg(track.poses, *comparison_, s);
             row.series.push_back({QString::fromUtf8(toKey(s).data()).replace('_', ' '),
-                                  nodeColor(static_cast<int>(k)), std::move(y)});
+                                  nodeColor(static_cast<int>(k)),
+                                  QVector<double>(y.begin(), y.end())});
         }
         t.resize(m);
         rows.push_back(std::move(row));
@@ -1116,15 +1107,10 @@ void MainWindow::showNode(int index)
         const auto& nodes = document_->session.nodes();
         for (std::size_t k = 0; k < nodes.size(); ++k) {
             const Segment s = NodePlacement::segmentOf(nodes[k].entry.location);
-            const Eigen::Vector3d axis = model.axis(s).normalized();
-            const double sign = axis.z() < 0 ? -1.0 : 1.0; // limbs hang: measure from down
-            QVector<double> y(n);
-            for (qsizetype i = 0; i < n; ++i) {
-                const Eigen::Vector3d u = track.poses[static_cast<std::size_t>(i)][s] * axis;
-                y[i] = std::acos(std::clamp(sign * u.z(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
-            }
+            const std::vector<double> y = SegmentAngles::inclinationDeg(track.poses, model, s);
             row.series.push_back({QString::fromUtf8(toKey(s).data()).replace('_', ' '),
-                                  nodeColor(static_cast<int>(k)), std::move(y)});
+                                  nodeColor(static_cast<int>(k)),
+                                  QVector<double>(y.begin(), y.end())});
         }
         rows.push_back(std::move(row));
     }

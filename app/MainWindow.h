@@ -44,6 +44,8 @@ public:
     /// Starts loading a session (its folder or its session.json) in the background;
     /// sessionLoaded() or sessionFailed() follow.
     void openSession(const QString& path);
+    /// What reads sessions for openSession() (its disk-cache choice, for --bench-open).
+    SessionLoader* sessionLoader() const { return loader_; }
     const SessionDocument* document() const { return document_.get(); }
     /// The moving body of the open session with the chosen estimator; null until computed.
     const SessionPose* pose() const { return pose_.get(); }

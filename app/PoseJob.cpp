@@ -28,13 +28,12 @@ bool PoseJob::isRunning() const
 }
 
 void PoseJob::start(std::shared_ptr<const SessionDocument> document,
-                    const SessionPoseOptions& options, std::shared_ptr<const SessionPose> previous,
-                    const QString& previousEstimator)
+                    const SessionPoseOptions& options)
 {
     if (busy_) {
         // One run at a time: stop this one; the newest request starts when it has.
         cancel_->store(true);
-        queued_ = Request{std::move(document), options, std::move(previous), previousEstimator};
+        queued_ = Request{std::move(document), options};
         return;
     }
     if (!document || !document->synced) {
@@ -48,9 +47,7 @@ void PoseJob::start(std::shared_ptr<const SessionDocument> document,
     cancel_ = std::make_shared<std::atomic<bool>>(false);
     const int generation = ++generation_;
     const auto cancel = cancel_;
-    const std::string before = previousEstimator.toStdString();
-    watcher_.setFuture(QtConcurrent::run([this, document, options, cancel, generation, previous,
-                                          before]() {
+    watcher_.setFuture(QtConcurrent::run([this, document, options, cancel, generation]() {
         Outcome out;
         out.generation = generation;
         out.options = options;
@@ -65,10 +62,7 @@ void PoseJob::start(std::shared_ptr<const SessionDocument> document,
                     },
                     Qt::QueuedConnection);
             };
-            const SessionManifest& manifest = document->session.manifest();
-            out.pose = std::make_shared<const SessionPose>(
-                previous ? SessionPose::retrack(*previous, before, *document->synced, manifest, o)
-                         : SessionPose::run(*document->synced, manifest, o));
+            out.pose = document->pose(o);
         } catch (const SessionOrientation::Cancelled&) {
             out.cancelled = true;
         } catch (const std::exception& e) {
@@ -93,8 +87,7 @@ void PoseJob::onFinished()
     if (queued_) {
         Request next = std::move(*queued_);
         queued_.reset();
-        start(std::move(next.document), next.options, std::move(next.previous),
-              next.previousEstimator);
+        start(std::move(next.document), next.options);
         return;
     }
     if (out.generation != generation_) {

@@ -24,11 +24,9 @@ public:
     ~PoseJob() override;
 
     bool isRunning() const;
-    /// With `previous` (and the estimator it was computed with), only the body step runs again
-    /// where it can (SessionPose::retrack): what mounting edits need.
-    void start(std::shared_ptr<const SessionDocument> document, const SessionPoseOptions& options,
-               std::shared_ptr<const SessionPose> previous = {},
-               const QString& previousEstimator = {});
+    /// What the session's cache holds is not computed again (ProcessedSession::pose): after a
+    /// mounting edit only the body step runs, and an estimator shown before comes back at once.
+    void start(std::shared_ptr<const SessionDocument> document, const SessionPoseOptions& options);
     void cancel();
 
 signals:
@@ -59,8 +57,6 @@ private:
     struct Request {
         std::shared_ptr<const SessionDocument> document;
         SessionPoseOptions options;
-        std::shared_ptr<const SessionPose> previous;
-        QString previousEstimator;
     };
     std::optional<Request> queued_;
 };

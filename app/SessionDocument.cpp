@@ -6,10 +6,11 @@ namespace inertialab {
 
 std::shared_ptr<const SessionDocument> openForWorkbench(const std::filesystem::path& folder,
                                                         const Session::Progress& progress,
-                                                        const std::atomic<bool>* cancel)
+                                                        const std::atomic<bool>* cancel,
+                                                        bool diskCache)
 {
     auto doc = std::make_shared<SessionDocument>(
-        ProcessedSession::open(folder, SyncParams{}, progress, cancel));
+        ProcessedSession::open(folder, SyncParams{}, progress, cancel, diskCache));
     if (doc->sync) {
         try {
             doc->sync->save(SyncReport::pathIn(doc->session.folder()));

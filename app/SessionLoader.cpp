@@ -58,7 +58,8 @@ void SessionLoader::load(const QString& folder)
     const std::filesystem::path path = folder.toStdString();
     cancel_ = std::make_shared<std::atomic<bool>>(false);
     const auto cancel = cancel_;
-    watcher_.setFuture(QtConcurrent::run([this, path, cancel]() -> Outcome {
+    const bool diskCache = diskCache_;
+    watcher_.setFuture(QtConcurrent::run([this, path, cancel, diskCache]() -> Outcome {
         try {
             auto onProgress = [this](std::size_t done, std::size_t total) {
                 QMetaObject::invokeMethod(
@@ -68,7 +69,7 @@ void SessionLoader::load(const QString& folder)
                     },
                     Qt::QueuedConnection);
             };
-            return {openForWorkbench(path, onProgress, cancel.get()), {}};
+            return {openForWorkbench(path, onProgress, cancel.get(), diskCache), {}};
         } catch (const SessionDocument::Cancelled&) {
             return {nullptr, {}, true};
         } catch (const std::exception& e) {

@@ -21,6 +21,8 @@ public:
     ~SessionLoader() override;
     /// From load() until its outcome (loaded, failed or cancelled) has been emitted.
     bool isRunning() const;
+    /// For the loads that follow: false keeps the sessions' computed results in memory only.
+    void setDiskCache(bool on) { diskCache_ = on; }
 
 public slots:
     void load(const QString& folder);
@@ -42,6 +44,7 @@ private:
     QFutureWatcher<Outcome> watcher_;
     std::shared_ptr<std::atomic<bool>> cancel_;
     QString folder_;
+    bool diskCache_ = true;
 };
 
 } // namespace inertialab

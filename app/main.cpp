@@ -1,5 +1,6 @@
 // inertialab: the workbench GUI.
 #include "app/MainWindow.h"
+#include "app/OpenBenchmark.h"
 #include "app/PlaybackBenchmark.h"
 #include "app/ScreenshotTaker.h"
 #include "app/ScrubBenchmark.h"
@@ -60,6 +61,12 @@ int main(int argc, char** argv)
     QCommandLineOption benchSeconds("bench-seconds", "With --bench-play: how long to play (20).",
                                     "S", "20");
     parser.addOption(benchSeconds);
+    QCommandLineOption benchOpen("bench-open",
+                                 "Open the session cold, then from its disk cache, switch the "
+                                 "estimator and back, and print the times as JSON (open_ms, "
+                                 "open_warm_ms, first_frame_ms, switch_cached_ms, peak_rss_mb), "
+                                 "then exit. Writes the session's processing/cache/.");
+    parser.addOption(benchOpen);
     parser.addPositionalArgument("SESSION", "Session folder to open.", "[SESSION]");
     parser.process(app);
 
@@ -106,11 +113,22 @@ int main(int argc, char** argv)
         new inertialab::PlaybackBenchmark(&window, parser.value(benchSeconds).toDouble());
         benchmarking = true;
     }
+    inertialab::OpenBenchmark* opening = nullptr;
+    if (parser.isSet(benchOpen)) {
+        if (session.isEmpty()) {
+            std::fprintf(stderr, "inertialab: --bench-open needs a session to open\n");
+            return 2;
+        }
+        opening = new inertialab::OpenBenchmark(&window, session);
+        benchmarking = true;
+    }
     if (!parser.isSet(screenshot) && !benchmarking) {
         window.restoreLayout(); // screenshots and benchmarks keep the default layout
     }
     window.show();
-    if (!session.isEmpty()) {
+    if (opening != nullptr) {
+        opening->start(); // it opens the session itself, three times
+    } else if (!session.isEmpty()) {
         if (bench != nullptr) {
             bench->start();
         }

@@ -21,6 +21,7 @@ add_library(inertialab_core STATIC
   body/NodePlacement.cpp
   body/FloorLevels.cpp
   body/RootPlacement.cpp
+  body/SegmentAngles.cpp
   body/SessionPose.cpp
   body/StanceSequence.cpp
   body/StandingWindowFinder.cpp
@@ -65,7 +66,12 @@ add_library(inertialab_core STATIC
   orientation/SessionOrientation.cpp
   orientation/RotationOrder.cpp
   orientation/SingleOrderEstimator.cpp
+  pipeline/CacheFile.cpp
+  pipeline/Digest.cpp
   pipeline/ProcessedSession.cpp
+  pipeline/ProcessingSettings.cpp
+  pipeline/ProcessingVersion.cpp
+  pipeline/ResultCache.cpp
   simulate/AdlLibrary.cpp
   simulate/BalanceLoss.cpp
   simulate/BvhMotion.cpp
@@ -104,4 +110,7 @@ target_link_libraries(inertialab_core PUBLIC Eigen3::Eigen nlohmann_json::nlohma
                                              Threads::Threads)
 # BROAD trials are HDF5; Debian's serial flavour (not the MPI one VTK pulls in).
 target_link_libraries(inertialab_core PRIVATE PkgConfig::HDF5 PkgConfig::FFMPEG pugixml::pugixml)
+# The release, in every cached result's key.
+set_source_files_properties(pipeline/ProcessingVersion.cpp PROPERTIES
+  COMPILE_DEFINITIONS INERTIALAB_VERSION="${PROJECT_VERSION}")
 set_target_properties(inertialab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -113,6 +113,8 @@ inertialab_add_test(tst_rest_phases core/analysis/tst_rest_phases.cpp LABELS cor
 inertialab_add_test(tst_near_falls core/analysis/tst_near_falls.cpp LABELS core)
 inertialab_add_test(tst_repetitions core/analysis/tst_repetitions.cpp LABELS core)
 inertialab_add_test(tst_processed_session core/pipeline/tst_processed_session.cpp LABELS core)
+inertialab_add_test(tst_result_cache core/pipeline/tst_result_cache.cpp LABELS core)
+inertialab_add_test(tst_processing_settings core/pipeline/tst_processing_settings.cpp LABELS core)
 set_property(TEST tst_session_orientation APPEND PROPERTY ENVIRONMENT "INERTIALAB_CMU_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu")
 set_property(TEST tst_session_sync tst_session_pose APPEND PROPERTY ENVIRONMENT
   "INERTIALAB_CMU_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu")

@@ -30,7 +30,7 @@ std::vector<std::string> checkedIds(const std::vector<std::string>& requested)
 
 int runBenchmarkBroad(const BenchmarkBroadOptions& options)
 {
-    const std::vector<std::string> ids = checkedIds(options.algorithms);
+    const std::vector<std::string> ids = checkedIds(options.estimators);
     nlohmann::json trials = nlohmann::json::array();
     std::map<std::string, double> sumNative;
     std::map<std::string, double> sumResampled;
@@ -93,7 +93,7 @@ int runBenchmarkBroad(const BenchmarkBroadOptions& options)
 
 int runBenchmarkSessions(const BenchmarkSessionsOptions& options)
 {
-    const std::vector<std::string> ids = checkedIds(options.algorithms);
+    const std::vector<std::string> ids = checkedIds(options.estimators);
     nlohmann::json sessions = nlohmann::json::array();
     std::map<std::string, double> sumMean;
     std::map<std::string, double> worstNode;

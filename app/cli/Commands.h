@@ -56,19 +56,19 @@ struct AnnotationsOptions {
 struct BenchmarkBroadOptions {
     std::vector<std::filesystem::path> files;
     double rateHz = 50.0;                ///< resampling target, Hz
-    std::vector<std::string> algorithms; ///< ids; empty: all
+    std::vector<std::string> estimators; ///< ids; empty: all
     bool json = false;
 };
 
 struct BenchmarkSessionsOptions {
     std::vector<std::filesystem::path> sessions; ///< folders with ground_truth/
-    std::vector<std::string> algorithms;         ///< ids; empty: all
+    std::vector<std::string> estimators;         ///< ids; empty: all
     bool json = false;
 };
 
 struct EvaluateOptions {
     std::filesystem::path session;
-    std::string algorithm = "smoother";
+    std::string estimator = "smoother";
     std::string root = "fixed";  ///< "fixed" (the thesis's fixed hip) or "feet" (foot contact)
     bool thesisMounting = false; ///< nominal straps, no standing calibration (thesis 6.3.2)
     bool noHingeHeading = false; ///< leave the headings across knees and elbows alone
@@ -136,6 +136,8 @@ struct ExportClipOptions {
     /// mounting corrections and video offsets); empty: the session's.
     std::filesystem::path mounting;
     std::filesystem::path videoSync;
+    /// Or every choice in one file (ProcessingSettings), instead of the four above.
+    std::filesystem::path settings;
     bool progress = false; ///< "progress DONE TOTAL" lines on stdout, for the workbench
     bool json = false;
 };

@@ -11,9 +11,9 @@ namespace inertialab::cli {
 
 int runEvaluate(const EvaluateOptions& options)
 {
-    EstimatorRegistry::create(options.algorithm, 0.02); // an unknown id fails before any work
+    EstimatorRegistry::create(options.estimator, 0.02); // an unknown id fails before any work
     SessionPoseOptions pose;
-    pose.estimator = options.algorithm;
+    pose.estimator = options.estimator;
     pose.root = options.root == "feet" ? RootMotion::FootContact : RootMotion::FixedHip;
     pose.estimateMounting = !options.thesisMounting;
     pose.hingeHeading = !options.noHingeHeading;
@@ -45,7 +45,7 @@ int runEvaluate(const EvaluateOptions& options)
                                 {"drift_deg_per_min", r.driftDegPerMin}});
         }
         std::cout << nlohmann::json{{"session", options.session.generic_string()},
-                                    {"algorithm", options.algorithm},
+                                    {"estimator", options.estimator},
                                     {"root", options.root},
                                     {"thesis_mounting", options.thesisMounting},
                                     {"frames", scores.frames},
@@ -79,7 +79,7 @@ int runEvaluate(const EvaluateOptions& options)
     }
     relative.print(std::cout);
     std::cout << "\nMean joint-angle RMSE over " << scores.frames << " frames ("
-              << options.algorithm << "): " << TextTable::number(scores.meanJointAngleRmseDeg, 2)
+              << options.estimator << "): " << TextTable::number(scores.meanJointAngleRmseDeg, 2)
               << " deg\n";
     return 0;
 }

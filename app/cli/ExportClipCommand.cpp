@@ -5,6 +5,7 @@
 #include "core/body/MountingSettings.h"
 #include "core/body/SessionPose.h"
 #include "core/pipeline/ProcessedSession.h"
+#include "core/pipeline/ProcessingSettings.h"
 #include "core/session/Session.h"
 #include "core/video/VideoSyncSettings.h"
 #include "widgets/lab/ClipExporter.h"
@@ -72,44 +73,56 @@ std::string fileNameOf(const Annotation& a)
     return name + ".mp4";
 }
 
+/// One settings file (--settings), or the older options with the session's saved files for
+/// what they leave out.
+ProcessingSettings settingsFor(const ExportClipOptions& options)
+{
+    if (!options.settings.empty()) {
+        return ProcessingSettings::load(options.settings);
+    }
+    const std::filesystem::path folder = Session::folderOf(options.session);
+    ProcessingSettings s;
+    s.estimator = options.estimator;
+    s.root = options.root == "feet" ? RootMotion::FootContact : RootMotion::FixedHip;
+    s.corrections =
+        MountingSettings::load(options.mounting.empty() ? MountingSettings::pathIn(folder)
+                                                        : options.mounting)
+            .corrections;
+    if (!options.videoSync.empty()) {
+        s.videoOffsets = VideoSyncSettings::load(options.videoSync).offsets;
+    } else {
+        try {
+            s.videoOffsets = VideoSyncSettings::load(VideoSyncSettings::pathIn(folder)).offsets;
+        } catch (const Error& e) {
+            std::cerr << "warning: " << e.what() << " The manifest's video offsets are used.\n";
+        }
+    }
+    return s;
+}
+
 } // namespace
 
 int runExportClip(const ExportClipOptions& options)
 {
     std::signal(SIGTERM, requestStop);
     std::signal(SIGINT, requestStop);
-    const ProcessedSession processed = ProcessedSession::open(options.session);
-    const Session& session = processed.session;
     // The settings first, so that a bad file fails before the minutes of synchronizing. Given
     // files must be read; the session's own video-sync file may be bad, with a warning.
-    SessionPoseOptions poseOptions;
-    poseOptions.estimator = options.estimator;
-    poseOptions.root = options.root == "feet" ? RootMotion::FootContact : RootMotion::FixedHip;
-    poseOptions.corrections =
-        MountingSettings::load(options.mounting.empty() ? MountingSettings::pathIn(session.folder())
-                                                        : options.mounting)
-            .corrections;
+    const ProcessingSettings settings = settingsFor(options);
+    const ProcessedSession processed =
+        ProcessedSession::open(options.session, settings.syncParams());
+    const Session& session = processed.session;
+    const SessionPoseOptions poseOptions = settings.poseOptions();
     std::vector<ManifestVideo> videos = session.manifest().videos;
-    if (!options.videoSync.empty()) {
-        const VideoSyncSettings given = VideoSyncSettings::load(options.videoSync);
-        for (const auto& entry : given.offsets) {
-            const std::string& file = entry.first;
-            if (std::none_of(videos.begin(), videos.end(), [&](const ManifestVideo& v) {
-                    return v.file.generic_string() == file;
-                })) {
-                std::cerr << "warning: " << options.videoSync.string() << " gives an offset for "
-                          << file << ", which is not one of the session's videos.\n";
-            }
-        }
-        videos = given.appliedTo(std::move(videos));
-    } else {
-        try {
-            videos = VideoSyncSettings::load(VideoSyncSettings::pathIn(session.folder()))
-                         .appliedTo(videos);
-        } catch (const Error& e) {
-            std::cerr << "warning: " << e.what() << " The manifest's video offsets are used.\n";
+    for (const auto& entry : settings.videoOffsets) {
+        const std::string& file = entry.first;
+        if (std::none_of(videos.begin(), videos.end(),
+                         [&](const ManifestVideo& v) { return v.file.generic_string() == file; })) {
+            std::cerr << "warning: the settings give an offset for " << file
+                      << ", which is not one of the session's videos.\n";
         }
     }
+    videos = VideoSyncSettings{settings.videoOffsets}.appliedTo(std::move(videos));
     const SynchronizedSession& synced = processed.requireSynced();
     for (const std::string& w : synced.report.warningLines()) {
         std::cerr << "warning: " << w << '\n';
@@ -117,7 +130,8 @@ int runExportClip(const ExportClipOptions& options)
     if (stopRequested) {
         return kStopped;
     }
-    const SessionPose pose = SessionPose::run(synced, session.manifest(), poseOptions);
+    const std::shared_ptr<const SessionPose> computed = processed.pose(poseOptions);
+    const SessionPose& pose = *computed;
     if (stopRequested) {
         return kStopped;
     }

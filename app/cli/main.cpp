@@ -192,7 +192,9 @@ int run(int argc, char** argv)
     broadCmd->add_option("--rate", broad.rateHz, "Resample to about this rate, Hz")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    broadCmd->add_option("--algorithms", broad.algorithms, "Estimator ids (default: all)")
+    broadCmd
+        ->add_option("--estimator", broad.estimators,
+                     "Estimator ids, comma-separated (default: all)")
         ->delimiter(',');
     broadCmd->add_flag("--json", broad.json, "Print a JSON object (docs/cli.md)");
     BenchmarkSessionsOptions sessions;
@@ -200,7 +202,9 @@ int run(int argc, char** argv)
         "sessions", "Inclination RMSE per estimator and node on simulated sessions (ground truth)");
     sessionsCmd->add_option("SESSIONS", sessions.sessions, "Session folders with ground_truth/")
         ->required();
-    sessionsCmd->add_option("--algorithms", sessions.algorithms, "Estimator ids (default: all)")
+    sessionsCmd
+        ->add_option("--estimator", sessions.estimators,
+                     "Estimator ids, comma-separated (default: all)")
         ->delimiter(',');
     sessionsCmd->add_flag("--json", sessions.json, "Print a JSON object (docs/cli.md)");
 
@@ -209,7 +213,7 @@ int run(int argc, char** argv)
         "evaluate", "Segment orientation and joint-angle RMSE of a simulated session's pose");
     evaluateCmd->add_option("SESSION", evaluate.session, "Session folder with ground_truth/")
         ->required();
-    evaluateCmd->add_option("--algorithm", evaluate.algorithm, "Estimator id")
+    evaluateCmd->add_option("--estimator", evaluate.estimator, "Estimator id")
         ->capture_default_str();
     evaluateCmd->add_option("--root", evaluate.root, "Root motion: fixed or feet")
         ->capture_default_str()
@@ -283,19 +287,32 @@ int run(int argc, char** argv)
         ->capture_default_str()
         ->check(CLI::IsMember({"grid", "row"}));
     clipCmd->add_option("--view", clip.views, "A camera to show (front, side); default: all");
-    clipCmd->add_option("--estimator", clip.estimator, "Orientation estimator for the avatar")
-        ->capture_default_str();
-    clipCmd->add_option("--root", clip.root, "The avatar's root motion: fixed or feet")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"fixed", "feet"}));
+    auto* clipEstimator =
+        clipCmd->add_option("--estimator", clip.estimator, "Orientation estimator for the avatar")
+            ->capture_default_str();
+    auto* clipRoot =
+        clipCmd->add_option("--root", clip.root, "The avatar's root motion: fixed or feet")
+            ->capture_default_str()
+            ->check(CLI::IsMember({"fixed", "feet"}));
+    auto* clipMounting =
+        clipCmd
+            ->add_option("--mounting", clip.mounting,
+                         "Mounting corrections to use instead of processing/mounting.json")
+            ->check(CLI::ExistingFile);
+    auto* clipVideoSync =
+        clipCmd
+            ->add_option("--video-sync", clip.videoSync,
+                         "Video offsets to use instead of processing/video-sync.json")
+            ->check(CLI::ExistingFile);
     clipCmd
-        ->add_option("--mounting", clip.mounting,
-                     "Mounting corrections to use instead of processing/mounting.json")
-        ->check(CLI::ExistingFile);
-    clipCmd
-        ->add_option("--video-sync", clip.videoSync,
-                     "Video offsets to use instead of processing/video-sync.json")
-        ->check(CLI::ExistingFile);
+        ->add_option("--settings", clip.settings,
+                     "Every processing choice in one file (docs/cli.md), instead of "
+                     "--estimator, --root, --mounting and --video-sync")
+        ->check(CLI::ExistingFile)
+        ->excludes(clipEstimator)
+        ->excludes(clipRoot)
+        ->excludes(clipMounting)
+        ->excludes(clipVideoSync);
     clipCmd->add_flag("--progress", clip.progress, "Print \"progress DONE TOTAL\" per frame");
     clipCmd->add_flag("--json", clip.json, "Print a JSON object");
 #endif

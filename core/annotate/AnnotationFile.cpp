@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/io/VersionedJsonFile.h"
+#include "core/session/ProcessingFolder.h"
 
 #include <nlohmann/json.hpp>
 
@@ -12,7 +13,7 @@ constexpr int kSchemaVersion = 1;
 
 std::filesystem::path AnnotationFile::pathIn(const std::filesystem::path& sessionFolder)
 {
-    return sessionFolder / "processing" / "annotations.json";
+    return ProcessingFolder::annotations(sessionFolder);
 }
 
 void AnnotationFile::save(const AnnotationSet& set, const std::filesystem::path& file)

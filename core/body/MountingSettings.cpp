@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/io/VersionedJsonFile.h"
+#include "core/session/ProcessingFolder.h"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -14,10 +15,15 @@ constexpr int kSchemaVersion = 1;
 
 std::filesystem::path MountingSettings::pathIn(const std::filesystem::path& sessionFolder)
 {
-    return sessionFolder / "processing" / "mounting.json";
+    return ProcessingFolder::mounting(sessionFolder);
 }
 
 void MountingSettings::save(const std::filesystem::path& file) const
+{
+    VersionedJsonFile::save(file, kSchemaVersion, {{"nodes", toJson()}});
+}
+
+nlohmann::json MountingSettings::toJson() const
 {
     nlohmann::json nodes = nlohmann::json::array();
     for (const auto& [id, c] : corrections) {
@@ -28,31 +34,38 @@ void MountingSettings::save(const std::filesystem::path& file) const
                              {"yaw_deg", c.yawDeg}});
         }
     }
-    VersionedJsonFile::save(file, kSchemaVersion, {{"nodes", nodes}});
+    return nodes;
 }
 
 MountingSettings MountingSettings::load(const std::filesystem::path& file)
 {
     MountingSettings s;
-    VersionedJsonFile::load(file, kSchemaVersion, "mounting", [&](const nlohmann::json& j) {
-        for (const nlohmann::json& n : j.at("nodes")) {
-            MountingCorrection c;
-            c.rollDeg = n.value("roll_deg", 0.0);
-            c.pitchDeg = n.value("pitch_deg", 0.0);
-            c.yawDeg = n.value("yaw_deg", 0.0);
-            const int id = n.at("id").get<int>();
-            if (!std::isfinite(c.rollDeg) || !std::isfinite(c.pitchDeg) ||
-                !std::isfinite(c.yawDeg) || std::abs(c.rollDeg) > 180.0 ||
-                std::abs(c.pitchDeg) > 180.0 || std::abs(c.yawDeg) > 180.0) {
-                throw FormatError("node " + std::to_string(id) +
-                                      ": roll, pitch and yaw should be degrees within +-180.",
-                                  file);
-            }
-            if (!s.corrections.emplace(id, c).second) {
-                throw FormatError("node " + std::to_string(id) + " is listed twice.", file);
-            }
+    VersionedJsonFile::load(file, kSchemaVersion, "mounting",
+                            [&](const nlohmann::json& j) { s = fromJson(j.at("nodes"), file); });
+    return s;
+}
+
+MountingSettings MountingSettings::fromJson(const nlohmann::json& nodes,
+                                            const std::filesystem::path& file)
+{
+    MountingSettings s;
+    for (const nlohmann::json& n : nodes) {
+        MountingCorrection c;
+        c.rollDeg = n.value("roll_deg", 0.0);
+        c.pitchDeg = n.value("pitch_deg", 0.0);
+        c.yawDeg = n.value("yaw_deg", 0.0);
+        const int id = n.at("id").get<int>();
+        if (!std::isfinite(c.rollDeg) || !std::isfinite(c.pitchDeg) || !std::isfinite(c.yawDeg) ||
+            std::abs(c.rollDeg) > 180.0 || std::abs(c.pitchDeg) > 180.0 ||
+            std::abs(c.yawDeg) > 180.0) {
+            throw FormatError("node " + std::to_string(id) +
+                                  ": roll, pitch and yaw should be degrees within +-180.",
+                              file);
         }
-    });
+        if (!s.corrections.emplace(id, c).second) {
+            throw FormatError("node " + std::to_string(id) + " is listed twice.", file);
+        }
+    }
     return s;
 }
 

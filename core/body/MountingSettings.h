@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 
 namespace inertialab {
 
@@ -19,6 +20,12 @@ struct MountingSettings {
     /// No file: no corrections. Throws FormatError naming the file (and the line, for bad JSON)
     /// when it is not a mounting file.
     static MountingSettings load(const std::filesystem::path& file);
+
+    /// The "nodes" array of the file (what ProcessingSettings embeds).
+    nlohmann::json toJson() const;
+    /// Throws FormatError naming `file` for a correction out of range or a node listed twice.
+    static MountingSettings fromJson(const nlohmann::json& nodes,
+                                     const std::filesystem::path& file);
 };
 
 } // namespace inertialab

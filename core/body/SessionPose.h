@@ -47,6 +47,17 @@ struct SessionPose {
                                const SynchronizedSession& session, const SessionManifest& manifest,
                                const SessionPoseOptions& options);
 
+    /// The body step on node orientations computed before for the same session and estimator
+    /// (ResultCache): what run() gives, without the orientation step. Only for
+    /// options.estimateMounting (otherwise the corrections move where the tracks start).
+    static SessionPose fromOrientations(const SynchronizedSession& session,
+                                        const SessionManifest& manifest,
+                                        const SessionPoseOptions& options,
+                                        const std::vector<std::vector<Eigen::Quaterniond>>& known)
+    {
+        return compute(session, manifest, options, &known);
+    }
+
 private:
     static SessionPose compute(const SynchronizedSession& session, const SessionManifest& manifest,
                                const SessionPoseOptions& options,

@@ -5,6 +5,7 @@
 #include "core/orientation/GravityFilter.h"
 #include "core/orientation/OptimalOrderEstimator.h"
 #include "core/orientation/RecordingSmoother.h"
+#include "core/orientation/RotationOrder.h"
 #include "core/orientation/SingleOrderEstimator.h"
 
 namespace inertialab {
@@ -12,6 +13,27 @@ namespace inertialab {
 std::vector<std::string> EstimatorRegistry::ids()
 {
     return {"single", "optimal", "exact", "filter", "smoother"};
+}
+
+std::vector<EstimatorRegistry::Choice> EstimatorRegistry::choices()
+{
+    std::vector<Choice> out = {
+        {"smoother", "Smoother (whole recording)"},
+        {"filter", "Filter (causal)"},
+        {"optimal", "Thesis: optimal"},
+        {"exact", "Gyroscope only (exact)"},
+        {"single", "Thesis: single, " + toString(SingleOrderEstimator::kThesisOrder)}};
+    // Z-Y-X (the aerospace convention) next, then the others in alphabetical order.
+    std::vector<RotationOrder> others = {RotationOrder::ZYX};
+    for (RotationOrder o : kAllRotationOrders) {
+        if (o != SingleOrderEstimator::kThesisOrder && o != RotationOrder::ZYX) {
+            others.push_back(o);
+        }
+    }
+    for (RotationOrder o : others) {
+        out.push_back({"single:" + toString(o), "Thesis: single, " + toString(o)});
+    }
+    return out;
 }
 
 std::unique_ptr<OrientationEstimator> EstimatorRegistry::create(const std::string& id,

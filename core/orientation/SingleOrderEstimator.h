@@ -12,7 +12,10 @@ namespace inertialab {
 /// the earth side, right only for rotations about fixed earth axes; docs/algorithms.md).
 class SingleOrderEstimator : public OrientationEstimator {
 public:
-    explicit SingleOrderEstimator(double periodS, RotationOrder order = RotationOrder::ZXY)
+    /// The order the thesis compares the others against.
+    static constexpr RotationOrder kThesisOrder = RotationOrder::ZXY;
+
+    explicit SingleOrderEstimator(double periodS, RotationOrder order = kThesisOrder)
         : periodS_(periodS)
         , order_(order)
     {

@@ -33,18 +33,21 @@ std::filesystem::path Session::resolve(const std::filesystem::path& relative) co
     return joined;
 }
 
+std::filesystem::path Session::folderOf(const std::filesystem::path& folderOrManifest)
+{
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(folderOrManifest, ec)) {
+        const std::filesystem::path parent = folderOrManifest.parent_path();
+        return parent.empty() ? std::filesystem::path(".") : parent;
+    }
+    return folderOrManifest;
+}
+
 Session Session::open(const std::filesystem::path& folderOrManifest, const Progress& progress)
 {
     Session s;
     std::error_code ec;
-    if (std::filesystem::is_regular_file(folderOrManifest, ec)) {
-        s.folder_ = folderOrManifest.parent_path();
-        if (s.folder_.empty()) {
-            s.folder_ = ".";
-        }
-    } else {
-        s.folder_ = folderOrManifest;
-    }
+    s.folder_ = folderOf(folderOrManifest);
     if (!std::filesystem::is_directory(s.folder_, ec)) {
         throw SessionError("no session folder here.", folderOrManifest);
     }

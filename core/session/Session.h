@@ -31,6 +31,8 @@ public:
 
     /// Opens a session folder (or its session.json). Throws SessionError, FormatError or
     /// CalibrationError naming the file at fault.
+    /// The session folder a path names: the folder itself, or the folder of its session.json.
+    static std::filesystem::path folderOf(const std::filesystem::path& folderOrManifest);
     static Session open(const std::filesystem::path& folderOrManifest,
                         const Progress& progress = {});
 

@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include "core/io/AtomicFile.h"
 #include "core/io/JsonText.h"
+#include "core/session/ProcessingFolder.h"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -162,7 +163,7 @@ SyncReport SyncReport::fromJson(const nlohmann::json& json)
 
 std::filesystem::path SyncReport::pathIn(const std::filesystem::path& sessionFolder)
 {
-    return sessionFolder / "processing" / "sync.json";
+    return ProcessingFolder::syncReport(sessionFolder);
 }
 
 void SyncReport::save(const std::filesystem::path& file) const

@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/io/VersionedJsonFile.h"
+#include "core/session/ProcessingFolder.h"
 
 #include <nlohmann/json.hpp>
 
@@ -13,29 +14,41 @@ constexpr int kSchemaVersion = 1;
 
 std::filesystem::path VideoSyncSettings::pathIn(const std::filesystem::path& sessionFolder)
 {
-    return sessionFolder / "processing" / "video-sync.json";
+    return ProcessingFolder::videoSync(sessionFolder);
 }
 
 void VideoSyncSettings::save(const std::filesystem::path& file) const
+{
+    VersionedJsonFile::save(file, kSchemaVersion, {{"videos", toJson()}});
+}
+
+nlohmann::json VideoSyncSettings::toJson() const
 {
     nlohmann::json videos = nlohmann::json::array();
     for (const auto& [name, offset] : offsets) {
         videos.push_back({{"file", name}, {"offset_ns", offset}});
     }
-    VersionedJsonFile::save(file, kSchemaVersion, {{"videos", videos}});
+    return videos;
 }
 
 VideoSyncSettings VideoSyncSettings::load(const std::filesystem::path& file)
 {
     VideoSyncSettings s;
-    VersionedJsonFile::load(file, kSchemaVersion, "video-sync", [&](const nlohmann::json& j) {
-        for (const nlohmann::json& v : j.at("videos")) {
-            const std::string name = v.at("file").get<std::string>();
-            if (!s.offsets.emplace(name, v.at("offset_ns").get<TimeNs>()).second) {
-                throw FormatError("the video " + name + " is listed twice.", file);
-            }
+    VersionedJsonFile::load(file, kSchemaVersion, "video-sync",
+                            [&](const nlohmann::json& j) { s = fromJson(j.at("videos"), file); });
+    return s;
+}
+
+VideoSyncSettings VideoSyncSettings::fromJson(const nlohmann::json& videos,
+                                              const std::filesystem::path& file)
+{
+    VideoSyncSettings s;
+    for (const nlohmann::json& v : videos) {
+        const std::string name = v.at("file").get<std::string>();
+        if (!s.offsets.emplace(name, v.at("offset_ns").get<TimeNs>()).second) {
+            throw FormatError("the video " + name + " is listed twice.", file);
         }
-    });
+    }
     return s;
 }
 

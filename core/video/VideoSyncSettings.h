@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,11 @@ struct VideoSyncSettings {
     void save(const std::filesystem::path& file) const;
     /// No file: no offsets. Throws FormatError naming the file when it is not a video-sync file.
     static VideoSyncSettings load(const std::filesystem::path& file);
+    /// The "videos" array of the file (what ProcessingSettings embeds).
+    nlohmann::json toJson() const;
+    /// Throws FormatError naming `file` for a video listed twice.
+    static VideoSyncSettings fromJson(const nlohmann::json& videos,
+                                      const std::filesystem::path& file);
     /// The videos with these offsets where they name them (the others keep theirs).
     std::vector<ManifestVideo> appliedTo(std::vector<ManifestVideo> videos) const;
     /// The manifest's videos with the user's offsets from the session's video-sync file; a

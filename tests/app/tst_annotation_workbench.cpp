@@ -9,6 +9,7 @@
 #include "core/annotate/AnnotationProposals.h"
 #include "core/body/MountingSettings.h"
 #include "core/pipeline/ProcessedSession.h"
+#include "core/pipeline/ProcessingSettings.h"
 #include "core/session/Session.h"
 #include "core/simulate/SessionSimulator.h"
 #include "core/sync/SessionSynchronizer.h"
@@ -602,9 +603,21 @@ private slots:
             w->grab().save(qEnvironmentVariable("INERTIALAB_TEST_SHOTS") + "/annotating.png");
             d->grab().save(qEnvironmentVariable("INERTIALAB_TEST_SHOTS") + "/clip-dialog.png");
         }
-        QVERIFY(d->arguments().contains("smoother")); // the workbench's estimator
-        // An unsaved mounting correction (typed in the Mounting panel) goes to the tool as a
-        // file of the dialog's own; the session's settings stay as they were.
+        // The workbench's estimator, root and the rest go to the tool as one settings file of
+        // the dialog's own.
+        const auto handedSettings = [&] {
+            const QStringList a = d->arguments();
+            const qsizetype at = a.indexOf("--settings");
+            if (at > 0 && at + 1 < a.size()) {
+                return ProcessingSettings::load(a[at + 1].toStdString());
+            }
+            ProcessingSettings missing; // its estimator then says what went wrong
+            missing.estimator = "(no --settings in: " + a.join(' ').toStdString() + ")";
+            return missing;
+        };
+        QCOMPARE(handedSettings().estimator, std::string("smoother"));
+        // An unsaved mounting correction (typed in the Mounting panel) goes in it; the
+        // session's settings stay as they were.
         int back = -1;
         for (const SessionNode& n : w->document()->session.nodes()) {
             back = n.entry.location == BodyLocation::Back ? n.entry.id : back;
@@ -617,15 +630,11 @@ private slots:
         }
         QSignalSpy done(d, &ClipExportDialog::finished);
         QTest::mouseClick(d->exportButton(), Qt::LeftButton);
-        const QStringList args = d->arguments();
-        const qsizetype m = args.indexOf("--mounting");
-        QVERIFY2(m > 0 && m + 1 < args.size(), qPrintable(args.join(' ')));
-        const MountingSettings handed = MountingSettings::load(args[m + 1].toStdString());
+        const ProcessingSettings handed = handedSettings();
         QCOMPARE(handed.corrections, w->corrections());
         QCOMPARE(handed.corrections.at(back).pitchDeg, 12.0);
-        QVERIFY(args.contains("--root"));
-        QCOMPARE(args.contains("--video-sync"),
-                 !w->document()->session.manifest().videos.empty()); // none simulated here
+        QCOMPARE(handed.estimator, w->poseEstimator().toStdString());
+        QVERIFY(handed.videoOffsets.empty()); // no videos simulated here
         const std::filesystem::path saved = MountingSettings::pathIn(folder.toStdString());
         QVERIFY(!std::filesystem::exists(saved));
         QVERIFY(done.wait(180000));

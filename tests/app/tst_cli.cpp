@@ -316,7 +316,7 @@ private slots:
         QCOMPARE(bad.exitCode, 1);
         QVERIFY(bad.err.contains("README.md") && bad.err.contains("not an HDF5 file"));
         const Run unknown = cli(
-            {"benchmark", "broad", data + "24_disturbed_tapping_A.hdf5", "--algorithms", "magic"});
+            {"benchmark", "broad", data + "24_disturbed_tapping_A.hdf5", "--estimator", "magic"});
         QCOMPARE(unknown.exitCode, 1);
         QVERIFY(unknown.err.contains("unknown orientation estimator"));
     }
@@ -327,7 +327,7 @@ private slots:
         const QString session = dir.filePath("adl6");
         QCOMPARE(cli({"simulate", "--adl", "6", "--seed", "3", "-o", session}).exitCode, 0);
         const Run r =
-            cli({"benchmark", "sessions", session, "--algorithms", "filter,smoother", "--json"});
+            cli({"benchmark", "sessions", session, "--estimator", "filter,smoother", "--json"});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject root = QJsonDocument::fromJson(r.out).object();
         const QJsonObject results = root["sessions"].toArray()[0].toObject()["results"].toObject();
@@ -350,7 +350,7 @@ private slots:
         QTemporaryDir dir;
         const QString session = dir.filePath("adl2");
         QCOMPARE(cli({"simulate", "--adl", "2", "--seed", "5", "-o", session}).exitCode, 0);
-        const Run r = cli({"evaluate", session, "--algorithm", "smoother", "--json"});
+        const Run r = cli({"evaluate", session, "--estimator", "smoother", "--json"});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject root = QJsonDocument::fromJson(r.out).object();
         const double mean = root["mean_joint_angle_rmse_deg"].toDouble();
@@ -372,7 +372,7 @@ private slots:
         const Run thesis = cli({"evaluate", session, "--thesis-mounting", "--root", "feet"});
         QCOMPARE(thesis.exitCode, 0);
         QVERIFY(thesis.out.contains("Mean joint-angle RMSE"));
-        const Run unknown = cli({"evaluate", session, "--algorithm", "magic"});
+        const Run unknown = cli({"evaluate", session, "--estimator", "magic"});
         QCOMPARE(unknown.exitCode, 1);
         QVERIFY(unknown.err.contains("unknown orientation estimator"));
     }

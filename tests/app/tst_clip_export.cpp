@@ -4,6 +4,7 @@
 #include "core/annotate/AnnotationFile.h"
 #include "core/body/MountingSettings.h"
 #include "core/pipeline/ProcessedSession.h"
+#include "core/pipeline/ProcessingSettings.h"
 #include "core/session/Session.h"
 #include "core/sync/SessionSynchronizer.h"
 #include "core/video/ClipLayout.h"
@@ -243,7 +244,18 @@ private slots:
         pitched.save(saved);
         const QString fromSession = clipWith("pitched-saved.mp4", {});
         std::filesystem::remove(saved);
-        for (const QString& f : {plain, given, fromSession}) {
+        // All of it in one settings file, as the workbench hands it over.
+        ProcessingSettings all;
+        all.corrections = pitched.corrections;
+        const std::filesystem::path settingsFile = dir_.filePath("settings.json").toStdString();
+        all.save(settingsFile);
+        const QString fromSettings = clipWith(
+            "pitched-settings.mp4", {"--settings", QString::fromStdString(settingsFile.string())});
+        const Run both =
+            cli({"export-clip", session_, "--range", "20:21", "-o", dir_.filePath("both.mp4"),
+                 "--settings", QString::fromStdString(settingsFile.string()), "--root", "feet"});
+        QVERIFY2(both.exitCode != 0 && both.err.contains("--root"), both.err.constData());
+        for (const QString& f : {plain, given, fromSession, fromSettings}) {
             QVERIFY2(f.endsWith(".mp4"), qPrintable(f));
         }
         // Pixels of the avatar's pane in frame 15 that differ by more than 40 grey levels.
@@ -267,6 +279,9 @@ private slots:
         const int same = differing(given, fromSession);
         QVERIFY2(moved > 2000, qPrintable(QString::number(moved)));
         QVERIFY2(same < moved / 20, qPrintable(QString("%1 against %2").arg(same).arg(moved)));
+        const int sameFromSettings = differing(given, fromSettings);
+        QVERIFY2(sameFromSettings < moved / 20,
+                 qPrintable(QString("%1 against %2").arg(sameFromSettings).arg(moved)));
 
         // A given file that is not a settings file is an error naming it.
         const std::filesystem::path bad = dir_.filePath("bad-mounting.json").toStdString();

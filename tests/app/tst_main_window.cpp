@@ -516,6 +516,47 @@ private slots:
                 1e-9);
     }
 
+    void theWorkbenchShowsWhatThePipelineComputes()
+    {
+        // The window's body, switched to another estimator and back (so from the session's
+        // cache), is bit for bit what the pipeline computes from scratch for the same settings:
+        // the command line's export-clip starts from that same call.
+        const QString demo = qEnvironmentVariable("INERTIALAB_DEMO");
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        openAndWaitForPose(w, demo);
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        QSignalSpy settled(&w, &MainWindow::poseSettled);
+        w.setEstimator("filter");
+        QVERIFY(settled.wait(60000));
+        w.setEstimator("smoother");
+        QVERIFY(settled.wait(60000));
+        QVERIFY(w.pose() != nullptr);
+        SessionPoseOptions options;
+        options.estimator = "smoother";
+        options.root = w.findChild<QComboBox*>("rootChoice")->currentData().toString() == "feet"
+                           ? RootMotion::FootContact
+                           : RootMotion::FixedHip;
+        options.corrections =
+            MountingSettings::load(MountingSettings::pathIn(demo.toStdString())).corrections;
+        const ProcessedSession fresh =
+            ProcessedSession::open(demo.toStdString(), {}, {}, nullptr, false);
+        const SessionPose direct =
+            SessionPose::run(fresh.requireSynced(), fresh.session.manifest(), options);
+        const PoseTrack& shown = w.pose()->pose;
+        QCOMPARE(shown.size(), direct.pose.size());
+        for (std::size_t i = 0; i < shown.size(); ++i) {
+            for (std::size_t s = 0; s < kSegmentCount; ++s) {
+                QVERIFY(shown.joints[i][s] == direct.pose.joints[i][s]);
+                QVERIFY(shown.poses[i].orientation[s].coeffs() ==
+                        direct.pose.poses[i].orientation[s].coeffs());
+            }
+        }
+    }
+
     void groundTruthGhostAndItsDifference()
     {
         // The demo is simulated: the truth is offered as the ghost; overlaid it stands where

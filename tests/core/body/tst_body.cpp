@@ -9,6 +9,7 @@
 #include "core/body/MountingSettings.h"
 #include "core/body/NodePlacement.h"
 #include "core/body/RootPlacement.h"
+#include "core/body/SegmentAngles.h"
 #include "core/simulate/NodeMount.h"
 
 #include <QTemporaryDir>
@@ -138,6 +139,37 @@ void addLegErrors(std::vector<BodyPose>& poses, double deg, double whiteDeg)
 class TstBody : public QObject {
     Q_OBJECT
 private slots:
+    void segmentInclinationAndDifference()
+    {
+        // Upright, the trunk tipped 30 deg forward, a thigh swung 20 deg (its axis hangs, so
+        // it is measured from straight down), and a forearm turned 40 deg about its own axis,
+        // which does not incline it but is 40 deg away from the upright frame.
+        const BodyModel model;
+        std::vector<BodyPose> poses(2);
+        const auto deg = [](double d) { return d * std::numbers::pi / 180.0; };
+        poses[1][Segment::Trunk] =
+            Eigen::Quaterniond(Eigen::AngleAxisd(deg(30.0), Eigen::Vector3d::UnitY()));
+        poses[1][Segment::RightThigh] =
+            Eigen::Quaterniond(Eigen::AngleAxisd(deg(-20.0), Eigen::Vector3d::UnitY()));
+        poses[1][Segment::RightLowerArm] = Eigen::Quaterniond(
+            Eigen::AngleAxisd(deg(40.0), model.axis(Segment::RightLowerArm).normalized()));
+        for (const auto& [s, expected] :
+             std::vector<std::pair<Segment, double>>{{Segment::Trunk, 30.0},
+                                                     {Segment::RightThigh, 20.0},
+                                                     {Segment::RightLowerArm, 0.0}}) {
+            const std::vector<double> inc = SegmentAngles::inclinationDeg(poses, model, s);
+            QCOMPARE(inc.size(), std::size_t{2});
+            QVERIFY(std::abs(inc[0]) < 1e-6);
+            QVERIFY2(std::abs(inc[1] - expected) < 1e-6, qPrintable(QString::number(inc[1])));
+        }
+        const std::vector<BodyPose> upright(3);
+        const std::vector<double> d =
+            SegmentAngles::differenceDeg(poses, upright, Segment::RightLowerArm);
+        QCOMPARE(d.size(), std::size_t{2}); // the frames both have
+        QVERIFY(std::abs(d[0]) < 1e-6);
+        QVERIFY(std::abs(d[1] - 40.0) < 1e-6);
+    }
+
     void nominalMountFollowsTable52()
     {
         // x along the segment towards the proximal joint, z out of the skin.
