@@ -17,6 +17,27 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# Faster builds (docs/building.md): ccache when installed (packaging/ lists it), and
+# precompiled headers for the heavy Eigen, Qt and VTK headers each library includes everywhere.
+option(INERTIALAB_PCH "Precompile the heavy headers (off for clang-tidy, which cannot read GCC's)" ON)
+find_program(INERTIALAB_CCACHE ccache)
+if(INERTIALAB_CCACHE)
+  # Paths relative to the source tree, so that a fresh clone elsewhere (CI's) reuses what an
+  # earlier clone compiled; the sloppiness without which ccache cannot cache a file compiled
+  # with a precompiled header.
+  set(INERTIALAB_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+      CCACHE_NOHASHDIR=1
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+      ${INERTIALAB_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${INERTIALAB_LAUNCHER})
+  set(CMAKE_C_COMPILER_LAUNCHER ${INERTIALAB_LAUNCHER})
+endif()
+function(inertialab_precompile target)
+  if(INERTIALAB_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)

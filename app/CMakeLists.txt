@@ -43,6 +43,8 @@ if(INERTIALAB_BUILD_GUI)
   )
   target_link_libraries(inertialab_app PUBLIC inertialab_widgets Qt6::Concurrent PkgConfig::AVUTIL)
   target_compile_definitions(inertialab_app PUBLIC INERTIALAB_VERSION="${PROJECT_VERSION}")
+  inertialab_precompile(inertialab_app <QMainWindow> <QWidget> <QString> <QFutureWatcher>
+    <QtConcurrent/QtConcurrentRun> <Eigen/Geometry> <nlohmann/json.hpp> <memory> <vector>)
 
   add_executable(inertialab main.cpp)
   target_link_libraries(inertialab PRIVATE inertialab_app)

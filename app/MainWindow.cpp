@@ -14,7 +14,7 @@
 #include "core/body/MountingSettings.h"
 #include "core/body/NodePlacement.h"
 #include "core/body/SegmentAngles.h"
-#include "core/io/GroundTruth.h"
+#include "core/simulate/GroundTruth.h"
 #include "core/orientation/EstimatorRegistry.h"
 #include "core/pipeline/ProcessingSettings.h"
 #include "core/video/VideoSyncSettings.h"

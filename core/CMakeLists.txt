@@ -27,7 +27,6 @@ add_library(inertialab_core STATIC
   body/StandingWindowFinder.cpp
   io/AtomicFile.cpp
   io/BroadTrial.cpp
-  io/GroundTruth.cpp
   io/BvhFile.cpp
   io/BodyLocation.cpp
   io/ConsensysReader.cpp
@@ -75,6 +74,7 @@ add_library(inertialab_core STATIC
   simulate/AdlLibrary.cpp
   simulate/BalanceLoss.cpp
   simulate/BvhMotion.cpp
+  simulate/GroundTruth.cpp
   simulate/LabCameraRig.cpp
   simulate/NodeClock.cpp
   simulate/NodeErrorModel.cpp
@@ -114,3 +114,5 @@ target_link_libraries(inertialab_core PRIVATE PkgConfig::HDF5 PkgConfig::FFMPEG 
 set_source_files_properties(pipeline/ProcessingVersion.cpp PROPERTIES
   COMPILE_DEFINITIONS INERTIALAB_VERSION="${PROJECT_VERSION}")
 set_target_properties(inertialab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+inertialab_precompile(inertialab_core <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp>
+  <algorithm> <filesystem> <functional> <map> <memory> <optional> <string> <vector>)

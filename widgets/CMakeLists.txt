@@ -24,6 +24,8 @@ target_link_libraries(inertialab_widgets
          VTK::RenderingFreeType)
 vtk_module_autoinit(TARGETS inertialab_widgets MODULES
   VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+inertialab_precompile(inertialab_widgets <QWidget> <QPainter> <QString> <QVector>
+  <qcustomplot.h> <Eigen/Geometry> <vector>)
 
 # The synthetic lab cameras' scene: VTK without Qt, so inertialab-cli can render videos. Its
 # ActorPose serves the widgets' avatar too.
@@ -45,3 +47,6 @@ target_link_libraries(inertialab_lab_scene
          VTK::RenderingFreeType)
 vtk_module_autoinit(TARGETS inertialab_lab_scene MODULES VTK::RenderingOpenGL2
   VTK::RenderingFreeType)
+inertialab_precompile(inertialab_lab_scene <vtkActor.h> <vtkPolyData.h> <vtkPolyDataMapper.h>
+  <vtkProperty.h> <vtkRenderWindow.h> <vtkRenderer.h> <vtkSmartPointer.h> <Eigen/Geometry>
+  <vector>)

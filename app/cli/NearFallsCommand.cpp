@@ -1,7 +1,7 @@
 #include "app/cli/Commands.h"
 #include "app/cli/TextTable.h"
 #include "core/analysis/SessionNearFalls.h"
-#include "core/io/GroundTruth.h"
+#include "core/simulate/GroundTruth.h"
 #include "core/pipeline/ProcessedSession.h"
 #include "core/session/Session.h"
 

@@ -2,7 +2,7 @@
 #include "app/cli/Commands.h"
 #include "core/Error.h"
 #include "core/io/AtomicFile.h"
-#include "core/io/GroundTruth.h"
+#include "core/simulate/GroundTruth.h"
 #include "core/session/SessionManifest.h"
 #include "core/video/FrameCounterStamp.h"
 #include "core/video/VideoWriter.h"

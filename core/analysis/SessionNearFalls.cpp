@@ -1,7 +1,7 @@
 #include "core/analysis/SessionNearFalls.h"
 
 #include "core/Error.h"
-#include "core/io/GroundTruth.h"
+#include "core/simulate/GroundTruth.h"
 #include "core/session/Session.h"
 #include "core/simulate/BalanceLoss.h"
 #include "core/sync/SessionSynchronizer.h"

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "core/body/BodyPose.h"
-#include "core/io/GroundTruth.h"
+#include "core/simulate/GroundTruth.h"
 #include "core/session/SessionManifest.h"
 #include "core/sync/SessionSynchronizer.h"
 

@@ -2,7 +2,7 @@
 // AnnotationProposals), against the simulated ground truth's repetitions.
 #include "core/annotate/AnnotationProposals.h"
 #include "core/annotate/AnnotationSet.h"
-#include "core/io/GroundTruth.h"
+#include "core/simulate/GroundTruth.h"
 #include "core/pipeline/ProcessedSession.h"
 #include "core/session/Session.h"
 #include "core/simulate/SessionSimulator.h"

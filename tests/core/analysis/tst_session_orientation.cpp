@@ -2,7 +2,7 @@
 // (calibration files, synchronization, zero-error compensation), against the simulator's truth.
 #include "core/Error.h"
 #include "core/analysis/SessionOrientationEvaluation.h"
-#include "core/io/GroundTruth.h"
+#include "core/simulate/GroundTruth.h"
 #include "core/orientation/EstimatorRegistry.h"
 #include "core/simulate/SessionSimulator.h"
 

@@ -1,4 +1,4 @@
-#include "core/io/GroundTruth.h"
+#include "core/simulate/GroundTruth.h"
 
 #include "core/Error.h"
 #include "core/io/JsonText.h"
