@@ -16,7 +16,7 @@ target_link_libraries(inertialab-cli PRIVATE inertialab_core CLI11::CLI11)
 if(INERTIALAB_BUILD_GUI)
   # render-video draws with VTK off screen (no Qt).
   target_sources(inertialab-cli PRIVATE cli/RenderVideoCommand.cpp cli/ExportClipCommand.cpp)
-  target_link_libraries(inertialab-cli PRIVATE inertialab_lab_scene)
+  target_link_libraries(inertialab-cli PRIVATE inertialab_scene)
   target_compile_definitions(inertialab-cli PRIVATE INERTIALAB_HAVE_LAB_SCENE)
 endif()
 

@@ -38,6 +38,7 @@ add_library(inertialab_core STATIC
   io/ShimmerCsvWriter.cpp
   io/TextFile.cpp
   io/VersionedJsonFile.cpp
+  session/AdlProtocol.cpp
   session/Session.cpp
   session/SessionManifest.cpp
   calibration/CalibrationEstimator.cpp

@@ -83,7 +83,7 @@ if(INERTIALAB_BUILD_BENCHMARKS)
   add_executable(bench_video benchmarks/bench_video.cpp)
   target_link_libraries(bench_video PRIVATE inertialab_test_support benchmark::benchmark)
   add_executable(bench_clip benchmarks/bench_clip.cpp)
-  target_link_libraries(bench_clip PRIVATE inertialab_test_support inertialab_lab_scene
+  target_link_libraries(bench_clip PRIVATE inertialab_test_support inertialab_scene
                         benchmark::benchmark)
   add_executable(bench_sync benchmarks/bench_sync.cpp)
   target_link_libraries(bench_sync PRIVATE inertialab_core benchmark::benchmark)
@@ -115,6 +115,8 @@ inertialab_add_test(tst_repetitions core/analysis/tst_repetitions.cpp LABELS cor
 inertialab_add_test(tst_processed_session core/pipeline/tst_processed_session.cpp LABELS core)
 inertialab_add_test(tst_result_cache core/pipeline/tst_result_cache.cpp LABELS core)
 inertialab_add_test(tst_processing_settings core/pipeline/tst_processing_settings.cpp LABELS core)
+# The timeline's pixel <-> time mapping is header-only and Qt-free: no GUI needed.
+inertialab_add_test(tst_time_axis widgets/tst_time_axis.cpp LABELS core)
 set_property(TEST tst_session_orientation APPEND PROPERTY ENVIRONMENT "INERTIALAB_CMU_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu")
 set_property(TEST tst_session_sync tst_session_pose APPEND PROPERTY ENVIRONMENT
   "INERTIALAB_CMU_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/cmu")

@@ -1,5 +1,7 @@
 #include "widgets/AnnotationTrack.h"
 
+#include "widgets/TimeAxis.h"
+
 #include <QHelpEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -133,21 +135,12 @@ void AnnotationTrack::updateHeight()
 
 double AnnotationTrack::xOf(TimeNs t) const
 {
-    if (view_.isEmpty()) {
-        return 0.0;
-    }
-    return static_cast<double>(width()) * static_cast<double>(t - view_.begin) /
-           static_cast<double>(view_.duration());
+    return TimeAxis{view_, static_cast<double>(width())}.xOf(t);
 }
 
 TimeNs AnnotationTrack::timeAt(double x) const
 {
-    if (view_.isEmpty() || width() <= 0) {
-        return view_.begin;
-    }
-    const double f = std::clamp(x / width(), 0.0, 1.0);
-    return view_.begin +
-           static_cast<TimeNs>(std::llround(f * static_cast<double>(view_.duration())));
+    return TimeAxis{view_, static_cast<double>(width())}.timeAt(x);
 }
 
 int AnnotationTrack::rowAt(double y) const

@@ -17,7 +17,7 @@ add_library(inertialab_widgets STATIC
   VtkSceneWidget.cpp
 )
 target_link_libraries(inertialab_widgets
-  PUBLIC inertialab_core inertialab_lab_scene Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  PUBLIC inertialab_core inertialab_scene Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
          QCustomPlotQt6::QCustomPlotQt6
          VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::RenderingCore
          VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::InteractionStyle
@@ -26,27 +26,3 @@ vtk_module_autoinit(TARGETS inertialab_widgets MODULES
   VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 inertialab_precompile(inertialab_widgets <QWidget> <QPainter> <QString> <QVector>
   <qcustomplot.h> <Eigen/Geometry> <vector>)
-
-# The synthetic lab cameras' scene: VTK without Qt, so inertialab-cli can render videos. Its
-# ActorPose serves the widgets' avatar too.
-add_library(inertialab_lab_scene STATIC
-  lab/ActorPose.cpp
-  lab/BodyAvatar.cpp
-  lab/ClipExporter.cpp
-  lab/ClipRenderer.cpp
-  lab/Rgb.cpp
-  lab/WindowPixels.cpp
-  lab/WorkbenchFloor.cpp
-  lab/LabMannequin.cpp
-  lab/LabSceneRenderer.cpp
-)
-target_link_libraries(inertialab_lab_scene
-  PUBLIC inertialab_core
-         VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersCore
-         VTK::FiltersGeneral VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2
-         VTK::RenderingFreeType)
-vtk_module_autoinit(TARGETS inertialab_lab_scene MODULES VTK::RenderingOpenGL2
-  VTK::RenderingFreeType)
-inertialab_precompile(inertialab_lab_scene <vtkActor.h> <vtkPolyData.h> <vtkPolyDataMapper.h>
-  <vtkProperty.h> <vtkRenderWindow.h> <vtkRenderer.h> <vtkSmartPointer.h> <Eigen/Geometry>
-  <vector>)

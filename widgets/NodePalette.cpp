@@ -1,6 +1,6 @@
 #include "widgets/NodePalette.h"
 
-#include "widgets/lab/Rgb.h"
+#include "scene/Rgb.h"
 
 namespace inertialab {
 

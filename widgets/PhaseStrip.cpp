@@ -1,5 +1,7 @@
 #include "widgets/PhaseStrip.h"
 
+#include "widgets/TimeAxis.h"
+
 #include <QMouseEvent>
 #include <QPainter>
 
@@ -36,11 +38,7 @@ void PhaseStrip::setLoop(std::optional<TimeRange> loop)
 
 double PhaseStrip::xOf(TimeNs t) const
 {
-    if (view_.isEmpty()) {
-        return 0.0;
-    }
-    return static_cast<double>(width()) * static_cast<double>(t - view_.begin) /
-           static_cast<double>(view_.duration());
+    return TimeAxis{view_, static_cast<double>(width())}.xOf(t);
 }
 
 void PhaseStrip::paintEvent(QPaintEvent*)
@@ -67,8 +65,7 @@ void PhaseStrip::mousePressEvent(QMouseEvent* event)
     if (view_.isEmpty() || width() <= 0) {
         return;
     }
-    const double f = std::clamp(event->position().x() / width(), 0.0, 1.0);
-    emit seekRequested(view_.begin + static_cast<TimeNs>(std::llround(f * view_.duration())));
+    emit seekRequested(TimeAxis{view_, static_cast<double>(width())}.timeAt(event->position().x()));
 }
 
 } // namespace inertialab

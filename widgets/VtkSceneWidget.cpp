@@ -1,7 +1,6 @@
 #include "widgets/VtkSceneWidget.h"
 
 #include "widgets/SceneGlWindow.h"
-#include "widgets/lab/WorkbenchFloor.h"
 
 #include <QMouseEvent>
 #include <QSurfaceFormat>
@@ -22,6 +21,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 
+#include "scene/WorkbenchFloor.h"
 #include <cmath>
 
 namespace inertialab {

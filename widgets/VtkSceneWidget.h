@@ -2,7 +2,6 @@
 
 #include "core/body/BodyModel.h"
 #include "core/body/BodyPose.h"
-#include "widgets/lab/BodyAvatar.h"
 
 #include <QElapsedTimer>
 #include <QImage>
@@ -11,6 +10,7 @@
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
+#include "scene/BodyAvatar.h"
 #include <memory>
 
 class vtkGenericOpenGLRenderWindow;

@@ -10,8 +10,10 @@
 #include "core/session/Session.h"
 #include "core/video/VideoSyncSettings.h"
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -140,6 +142,32 @@ int runAnnotations(const AnnotationsOptions& options)
         std::cout << "Wrote " << out.generic_string() << '\n';
     }
     return 0;
+}
+
+void addAnnotationsCommand(CLI::App& app, Runner& selected)
+{
+    auto annotations = std::make_shared<AnnotationsOptions>();
+    auto* annotationsCmd = app.add_subcommand(
+        "annotations",
+        "List, propose, import and export a session's annotations (docs/annotations.md)");
+    annotationsCmd
+        ->add_option("SESSION", annotations->session, "Session folder (or its session.json)")
+        ->required();
+    annotationsCmd
+        ->add_option("--propose", annotations->propose,
+                     "Add proposals as their own tier, replacing earlier ones: repetitions, "
+                     "near-falls")
+        ->check(CLI::IsMember({"repetitions", "near-falls"}));
+    annotationsCmd->add_option("--import", annotations->imports, "Add an ELAN .eaf or a .csv file")
+        ->check(CLI::ExistingFile);
+    annotationsCmd->add_option("--export", annotations->exports,
+                               "Write the annotations to a .eaf, .csv or .json file");
+    annotationsCmd->add_flag("--no-save", annotations->noSave,
+                             "Leave processing/annotations.json as it is");
+    annotationsCmd->add_flag("--json", annotations->json, "Print a JSON object (docs/cli.md)");
+    annotationsCmd->callback([annotations, &selected] {
+        selected = [annotations] { return runAnnotations(*annotations); };
+    });
 }
 
 } // namespace inertialab::cli

@@ -5,8 +5,10 @@
 #include "core/io/BroadTrial.h"
 #include "core/orientation/EstimatorRegistry.h"
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
@@ -153,6 +155,40 @@ int runBenchmarkSessions(const BenchmarkSessionsOptions& options)
                   << TextTable::number(worstNode[id], 3) << " worst\n";
     }
     return 0;
+}
+
+void addBenchmarkCommand(CLI::App& app, Runner& selected)
+{
+    auto broad = std::make_shared<BenchmarkBroadOptions>();
+    auto sessions = std::make_shared<BenchmarkSessionsOptions>();
+    auto* benchmarkCmd =
+        app.add_subcommand("benchmark", "Measure orientation estimators against a reference");
+    benchmarkCmd->require_subcommand(1);
+    auto* broadCmd = benchmarkCmd->add_subcommand(
+        "broad", "Inclination RMSE per estimator on BROAD trials (HDF5), native and resampled");
+    broadCmd->add_option("FILES", broad->files, "BROAD trial files (.hdf5)")->required();
+    broadCmd->add_option("--rate", broad->rateHz, "Resample to about this rate, Hz")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    broadCmd
+        ->add_option("--estimator", broad->estimators,
+                     "Estimator ids, comma-separated (default: all)")
+        ->delimiter(',');
+    broadCmd->add_flag("--json", broad->json, "Print a JSON object (docs/cli.md)");
+    auto* sessionsCmd = benchmarkCmd->add_subcommand(
+        "sessions", "Inclination RMSE per estimator and node on simulated sessions (ground truth)");
+    sessionsCmd->add_option("SESSIONS", sessions->sessions, "Session folders with ground_truth/")
+        ->required();
+    sessionsCmd
+        ->add_option("--estimator", sessions->estimators,
+                     "Estimator ids, comma-separated (default: all)")
+        ->delimiter(',');
+    sessionsCmd->add_flag("--json", sessions->json, "Print a JSON object (docs/cli.md)");
+    broadCmd->callback(
+        [broad, &selected] { selected = [broad] { return runBenchmarkBroad(*broad); }; });
+    sessionsCmd->callback([sessions, &selected] {
+        selected = [sessions] { return runBenchmarkSessions(*sessions); };
+    });
 }
 
 } // namespace inertialab::cli

@@ -4,7 +4,9 @@
 #include "core/calibration/CalibrationEstimator.h"
 #include "core/io/ReaderRegistry.h"
 
+#include <CLI/CLI.hpp>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 namespace inertialab::cli {
@@ -66,6 +68,25 @@ int runCalibrate(const CalibrateOptions& options)
     }
     std::cout << "\nWrote " << options.output.generic_string() << '\n';
     return 0;
+}
+
+void addCalibrateCommand(CLI::App& app, Runner& selected)
+{
+    auto calibrate = std::make_shared<CalibrateOptions>();
+    auto* calibrateCmd = app.add_subcommand(
+        "calibrate", "Derive a node's calibration (thesis 5.1) from a recording of still poses");
+    calibrateCmd->add_option("RECORDING", calibrate->recording, "Raw node file")->required();
+    calibrateCmd->add_option("-o,--output", calibrate->output, "Calibration file to write")
+        ->required();
+    calibrateCmd->add_option("--rate", calibrate->rateHz, "Sampling rate, Hz")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    calibrateCmd->add_option("--min-still", calibrate->minStillS, "Shortest still pose, s")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    calibrateCmd->add_flag("--json", calibrate->json, "Print a JSON object (docs/cli.md)");
+    calibrateCmd->callback(
+        [calibrate, &selected] { selected = [calibrate] { return runCalibrate(*calibrate); }; });
 }
 
 } // namespace inertialab::cli

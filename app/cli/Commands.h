@@ -2,11 +2,19 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}
+
 namespace inertialab::cli {
+
+/// How to run the subcommand the command line chose; set while parsing.
+using Runner = std::function<int()>;
 
 struct InspectOptions {
     std::filesystem::path session;
@@ -157,5 +165,21 @@ int runSimulateDrift(const SimulateDriftOptions& options);
 /// Only in builds with the GUI (it renders with VTK).
 int runRenderVideo(const RenderVideoOptions& options);
 int runExportClip(const ExportClipOptions& options);
+
+/// Each declares its subcommand and options on `app`; when the command line chooses it,
+/// `selected` is set to run it (with the checks that need every option parsed).
+void addInspectCommand(CLI::App& app, Runner& selected);
+void addCalibrateCommand(CLI::App& app, Runner& selected);
+void addDriftCommand(CLI::App& app, Runner& selected);
+void addSimulateCommand(CLI::App& app, Runner& selected);
+void addSimulateDriftCommand(CLI::App& app, Runner& selected);
+void addAnnotationsCommand(CLI::App& app, Runner& selected);
+void addNearFallsCommand(CLI::App& app, Runner& selected);
+void addSyncCommand(CLI::App& app, Runner& selected);
+/// `benchmark broad` and `benchmark sessions`.
+void addBenchmarkCommand(CLI::App& app, Runner& selected);
+void addEvaluateCommand(CLI::App& app, Runner& selected);
+void addRenderVideoCommand(CLI::App& app, Runner& selected);
+void addExportClipCommand(CLI::App& app, Runner& selected);
 
 } // namespace inertialab::cli

@@ -4,7 +4,9 @@
 #include "core/analysis/DriftAnalysis.h"
 #include "core/io/ReaderRegistry.h"
 
+#include <CLI/CLI.hpp>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 namespace inertialab::cli {
@@ -69,6 +71,24 @@ int runDrift(const DriftOptions& options)
     }
     table.print(std::cout);
     return 0;
+}
+
+void addDriftCommand(CLI::App& app, Runner& selected)
+{
+    auto drift = std::make_shared<DriftOptions>();
+    auto* driftCmd = app.add_subcommand(
+        "drift", "Analyse a long static recording for drift (thesis 5.2, Table 5.1)");
+    driftCmd->add_option("RECORDING", drift->recording, "Raw node file")->required();
+    driftCmd->add_option("--calibration", drift->calibration,
+                         "Node calibration file (default: factory sensitivities)");
+    driftCmd->add_option("--rate", drift->rateHz, "Sampling rate, Hz")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    driftCmd->add_option("--window", drift->windowS, "First/last window compared, s")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    driftCmd->add_flag("--json", drift->json, "Print a JSON object (docs/cli.md)");
+    driftCmd->callback([drift, &selected] { selected = [drift] { return runDrift(*drift); }; });
 }
 
 } // namespace inertialab::cli

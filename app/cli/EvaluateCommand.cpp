@@ -4,7 +4,9 @@
 #include "core/body/MountingSettings.h"
 #include "core/orientation/EstimatorRegistry.h"
 
+#include <CLI/CLI.hpp>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 namespace inertialab::cli {
@@ -82,6 +84,27 @@ int runEvaluate(const EvaluateOptions& options)
               << options.estimator << "): " << TextTable::number(scores.meanJointAngleRmseDeg, 2)
               << " deg\n";
     return 0;
+}
+
+void addEvaluateCommand(CLI::App& app, Runner& selected)
+{
+    auto evaluate = std::make_shared<EvaluateOptions>();
+    auto* evaluateCmd = app.add_subcommand(
+        "evaluate", "Segment orientation and joint-angle RMSE of a simulated session's pose");
+    evaluateCmd->add_option("SESSION", evaluate->session, "Session folder with ground_truth/")
+        ->required();
+    evaluateCmd->add_option("--estimator", evaluate->estimator, "Estimator id")
+        ->capture_default_str();
+    evaluateCmd->add_option("--root", evaluate->root, "Root motion: fixed or feet")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"fixed", "feet"}));
+    evaluateCmd->add_flag("--thesis-mounting", evaluate->thesisMounting,
+                          "Nominal straps, no calibration from standing (thesis 6.3.2)");
+    evaluateCmd->add_flag("--no-hinge-heading", evaluate->noHingeHeading,
+                          "Do not hold the headings together across knees and elbows");
+    evaluateCmd->add_flag("--json", evaluate->json, "Print a JSON object (docs/cli.md)");
+    evaluateCmd->callback(
+        [evaluate, &selected] { selected = [evaluate] { return runEvaluate(*evaluate); }; });
 }
 
 } // namespace inertialab::cli

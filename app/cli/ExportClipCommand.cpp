@@ -8,14 +8,16 @@
 #include "core/pipeline/ProcessingSettings.h"
 #include "core/session/Session.h"
 #include "core/video/VideoSyncSettings.h"
-#include "widgets/lab/ClipExporter.h"
 
+#include "scene/ClipExporter.h"
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <chrono>
 #include <csignal>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 namespace inertialab::cli {
@@ -279,6 +281,74 @@ int runExportClip(const ExportClipOptions& options)
                   << '\n';
     }
     return 0;
+}
+
+void addExportClipCommand(CLI::App& app, Runner& selected)
+{
+    auto clip = std::make_shared<ExportClipOptions>();
+    auto* clipCmd = app.add_subcommand(
+        "export-clip", "Write an annotated clip: the videos, the avatar, a plot strip with a "
+                       "moving cursor and the label, time and subject burned in (docs/clips.md)");
+    clipCmd->add_option("SESSION", clip->session, "Session folder (or its session.json)")
+        ->required();
+    auto* byId = clipCmd->add_option("--annotation", clip->annotation, "The annotation's id");
+    auto* byRange = clipCmd->add_option("--range", clip->range, "A:B, seconds on the timeline");
+    auto* byTier = clipCmd->add_option("--tier", clip->tier,
+                                       "Every annotation of the tier, one clip each, into the "
+                                       "folder -o names");
+    byId->excludes(byRange)->excludes(byTier);
+    byRange->excludes(byTier);
+    clipCmd->add_option("-o,--output", clip->output, "The .mp4 to write (a folder with --tier)")
+        ->required();
+    clipCmd->add_option("--width", clip->width, "Picture width, pixels (even)")
+        ->capture_default_str()
+        ->check(CLI::Range(320, 3840));
+    clipCmd->add_option("--height", clip->height, "Picture height, pixels (even)")
+        ->capture_default_str()
+        ->check(CLI::Range(240, 2160));
+    clipCmd->add_option("--fps", clip->framesPerSecond, "Frames per second")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 120));
+    clipCmd->add_option("--layout", clip->layout, "grid (videos stacked beside the avatar) or row")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"grid", "row"}));
+    clipCmd->add_option("--view", clip->views, "A camera to show (front, side); default: all");
+    auto* clipEstimator =
+        clipCmd->add_option("--estimator", clip->estimator, "Orientation estimator for the avatar")
+            ->capture_default_str();
+    auto* clipRoot =
+        clipCmd->add_option("--root", clip->root, "The avatar's root motion: fixed or feet")
+            ->capture_default_str()
+            ->check(CLI::IsMember({"fixed", "feet"}));
+    auto* clipMounting =
+        clipCmd
+            ->add_option("--mounting", clip->mounting,
+                         "Mounting corrections to use instead of processing/mounting.json")
+            ->check(CLI::ExistingFile);
+    auto* clipVideoSync =
+        clipCmd
+            ->add_option("--video-sync", clip->videoSync,
+                         "Video offsets to use instead of processing/video-sync.json")
+            ->check(CLI::ExistingFile);
+    clipCmd
+        ->add_option("--settings", clip->settings,
+                     "Every processing choice in one file (docs/cli.md), instead of "
+                     "--estimator, --root, --mounting and --video-sync")
+        ->check(CLI::ExistingFile)
+        ->excludes(clipEstimator)
+        ->excludes(clipRoot)
+        ->excludes(clipMounting)
+        ->excludes(clipVideoSync);
+    clipCmd->add_flag("--progress", clip->progress, "Print \"progress DONE TOTAL\" per frame");
+    clipCmd->add_flag("--json", clip->json, "Print a JSON object");
+    clipCmd->callback([clip, &selected] {
+        selected = [clip] {
+            if (clip->annotation.empty() && clip->range.empty() && clip->tier.empty()) {
+                throw Error("export-clip needs --annotation ID, --range A:B or --tier NAME.");
+            }
+            return runExportClip(*clip);
+        };
+    });
 }
 
 } // namespace inertialab::cli

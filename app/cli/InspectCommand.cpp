@@ -3,7 +3,9 @@
 #include "core/analysis/RecordingInspection.h"
 #include "core/session/Session.h"
 
+#include <CLI/CLI.hpp>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 namespace inertialab::cli {
@@ -83,6 +85,18 @@ int runInspect(const InspectOptions& options)
         std::cout << "warning: " << w << '\n';
     }
     return 0;
+}
+
+void addInspectCommand(CLI::App& app, Runner& selected)
+{
+    auto inspect = std::make_shared<InspectOptions>();
+    auto* inspectCmd = app.add_subcommand("inspect", "List a session's nodes with durations, "
+                                                     "sample counts, timestamp gaps and clipping");
+    inspectCmd->add_option("SESSION", inspect->session, "Session folder (or its session.json)")
+        ->required();
+    inspectCmd->add_flag("--json", inspect->json, "Print a JSON object (docs/cli.md)");
+    inspectCmd->callback(
+        [inspect, &selected] { selected = [inspect] { return runInspect(*inspect); }; });
 }
 
 } // namespace inertialab::cli

@@ -1,11 +1,13 @@
 #include "app/cli/Commands.h"
 #include "app/cli/TextTable.h"
 #include "core/analysis/SessionNearFalls.h"
-#include "core/simulate/GroundTruth.h"
 #include "core/pipeline/ProcessedSession.h"
 #include "core/session/Session.h"
+#include "core/simulate/GroundTruth.h"
 
+#include <CLI/CLI.hpp>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 namespace inertialab::cli {
@@ -87,6 +89,34 @@ int runNearFalls(const NearFallsOptions& options)
                   << TextTable::number(score.falsePerHour(), 1) << " per hour)\n";
     }
     return 0;
+}
+
+void addNearFallsCommand(CLI::App& app, Runner& selected)
+{
+    auto nearFalls = std::make_shared<NearFallsOptions>();
+    auto* nearFallsCmd = app.add_subcommand(
+        "near-falls",
+        "Find near-fall candidates from the back and waist nodes (docs/near-falls.md)");
+    nearFallsCmd->add_option("SESSION", nearFalls->session, "Session folder (or its session.json)")
+        ->required();
+    nearFallsCmd
+        ->add_option("--alpha-factor", nearFalls->alphaFactor,
+                     "Trunk angular acceleration threshold, times the person's baseline")
+        ->capture_default_str()
+        ->check(CLI::Range(1.0, 100.0));
+    nearFallsCmd
+        ->add_option("--alpha-floor", nearFalls->alphaFloorDegS2,
+                     "Lowest trunk angular acceleration threshold, deg/s^2")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 100000.0));
+    nearFallsCmd
+        ->add_option("--baseline-percentile", nearFalls->baselinePercentile,
+                     "Percentile of the trunk's movement that is the person's baseline, 0-1")
+        ->capture_default_str()
+        ->check(CLI::Range(0.01, 0.999));
+    nearFallsCmd->add_flag("--json", nearFalls->json, "Print a JSON object (docs/cli.md)");
+    nearFallsCmd->callback(
+        [nearFalls, &selected] { selected = [nearFalls] { return runNearFalls(*nearFalls); }; });
 }
 
 } // namespace inertialab::cli

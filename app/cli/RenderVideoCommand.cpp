@@ -2,15 +2,17 @@
 #include "app/cli/Commands.h"
 #include "core/Error.h"
 #include "core/io/AtomicFile.h"
-#include "core/simulate/GroundTruth.h"
 #include "core/session/SessionManifest.h"
+#include "core/simulate/GroundTruth.h"
 #include "core/video/FrameCounterStamp.h"
 #include "core/video/VideoWriter.h"
-#include "widgets/lab/LabSceneRenderer.h"
 
+#include "scene/LabSceneRenderer.h"
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 namespace inertialab::cli {
@@ -120,6 +122,53 @@ int runRenderVideo(const RenderVideoOptions& options)
         }
     }
     return 0;
+}
+
+void addRenderVideoCommand(CLI::App& app, Runner& selected)
+{
+    auto render = std::make_shared<RenderVideoOptions>();
+    auto onlyFront = std::make_shared<bool>(false);
+    auto onlySide = std::make_shared<bool>(false);
+    auto* renderCmd = app.add_subcommand(
+        "render-video", "Film a simulated session's ground truth with the lab's front and side "
+                        "cameras: H.264 videos with a burned-in frame counter (docs/video.md)");
+    renderCmd->add_option("SESSION", render->session, "Session folder with ground_truth/")
+        ->required();
+    renderCmd->add_option("--width", render->width, "Picture width, pixels (even)")
+        ->capture_default_str()
+        ->check(CLI::Range(64, 3840));
+    renderCmd->add_option("--height", render->height, "Picture height, pixels (even)")
+        ->capture_default_str()
+        ->check(CLI::Range(64, 2160));
+    renderCmd->add_option("--fps", render->framesPerSecond, "Frames per second")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 240));
+    renderCmd
+        ->add_option("--front-offset", render->frontOffsetS,
+                     "Session time of the front video's first frame, s (negative: before the "
+                     "sensors)")
+        ->capture_default_str();
+    renderCmd->add_option("--side-offset", render->sideOffsetS, "The same for the side video, s")
+        ->capture_default_str();
+    renderCmd->add_option("--keyframe", render->keyframeIntervalS, "Keyframe interval, s")
+        ->capture_default_str()
+        ->check(CLI::Range(0.04, 60.0));
+    renderCmd->add_option("--crf", render->quality, "x264 quality (lower is better)")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 51));
+    renderCmd->add_flag("--front-only", *onlyFront, "Render the front camera only");
+    renderCmd->add_flag("--side-only", *onlySide, "Render the side camera only");
+    renderCmd->add_flag("--json", render->json, "Print a JSON object");
+    renderCmd->callback([render, onlyFront, onlySide, &selected] {
+        selected = [render, onlyFront, onlySide] {
+            if ((render->width % 2) != 0 || (render->height % 2) != 0) {
+                throw Error("--width and --height must be even (H.264's 4:2:0).");
+            }
+            render->front = !*onlySide;
+            render->side = !*onlyFront;
+            return runRenderVideo(*render);
+        };
+    });
 }
 
 } // namespace inertialab::cli

@@ -3,9 +3,11 @@
 #include "core/Error.h"
 #include "core/simulate/SessionSimulator.h"
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 namespace inertialab::cli {
@@ -141,6 +143,96 @@ int runSimulateDrift(const SimulateDriftOptions& options)
         {"schema_version", 1}, {"hours", options.hours}, {"seed", options.seed}, {"nodes", truth}};
     std::ofstream(options.output / "truth.json") << out.dump(2) << '\n';
     return 0;
+}
+
+void addSimulateCommand(CLI::App& app, Runner& selected)
+{
+    auto simulate = std::make_shared<SimulateOptions>();
+    auto* simulateCmd = app.add_subcommand(
+        "simulate", "Write a simulated session with ground truth (docs/simulator.md)");
+    simulateCmd->add_option("--adl", simulate->adl, "Thesis ADL 1..10, or all")
+        ->capture_default_str();
+    simulateCmd->add_option("--seed", simulate->seed, "Random seed; same seed, same session")
+        ->capture_default_str();
+    simulateCmd
+        ->add_option("--repetitions", simulate->repetitions,
+                     "Repetitions of ADLs 1-9 or of a BVH clip (the protocol's 5)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 1000));
+    simulateCmd->add_option("--bvh", simulate->bvh, "Drive the body with a BVH clip instead")
+        ->check(CLI::ExistingFile);
+    simulateCmd->add_option("-o,--output", simulate->output, "Session folder to write")->required();
+    simulateCmd->add_flag("--noiseless", simulate->noiseless,
+                          "Ideal nodes: no noise, bias or drift");
+    simulateCmd->add_flag("--no-calibration", simulate->noCalibration,
+                          "Skip the calibration recordings (nodes use factory values)");
+    simulateCmd
+        ->add_option("--drop-rate", simulate->dropProbability,
+                     "Chance per sample that a run of 1-5 samples is lost")
+        ->check(CLI::Range(0.0, 0.1));
+    simulateCmd->add_option("--clock-ppm", simulate->clockPpm, "Sigma of node clock error, ppm")
+        ->check(CLI::Range(0.0, 1000.0));
+    simulateCmd
+        ->add_option("--near-falls", simulate->nearFalls,
+                     "Near-falls (a trip or a slip, a recovery step, back to upright) added "
+                     "at rests of ADLs 1, 2 and 4-9; at most one per repetition")
+        ->check(CLI::Range(0, 1000));
+    simulateCmd
+        ->add_option("--falls", simulate->falls,
+                     "Falls (a loss of balance to the floor, lying 3 s, getting up) added at "
+                     "rests of ADLs 1, 2 and 4-9; with --near-falls at most one per repetition")
+        ->check(CLI::Range(0, 1000));
+    simulateCmd->add_flag(
+        "--sway", simulate->sway,
+        "The subject sways while standing still, as people do (docs/simulator.md)");
+    simulateCmd->add_flag("--realistic", simulate->realistic,
+                          "A subject who moves like people: --sway and segments setting off up "
+                          "to 0.5 s apart (docs/simulator.md)");
+    simulateCmd
+        ->add_option("--stagger", simulate->staggerS,
+                     "Segments set off up to this far apart when a movement starts, s")
+        ->check(CLI::Range(0.0, 0.6));
+    simulateCmd
+        ->add_option("--trial", simulate->trial,
+                     "A short laboratory trial (15-20 s, about 1 s of standing first) instead "
+                     "of the protocol: near-fall, fall, adl (one repetition of --adl 1-9) or "
+                     "standing")
+        ->check(CLI::IsMember({"near-fall", "fall", "adl", "standing"}));
+    simulateCmd
+        ->add_option("--kind", simulate->kind,
+                     "The trial's loss of balance: trip, slip, misstep or lateral (default: "
+                     "drawn from the seed)")
+        ->check(CLI::IsMember({"trip", "slip", "misstep", "lateral"}));
+    simulateCmd
+        ->add_option("--format", simulate->format,
+                     "Node files: shimmer (SD-card logs, raw counts, free-running counters) or "
+                     "consensys (Consensys exports, physical units, one shared clock)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"shimmer", "consensys"}));
+    simulateCmd->add_option("--rate", simulate->rateHz, "Sampling rate, Hz")
+        ->capture_default_str()
+        ->check(CLI::Range(10.0, 1000.0));
+    simulateCmd->add_flag("--json", simulate->json, "Print a JSON object");
+    simulateCmd->callback(
+        [simulate, &selected] { selected = [simulate] { return runSimulate(*simulate); }; });
+}
+
+void addSimulateDriftCommand(CLI::App& app, Runner& selected)
+{
+    auto simulateDrift = std::make_shared<SimulateDriftOptions>();
+    auto* driftSimCmd = app.add_subcommand(
+        "simulate-drift", "Write static overnight recordings of simulated nodes (thesis 5.2)");
+    driftSimCmd->add_option("--hours", simulateDrift->hours, "Length, h")
+        ->capture_default_str()
+        ->check(CLI::Range(0.01, 100.0));
+    driftSimCmd->add_option("--seed", simulateDrift->seed, "Random seed")->capture_default_str();
+    driftSimCmd->add_option("--nodes", simulateDrift->nodes, "Number of nodes")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 10));
+    driftSimCmd->add_option("-o,--output", simulateDrift->output, "Folder to write")->required();
+    driftSimCmd->callback([simulateDrift, &selected] {
+        selected = [simulateDrift] { return runSimulateDrift(*simulateDrift); };
+    });
 }
 
 } // namespace inertialab::cli

@@ -4,7 +4,9 @@
 #include "core/pipeline/ProcessedSession.h"
 #include "core/session/Session.h"
 
+#include <CLI/CLI.hpp>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
@@ -81,6 +83,21 @@ int runSync(const SyncOptions& options)
         std::cout << "\nSaved " << savedTo << '\n';
     }
     return 0;
+}
+
+void addSyncCommand(CLI::App& app, Runner& selected)
+{
+    auto sync = std::make_shared<SyncOptions>();
+    auto* syncCmd = app.add_subcommand(
+        "sync", "Synchronize a session's nodes and remove their zero error (thesis 6.1)");
+    syncCmd->add_option("SESSION", sync->session, "Session folder (or its session.json)")
+        ->required();
+    syncCmd->add_option("--reference", sync->reference,
+                        "Location of the reference node, e.g. waist (the default), back");
+    syncCmd->add_flag("--no-save", sync->noSave,
+                      "Do not keep the report in SESSION/processing/sync.json");
+    syncCmd->add_flag("--json", sync->json, "Print a JSON object (docs/cli.md)");
+    syncCmd->callback([sync, &selected] { selected = [sync] { return runSync(*sync); }; });
 }
 
 } // namespace inertialab::cli

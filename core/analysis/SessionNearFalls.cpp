@@ -1,9 +1,9 @@
 #include "core/analysis/SessionNearFalls.h"
 
 #include "core/Error.h"
-#include "core/simulate/GroundTruth.h"
+#include "core/session/AdlProtocol.h"
 #include "core/session/Session.h"
-#include "core/simulate/BalanceLoss.h"
+#include "core/simulate/GroundTruth.h"
 #include "core/sync/SessionSynchronizer.h"
 
 #include <cmath>
@@ -78,8 +78,8 @@ SessionNearFalls::eventsIn(const std::filesystem::path& sessionFolder,
 {
     const GroundTruth truth = GroundTruth::load(sessionFolder);
     const TimeNs origin = synced.report.commonBeginTime();
-    const std::string nearFall = std::string(BalanceLoss::kNearFallPrefix) + ":";
-    const std::string fall = std::string(BalanceLoss::kFallPrefix) + ":";
+    const std::string nearFall = std::string(AdlProtocol::kNearFallPrefix) + ":";
+    const std::string fall = std::string(AdlProtocol::kFallPrefix) + ":";
     std::vector<TruthEvent> out;
     std::string inside; // the prefix of the run we are in, "" outside events
     for (const GroundTruthPhase& p : truth.phases()) {

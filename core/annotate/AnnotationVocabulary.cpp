@@ -1,6 +1,6 @@
 #include "core/annotate/AnnotationVocabulary.h"
 
-#include "core/simulate/AdlLibrary.h"
+#include "core/session/AdlProtocol.h"
 
 #include <algorithm>
 
@@ -16,8 +16,8 @@ AnnotationVocabulary::AnnotationVocabulary(std::vector<VocabularyEntry> entries)
 AnnotationVocabulary AnnotationVocabulary::defaults()
 {
     AnnotationVocabulary v;
-    for (int adl = 1; adl <= AdlLibrary::kCount; ++adl) {
-        v.add({"ADL " + std::to_string(adl), AdlLibrary::name(adl)});
+    for (int adl = 1; adl <= AdlProtocol::kCount; ++adl) {
+        v.add({"ADL " + std::to_string(adl), AdlProtocol::name(adl)});
     }
     v.add({kNearFall, "a loss of balance the person recovered from without falling"});
     v.add({"fall", "an unintended coming to rest on the ground or a lower level"});

@@ -319,33 +319,11 @@ void appendRepetition(MotionBuilder& b, int adl)
 
 } // namespace
 
-std::string AdlLibrary::name(int adl)
-{
-    static constexpr const char* kSequence =
-        "the full sequence: stand, lie down, stand up, sit, tie shoes, stand up, walk, pick up, "
-        "reach forward, reach upward, stool";
-    static const char* const kNames[kCount] = {
-        "lying to standing up",
-        "standing to sitting",
-        "sitting, then bending to tie the shoes",
-        "walking forward, turning around, walking back",
-        "bending to pick up a ball",
-        "reaching forward with the right hand",
-        "reaching upward with the right hand",
-        "stepping on a stool, holding 5 s, stepping down",
-        "climbing 11 stairs, turning, holding 5 s, stepping down and turning",
-        kSequence};
-    if (adl < 1 || adl > kCount) {
-        throw std::out_of_range("ADL numbers are 1 to 10");
-    }
-    return kNames[adl - 1];
-}
-
 ProceduralMotion AdlLibrary::build(int adl, const BodyModel& m, double leadInS,
                                    const ManifestProtocol& protocol, const NearFallPlan& nearFalls,
                                    Tempo tempo)
 {
-    const std::string description = "ADL " + std::to_string(adl) + ": " + name(adl);
+    const std::string description = "ADL " + std::to_string(adl) + ": " + AdlProtocol::name(adl);
     const int reps = protocol.repetitions;
     const double rest = protocol.restBetweenS;
     const Posture stand = Posture::standing(m);
@@ -478,7 +456,7 @@ ProceduralMotion AdlLibrary::buildTrial(const TrialPlan& plan, const BodyModel& 
         if (plan.adl == 0) {
             description = "standing quietly";
         } else {
-            description = "ADL " + std::to_string(plan.adl) + ": " + name(plan.adl);
+            description = "ADL " + std::to_string(plan.adl) + ": " + AdlProtocol::name(plan.adl);
             if (plan.adl == 1) {
                 getUpFromLying(b);
             } else {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/session/AdlProtocol.h"
 #include "core/session/SessionManifest.h"
 #include "core/simulate/BalanceLoss.h"
 #include "core/simulate/ProceduralMotion.h"
@@ -52,9 +53,8 @@ struct TrialPlan {
 /// repetitions separated by rest, then 3 s still. ADL 10 is the full sequence, once.
 class AdlLibrary {
 public:
-    static constexpr int kCount = 10;
+    static constexpr int kCount = AdlProtocol::kCount; ///< names: AdlProtocol::name
 
-    static std::string name(int adl);
     /// Throws std::out_of_range for adl outside 1..10, std::invalid_argument for near-falls an
     /// ADL cannot hold (more than its repetitions; ADL 3 rests seated, ADL 10 has no rests).
     static ProceduralMotion build(int adl, const BodyModel& model, double leadInS,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/session/AdlProtocol.h"
 #include "core/simulate/ProceduralMotion.h"
 
 #include <array>
@@ -31,8 +32,8 @@ std::string_view toKey(BalanceLossKind kind);
 /// every event and its kind; sizes and speeds are drawn from `rng`.
 class BalanceLoss {
 public:
-    static constexpr const char* kNearFallPrefix = "near-fall";
-    static constexpr const char* kFallPrefix = "fall";
+    static constexpr const char* kNearFallPrefix = AdlProtocol::kNearFallPrefix;
+    static constexpr const char* kFallPrefix = AdlProtocol::kFallPrefix;
 
     static void appendNearFall(MotionBuilder& b, BalanceLossKind kind, std::mt19937_64& rng);
     /// Ends lying on the floor, still, after `lyingS` seconds labelled "lying after the fall".

@@ -2,6 +2,7 @@
 
 #include "core/io/RawStream.h"
 #include "core/io/SegmentLengths.h"
+#include "core/session/AdlProtocol.h"
 #include "core/session/SessionManifest.h"
 #include "core/simulate/AdlLibrary.h"
 #include "core/simulate/IdealSample.h"
@@ -23,8 +24,8 @@ namespace inertialab {
 
 struct SimulationOptions {
     int adl = 10; ///< thesis ADL 1..10 (ignored with a BVH file)
-    int repetitions =
-        5; ///< of ADLs 1-9 and of a BVH clip (the protocol's 5); ADL 10 is one sequence
+    /// Of ADLs 1-9 and of a BVH clip (the protocol's 5); ADL 10 is one sequence.
+    int repetitions = AdlProtocol::kRepetitions;
     std::optional<std::filesystem::path> bvh; ///< drive the body with motion capture instead
     std::uint64_t seed = 1;
     std::string subjectId = "S01";

@@ -18,7 +18,6 @@
 #include "widgets/TimelineController.h"
 #include "widgets/VideoView.h"
 #include "widgets/VtkSceneWidget.h"
-#include "widgets/lab/BodyAvatar.h"
 
 #include <QComboBox>
 #include <QDir>
@@ -45,6 +44,7 @@
 #include <QtTest>
 #include <qcustomplot.h>
 
+#include "scene/BodyAvatar.h"
 #include <cmath>
 #include <cstring>
 #include <filesystem>

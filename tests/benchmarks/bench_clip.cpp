@@ -7,8 +7,8 @@
 #include "core/video/VideoReader.h"
 #include "core/video/VideoWriter.h"
 #include "tests/support/CountedVideo.h"
-#include "widgets/lab/ClipRenderer.h"
 
+#include "scene/ClipRenderer.h"
 #include <benchmark/benchmark.h>
 #include <cmath>
 #include <cstdlib>

@@ -1,7 +1,4 @@
-#include "widgets/lab/LabSceneRenderer.h"
-
-#include "widgets/lab/LabMannequin.h"
-#include "widgets/lab/WindowPixels.h"
+#include "scene/LabSceneRenderer.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -17,6 +14,8 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "scene/LabMannequin.h"
+#include "scene/WindowPixels.h"
 #include <cstring>
 
 namespace inertialab {

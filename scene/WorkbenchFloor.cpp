@@ -1,4 +1,4 @@
-#include "widgets/lab/WorkbenchFloor.h"
+#include "scene/WorkbenchFloor.h"
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>

@@ -1,4 +1,4 @@
-#include "widgets/lab/ActorPose.h"
+#include "scene/ActorPose.h"
 
 #include <vtkActor.h>
 #include <vtkMatrix4x4.h>

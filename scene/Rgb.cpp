@@ -1,4 +1,4 @@
-#include "widgets/lab/Rgb.h"
+#include "scene/Rgb.h"
 
 #include <array>
 

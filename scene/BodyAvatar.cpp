@@ -1,7 +1,6 @@
-#include "widgets/lab/BodyAvatar.h"
+#include "scene/BodyAvatar.h"
 
 #include "core/body/NodePlacement.h"
-#include "widgets/lab/ActorPose.h"
 
 #include <vtkActor.h>
 #include <vtkAppendPolyData.h>
@@ -17,6 +16,7 @@
 #include <vtkTransformPolyDataFilter.h>
 #include <vtkTubeFilter.h>
 
+#include "scene/ActorPose.h"
 #include <algorithm>
 #include <utility>
 

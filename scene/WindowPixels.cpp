@@ -1,4 +1,4 @@
-#include "widgets/lab/WindowPixels.h"
+#include "scene/WindowPixels.h"
 
 #include <vtkRenderWindow.h>
 #include <vtkUnsignedCharArray.h>

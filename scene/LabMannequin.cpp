@@ -1,6 +1,4 @@
-#include "widgets/lab/LabMannequin.h"
-
-#include "widgets/lab/ActorPose.h"
+#include "scene/LabMannequin.h"
 
 #include <vtkActor.h>
 #include <vtkMatrix4x4.h>
@@ -11,6 +9,7 @@
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
 
+#include "scene/ActorPose.h"
 #include <Eigen/Geometry>
 
 namespace inertialab {

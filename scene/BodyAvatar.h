@@ -3,10 +3,10 @@
 #include "core/body/BodyModel.h"
 #include "core/body/BodyPose.h"
 #include "core/io/BodyLocation.h"
-#include "widgets/lab/Rgb.h"
 
 #include <vtkSmartPointer.h>
 
+#include "scene/Rgb.h"
 #include <array>
 #include <functional>
 #include <optional>

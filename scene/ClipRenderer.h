@@ -5,8 +5,8 @@
 #include "core/video/ClipLayout.h"
 #include "core/video/VideoFrame.h"
 #include "core/video/YuvFrame.h"
-#include "widgets/lab/BodyAvatar.h"
 
+#include "scene/BodyAvatar.h"
 #include <memory>
 #include <string>
 #include <vector>

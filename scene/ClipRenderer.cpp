@@ -1,8 +1,6 @@
-#include "widgets/lab/ClipRenderer.h"
+#include "scene/ClipRenderer.h"
 
 #include "core/video/YuvConverter.h"
-#include "widgets/lab/WindowPixels.h"
-#include "widgets/lab/WorkbenchFloor.h"
 
 #include <vtkActor2D.h>
 #include <vtkCamera.h>
@@ -17,6 +15,8 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "scene/WindowPixels.h"
+#include "scene/WorkbenchFloor.h"
 #include <algorithm>
 #include <cmath>
 #include <cstring>

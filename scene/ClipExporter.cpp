@@ -1,11 +1,11 @@
-#include "widgets/lab/ClipExporter.h"
+#include "scene/ClipExporter.h"
 
 #include "core/Error.h"
 #include "core/video/VideoClock.h"
 #include "core/video/VideoReader.h"
 #include "core/video/VideoWriter.h"
-#include "widgets/lab/ClipRenderer.h"
 
+#include "scene/ClipRenderer.h"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
