@@ -17,14 +17,21 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-# Faster builds (docs/building.md): ccache when installed (packaging/ lists it), and
+# Faster builds (docs/building.md): ccache when installed (packaging/ lists it), else
 # precompiled headers for the heavy Eigen, Qt and VTK headers each library includes everywhere.
-option(INERTIALAB_PCH "Precompile the heavy headers (off for clang-tidy, which cannot read GCC's)" ON)
+# Not both: a precompiled header differs from one build tree to the next, so every file that
+# uses it would miss the cache in each fresh clone, where ccache alone compiles nothing twice.
 find_program(INERTIALAB_CCACHE ccache)
 if(INERTIALAB_CCACHE)
+  set(INERTIALAB_PCH_DEFAULT OFF)
+else()
+  set(INERTIALAB_PCH_DEFAULT ON)
+endif()
+option(INERTIALAB_PCH "Precompile the heavy headers (off for clang-tidy, which cannot read GCC's)"
+       ${INERTIALAB_PCH_DEFAULT})
+if(INERTIALAB_CCACHE)
   # Paths relative to the source tree, so that a fresh clone elsewhere (CI's) reuses what an
-  # earlier clone compiled; the sloppiness without which ccache cannot cache a file compiled
-  # with a precompiled header.
+  # earlier clone compiled.
   set(INERTIALAB_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
       CCACHE_NOHASHDIR=1
       CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
@@ -66,6 +73,7 @@ endif()
 add_subdirectory(core)
 add_subdirectory(resources)
 if(INERTIALAB_BUILD_GUI)
+  add_subdirectory(scene)
   add_subdirectory(widgets)
 endif()
 add_subdirectory(app)
