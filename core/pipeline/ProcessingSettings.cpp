@@ -77,7 +77,7 @@ ProcessingSettings ProcessingSettings::load(const std::filesystem::path& file)
             }
             const std::string root = j.value("root", rootKey(s.root));
             if (root != "fixed" && root != "feet") {
-                throw FormatError("root should be \"fixed\" or \"feet\", not \"" + root + "\".",
+                throw FormatError(R"(root should be "fixed" or "feet", not ")" + root + "\".",
                                   file);
             }
             s.root = root == "feet" ? RootMotion::FootContact : RootMotion::FixedHip;

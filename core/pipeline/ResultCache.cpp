@@ -51,7 +51,7 @@ std::shared_ptr<const ResultCache::Tracks> ResultCache::tracks(const std::string
 }
 
 void ResultCache::putTracks(const std::string& name, const std::string& key,
-                            std::shared_ptr<const Tracks> tracks)
+                            const std::shared_ptr<const Tracks>& tracks)
 {
     {
         const std::lock_guard lock(mutex_);

@@ -34,7 +34,7 @@ public:
     /// Kept in memory and written to `name`'s file, replacing what it held. A file that cannot
     /// be written is not an error (a read-only session still works): writeError() says why.
     void putTracks(const std::string& name, const std::string& key,
-                   std::shared_ptr<const Tracks> tracks);
+                   const std::shared_ptr<const Tracks>& tracks);
 
     std::shared_ptr<const SessionPose> pose(const std::string& key);
     /// The last kMaxPoses poses asked for are kept; the oldest is dropped first.

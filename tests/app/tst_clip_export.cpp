@@ -5,6 +5,7 @@
 #include "core/body/MountingSettings.h"
 #include "core/pipeline/ProcessedSession.h"
 #include "core/pipeline/ProcessingSettings.h"
+#include "core/session/ProcessingFolder.h"
 #include "core/session/Session.h"
 #include "core/sync/SessionSynchronizer.h"
 #include "core/video/ClipLayout.h"
@@ -205,6 +206,30 @@ private slots:
         QCOMPARE(clips[1].toObject()["begin_s"].toDouble(), 50.0);
         checkFrontCounters(clips[0].toObject()["file"].toString(), 10.0, {0, 29});
         checkFrontCounters(clips[1].toObject()["file"].toString(), 50.0, {0, 17, 29});
+    }
+
+    void theCommandLinesPoseIsThePipelinesAndIsKept()
+    {
+        // The clips above computed the smoother's orientations and kept them in the session's
+        // cache. Read back here, as the workbench reads them on opening, they give bit for bit
+        // the pose computed from scratch: the command line and the workbench show one body.
+        const std::filesystem::path folder = session_.toStdString();
+        QVERIFY(std::filesystem::exists(ProcessingFolder::cacheIn(folder) / "smoother.bin"));
+        const ProcessedSession opened = ProcessedSession::open(folder);
+        ResultCache::From from{};
+        const auto kept = opened.pose({}, &from); // export-clip's defaults: smoother, fixed hip
+        QVERIFY(from == ResultCache::From::Disk);
+        const ProcessedSession fresh = ProcessedSession::open(folder, {}, {}, nullptr, false);
+        const SessionPose direct =
+            SessionPose::run(fresh.requireSynced(), fresh.session.manifest(), {});
+        QCOMPARE(kept->pose.size(), direct.pose.size());
+        for (std::size_t i = 0; i < direct.pose.size(); ++i) {
+            for (std::size_t k = 0; k < kSegmentCount; ++k) {
+                QVERIFY(kept->pose.joints[i][k] == direct.pose.joints[i][k]);
+                QVERIFY(kept->pose.poses[i].orientation[k].coeffs() ==
+                        direct.pose.poses[i].orientation[k].coeffs());
+            }
+        }
     }
 
     void givenSettingsReplaceTheSavedOnes()
