@@ -2,6 +2,7 @@
 
 #include "app/AnnotationController.h"
 #include "app/ClipExportDialog.h"
+#include "app/WorkbenchDocument.h"
 #include "core/Error.h"
 #include "core/analysis/SessionNearFalls.h"
 #include "core/annotate/AnnotationProposals.h"
@@ -25,17 +26,19 @@
 
 namespace inertialab {
 
-AnnotationWorkspace::AnnotationWorkspace(QMainWindow* window, TimelineController* timeline,
-                                         TimelineBar* bar, QUndoStack* undo)
+AnnotationWorkspace::AnnotationWorkspace(QMainWindow* window, WorkbenchDocument* document,
+                                         TimelineController* timeline, TimelineBar* bar)
     : QObject(window)
     , window_(window)
     , timeline_(timeline)
     , bar_(bar)
-    , controller_(new AnnotationController(undo, this))
+    , controller_(new AnnotationController(document->undoStack(), this))
     , track_(new AnnotationTrack(bar))
     , panel_(new AnnotationPanel(window))
     , review_(new NearFallReviewPanel(window))
 {
+    connect(document, &WorkbenchDocument::opened, this,
+            [this, document] { setDocument(document->processed()); });
     bar->addTrack(track_);
     connect(bar, &TimelineBar::viewChanged, track_, &AnnotationTrack::setView);
     track_->setView(bar->view());

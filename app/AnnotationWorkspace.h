@@ -13,7 +13,6 @@
 
 class QAction;
 class QMainWindow;
-class QUndoStack;
 
 namespace inertialab {
 
@@ -25,6 +24,7 @@ class AnnotationTrack;
 class NearFallReviewPanel;
 class TimelineBar;
 class TimelineController;
+class WorkbenchDocument;
 
 /// Everything of annotating in the workbench, wired together: the controller (the set, undo,
 /// autosave), the track under the timeline, the Annotations and Near-fall review panels, the
@@ -33,8 +33,10 @@ class TimelineController;
 class AnnotationWorkspace : public QObject {
     Q_OBJECT
 public:
-    AnnotationWorkspace(QMainWindow* window, TimelineController* timeline, TimelineBar* bar,
-                        QUndoStack* undo);
+    /// Follows the document's session (its annotations) and keeps its edits on the document's
+    /// undo stack.
+    AnnotationWorkspace(QMainWindow* window, WorkbenchDocument* document,
+                        TimelineController* timeline, TimelineBar* bar);
     ~AnnotationWorkspace() override;
 
     /// The session's annotations (a new document), or none (null).

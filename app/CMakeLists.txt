@@ -25,10 +25,12 @@ if(INERTIALAB_BUILD_GUI)
   add_library(inertialab_app STATIC
     AnnotationController.cpp
     AnnotationWorkspace.cpp
+    BodyPlots.cpp
     ClipExportDialog.cpp
     ComparisonJob.cpp
     MainWindow.cpp
     MountingEditCommand.cpp
+    NodeTable.cpp
     ScreenshotTaker.cpp
     OpenBenchmark.cpp
     ScrubBenchmark.cpp
@@ -37,9 +39,12 @@ if(INERTIALAB_BUILD_GUI)
     VideoDecodeJob.cpp
     VideoOffsetCommand.cpp
     VideoPanel.cpp
+    VideoWorkspace.cpp
     PlaybackBenchmark.cpp
     PoseJob.cpp
+    PoseWorkspace.cpp
     SessionLoader.cpp
+    WorkbenchDocument.cpp
   )
   target_link_libraries(inertialab_app PUBLIC inertialab_widgets Qt6::Concurrent PkgConfig::AVUTIL)
   target_compile_definitions(inertialab_app PUBLIC INERTIALAB_VERSION="${PROJECT_VERSION}")

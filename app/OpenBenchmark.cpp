@@ -1,6 +1,7 @@
 #include "app/OpenBenchmark.h"
 
 #include "app/MainWindow.h"
+#include "app/PoseWorkspace.h"
 #include "app/SessionLoader.h"
 #include "widgets/SignalPlotWidget.h"
 #include "widgets/VtkSceneWidget.h"
@@ -32,8 +33,8 @@ void OpenBenchmark::start()
             open(true, [this] {
                 out_["open_warm_ms"] = loadedMs_;
                 out_["first_frame_ms"] = drawnMs();
-                const QString shown = window_->poseEstimator();
-                QComboBox* choice = window_->estimatorChoice();
+                const QString shown = window_->poseWorkspace()->poseEstimator();
+                QComboBox* choice = window_->poseWorkspace()->estimatorChoice();
                 QString other;
                 for (int i = 0; i < choice->count() && other.isEmpty(); ++i) {
                     if (choice->itemData(i).toString() != shown) {
@@ -71,15 +72,15 @@ void OpenBenchmark::show(const QString& estimator, std::function<void()> then)
 {
     whenPoseSettled(std::move(then));
     clock_.start();
-    window_->setEstimator(estimator);
+    window_->poseWorkspace()->setEstimator(estimator);
 }
 
 void OpenBenchmark::whenPoseSettled(std::function<void()> then)
 {
     connect(
-        window_, &MainWindow::poseSettled, this,
+        window_->poseWorkspace(), &PoseWorkspace::poseSettled, this,
         [this, then = std::move(then)] {
-            if (window_->pose() == nullptr) {
+            if (window_->poseWorkspace()->pose() == nullptr) {
                 fail(QStringLiteral("the body could not be computed"));
                 return;
             }
@@ -92,7 +93,7 @@ double OpenBenchmark::drawnMs()
 {
     // Rendered and read back: what the user sees, and then certainly finished.
     (void)window_->sceneView()->grabFramebuffer();
-    (void)window_->signalPlot()->plot()->grab();
+    (void)window_->poseWorkspace()->signalPlot()->plot()->grab();
     return static_cast<double>(clock_.nsecsElapsed()) / 1e6;
 }
 
@@ -101,7 +102,7 @@ void OpenBenchmark::finish()
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     out_["session"] = session_;
-    out_["frames"] = static_cast<qint64>(window_->pose()->pose.size());
+    out_["frames"] = static_cast<qint64>(window_->poseWorkspace()->pose()->pose.size());
     out_["peak_rss_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0; // ru_maxrss is in KiB
     std::printf("%s\n", QJsonDocument(out_).toJson(QJsonDocument::Indented).constData());
     std::fflush(stdout);

@@ -1,7 +1,9 @@
 #include "app/PlaybackBenchmark.h"
 
 #include "app/MainWindow.h"
+#include "app/PoseWorkspace.h"
 #include "app/VideoPanel.h"
+#include "app/VideoWorkspace.h"
 #include "widgets/TimelineController.h"
 #include "widgets/VtkSceneWidget.h"
 
@@ -35,9 +37,9 @@ PlaybackBenchmark::PlaybackBenchmark(MainWindow* window, double seconds)
     , seconds_(std::max(1.0, seconds))
 {
     connect(window_, &MainWindow::sessionFailed, this, &PlaybackBenchmark::fail);
-    connect(window_, &MainWindow::poseSettled, this, [this] {
+    connect(window_->poseWorkspace(), &PoseWorkspace::poseSettled, this, [this] {
         disconnect(window_, nullptr, this, nullptr);
-        if (window_->pose() == nullptr) {
+        if (window_->poseWorkspace()->pose() == nullptr) {
             fail(QStringLiteral("the body could not be computed"));
             return;
         }
@@ -54,7 +56,7 @@ void PlaybackBenchmark::fail(const QString& message)
 
 void PlaybackBenchmark::waitForVideos()
 {
-    VideoPanel* panel = window_->videoPanel();
+    VideoPanel* panel = window_->videoWorkspace()->panel();
     if (!panel->isSettled() && clock_.elapsed() < 20000) {
         QTimer::singleShot(20, this, &PlaybackBenchmark::waitForVideos);
         return;
@@ -64,7 +66,7 @@ void PlaybackBenchmark::waitForVideos()
 
 void PlaybackBenchmark::play()
 {
-    VideoPanel* panel = window_->videoPanel();
+    VideoPanel* panel = window_->videoWorkspace()->panel();
     TimelineController* t = window_->timeline();
     wanted_.assign(static_cast<std::size_t>(panel->cameraCount()), {});
     painted_.assign(static_cast<std::size_t>(panel->cameraCount()), {});
@@ -93,7 +95,7 @@ void PlaybackBenchmark::play()
 void PlaybackBenchmark::report()
 {
     window_->timeline()->pause();
-    VideoPanel* panel = window_->videoPanel();
+    VideoPanel* panel = window_->videoWorkspace()->panel();
     QJsonArray cameras;
     for (int c = 0; c < panel->cameraCount(); ++c) {
         // Every frame from the first the cursor asked for to the last: at 1x the cursor

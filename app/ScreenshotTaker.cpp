@@ -1,7 +1,9 @@
 #include "app/ScreenshotTaker.h"
 
 #include "app/MainWindow.h"
+#include "app/PoseWorkspace.h"
 #include "app/VideoPanel.h"
+#include "app/VideoWorkspace.h"
 #include "widgets/TimelineController.h"
 
 #include <QApplication>
@@ -25,11 +27,11 @@ ScreenshotTaker::ScreenshotTaker(MainWindow* window, QString file, bool waitForS
 {
     if (waitForSession) {
         connect(window_, &MainWindow::sessionLoaded, this, [this] {
-            if (window_->isPoseSettled()) {
+            if (window_->poseWorkspace()->isPoseSettled()) {
                 settle();
             } else {
-                connect(window_, &MainWindow::poseSettled, this, &ScreenshotTaker::settle,
-                        Qt::SingleShotConnection);
+                connect(window_->poseWorkspace(), &PoseWorkspace::poseSettled, this,
+                        &ScreenshotTaker::settle, Qt::SingleShotConnection);
             }
         });
         connect(window_, &MainWindow::sessionFailed, this, [this](const QString& message) {
@@ -54,7 +56,7 @@ void ScreenshotTaker::settle()
 void ScreenshotTaker::capture()
 {
     // The videos decode on their own threads: give them up to 5 s to show the cursor's frame.
-    if (!window_->videoPanel()->isSettled() && videoWaitMs_ < 5000) {
+    if (!window_->videoWorkspace()->panel()->isSettled() && videoWaitMs_ < 5000) {
         videoWaitMs_ += 20;
         QTimer::singleShot(20, this, &ScreenshotTaker::capture);
         return;

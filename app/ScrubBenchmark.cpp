@@ -1,6 +1,7 @@
 #include "app/ScrubBenchmark.h"
 
 #include "app/MainWindow.h"
+#include "app/PoseWorkspace.h"
 #include "widgets/SignalPlotWidget.h"
 #include "widgets/TimelineController.h"
 #include "widgets/VtkSceneWidget.h"
@@ -22,8 +23,8 @@ ScrubBenchmark::ScrubBenchmark(MainWindow* window, int steps)
     , steps_(std::max(10, steps))
 {
     connect(window_, &MainWindow::sessionFailed, this, &ScrubBenchmark::fail);
-    connect(window_, &MainWindow::poseSettled, this, [this] {
-        if (window_->pose() == nullptr) {
+    connect(window_->poseWorkspace(), &PoseWorkspace::poseSettled, this, [this] {
+        if (window_->poseWorkspace()->pose() == nullptr) {
             fail(QStringLiteral("the body could not be computed"));
             return;
         }
@@ -46,7 +47,7 @@ void ScrubBenchmark::run()
 {
     disconnect(window_, nullptr, this, nullptr);
     VtkSceneWidget* scene = window_->sceneView();
-    QCustomPlot* plot = window_->signalPlot()->plot();
+    QCustomPlot* plot = window_->poseWorkspace()->signalPlot()->plot();
     // The first frame drawn ends the opening.
     (void)scene->grabFramebuffer();
     (void)plot->grab();
@@ -85,7 +86,7 @@ void ScrubBenchmark::run()
     };
     auto quantile = [&](double q) { return quantileOf(ms, q); };
     QJsonObject out{{"session", window_->windowTitle()},
-                    {"frames", static_cast<qint64>(window_->pose()->pose.size())},
+                    {"frames", static_cast<qint64>(window_->poseWorkspace()->pose()->pose.size())},
                     {"duration_s", toSeconds(range.duration())},
                     {"steps", steps_},
                     {"open_ms", openMs},

@@ -2,6 +2,7 @@
 #include "app/MainWindow.h"
 #include "app/OpenBenchmark.h"
 #include "app/PlaybackBenchmark.h"
+#include "app/PoseWorkspace.h"
 #include "app/ScreenshotTaker.h"
 #include "app/ScrubBenchmark.h"
 
@@ -72,7 +73,7 @@ int main(int argc, char** argv)
 
     inertialab::MainWindow window;
     if (parser.isSet(plotChoice)) {
-        window.setPlotChoice(parser.value(plotChoice));
+        window.poseWorkspace()->setPlotChoice(parser.value(plotChoice));
     }
     const QStringList positional = parser.positionalArguments();
     QString session = positional.isEmpty() ? QString() : positional.first();

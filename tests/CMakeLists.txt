@@ -58,6 +58,8 @@ if(INERTIALAB_BUILD_GUI)
     "INERTIALAB_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/data/baselines"
     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   add_dependencies(tst_main_window inertialab demo_session)
+  inertialab_add_test(tst_workbench_document app/tst_workbench_document.cpp
+                      LIBS inertialab_app LABELS gui)
   inertialab_add_test(tst_annotation_workbench app/tst_annotation_workbench.cpp
                       LIBS inertialab_app LABELS gui)
   set_property(TEST tst_annotation_workbench APPEND PROPERTY ENVIRONMENT

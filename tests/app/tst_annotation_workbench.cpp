@@ -4,6 +4,8 @@
 #include "app/AnnotationWorkspace.h"
 #include "app/ClipExportDialog.h"
 #include "app/MainWindow.h"
+#include "app/PoseWorkspace.h"
+#include "app/WorkbenchDocument.h"
 #include "core/analysis/SessionNearFalls.h"
 #include "core/annotate/AnnotationFile.h"
 #include "core/annotate/AnnotationProposals.h"
@@ -243,14 +245,14 @@ private slots:
         QCOMPARE(w->timeline()->cursor(), track->timeAt(30));
 
         // Three steps back: nothing; three forward: as resized.
-        w->undoStack()->undo();
+        w->document()->undoStack()->undo();
         QCOMPARE(*c->set().find(a.id), moved);
-        w->undoStack()->undo();
-        w->undoStack()->undo();
+        w->document()->undoStack()->undo();
+        w->document()->undoStack()->undo();
         QVERIFY(c->set().empty());
-        w->undoStack()->redo();
-        w->undoStack()->redo();
-        w->undoStack()->redo();
+        w->document()->undoStack()->redo();
+        w->document()->undoStack()->redo();
+        w->document()->undoStack()->redo();
         QCOMPARE(*c->set().find(a.id), resized);
     }
 
@@ -305,7 +307,7 @@ private slots:
         QCOMPARE(a->end, end); // not touched: kept to the ns
         QCOMPARE(a->text, std::string("strap slipped, \"re-taped\""));
         QCOMPARE(w->annotations()->track()->rows().front(), std::string("ADL"));
-        w->undoStack()->undo();
+        w->document()->undoStack()->undo();
         QCOMPARE(c->set().find(id)->label, std::string("ADL 1"));
     }
 
@@ -470,10 +472,10 @@ private slots:
         QCOMPARE(review->table()->rowCount(), 3);
         QVERIFY(c->set().find(ids[0]) != nullptr);
 
-        w->undoStack()->undo(); // the second search
-        w->undoStack()->undo(); // the rejection
+        w->document()->undoStack()->undo(); // the second search
+        w->document()->undoStack()->undo(); // the rejection
         QVERIFY(c->set().find(ids[1]) != nullptr);
-        w->undoStack()->undo(); // the acceptance
+        w->document()->undoStack()->undo(); // the acceptance
         QCOMPARE(c->set().find(ids[0])->tier, std::string(AnnotationProposals::kNearFallTier));
 
         // Accepting the fall keeps it a fall.
@@ -509,7 +511,7 @@ private slots:
         QVERIFY(std::find(set.tiers().begin(), set.tiers().end(),
                           AnnotationProposals::kRepetitionTier) == set.tiers().end());
         QVERIFY(!accept->isEnabled());
-        w->undoStack()->undo();
+        w->document()->undoStack()->undo();
         QCOMPARE(
             controller(*w)->set().matching({{AnnotationProposals::kRepetitionTier}, {}}).size(),
             std::size_t(5));
@@ -559,8 +561,8 @@ private slots:
         const QString folder = copy("hover");
         const auto w = openWindow(folder);
         QVERIFY(w);
-        QSignalSpy posed(w.get(), &MainWindow::poseSettled);
-        if (!w->isPoseSettled()) {
+        QSignalSpy posed(w->poseWorkspace(), &PoseWorkspace::poseSettled);
+        if (!w->poseWorkspace()->isPoseSettled()) {
             QVERIFY(posed.wait(120000));
         }
         QWindow* gl = w->sceneView()->glWindow();
@@ -587,8 +589,8 @@ private slots:
         const QString folder = copy("clip");
         const auto w = openWindow(folder);
         QVERIFY(w);
-        QSignalSpy posed(w.get(), &MainWindow::poseSettled);
-        if (!w->isPoseSettled()) {
+        QSignalSpy posed(w->poseWorkspace(), &PoseWorkspace::poseSettled);
+        if (!w->poseWorkspace()->isPoseSettled()) {
             QVERIFY(posed.wait(120000));
         }
         AnnotationController* c = controller(*w);
@@ -619,21 +621,21 @@ private slots:
         // An unsaved mounting correction (typed in the Mounting panel) goes in it; the
         // session's settings stay as they were.
         int back = -1;
-        for (const SessionNode& n : w->document()->session.nodes()) {
+        for (const SessionNode& n : w->document()->processed()->session.nodes()) {
             back = n.entry.location == BodyLocation::Back ? n.entry.id : back;
         }
         QVERIFY(back > 0);
-        w->mountingPanel()->spinBoxes(back)[1]->setValue(12.0);
-        QVERIFY(w->hasUnsavedSettings());
-        while (!w->isPoseSettled()) { // the clip takes the avatar shown
+        w->poseWorkspace()->mountingPanel()->spinBoxes(back)[1]->setValue(12.0);
+        QVERIFY(w->document()->isModified());
+        while (!w->poseWorkspace()->isPoseSettled()) { // the clip takes the avatar shown
             QVERIFY(posed.wait(60000));
         }
         QSignalSpy done(d, &ClipExportDialog::finished);
         QTest::mouseClick(d->exportButton(), Qt::LeftButton);
         const ProcessingSettings handed = handedSettings();
-        QCOMPARE(handed.corrections, w->corrections());
+        QCOMPARE(handed.corrections, w->document()->settings().corrections);
         QCOMPARE(handed.corrections.at(back).pitchDeg, 12.0);
-        QCOMPARE(handed.estimator, w->poseEstimator().toStdString());
+        QCOMPARE(handed.estimator, w->poseWorkspace()->poseEstimator().toStdString());
         QVERIFY(handed.videoOffsets.empty()); // no videos simulated here
         const std::filesystem::path saved = MountingSettings::pathIn(folder.toStdString());
         QVERIFY(!std::filesystem::exists(saved));

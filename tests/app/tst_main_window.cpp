@@ -1,7 +1,11 @@
 // Drives the real workbench window under Xvfb as a user would.
 #include "app/MainWindow.h"
+#include "app/NodeTable.h"
+#include "app/PoseWorkspace.h"
 #include "app/SyncReportDialog.h"
 #include "app/VideoPanel.h"
+#include "app/VideoWorkspace.h"
+#include "app/WorkbenchDocument.h"
 #include "core/body/MountingSettings.h"
 #include "core/body/NodePlacement.h"
 #include "core/video/FrameCounterStamp.h"
@@ -102,11 +106,11 @@ bool videosSettle(const VideoPanel* panel)
 void openAndWaitForPose(MainWindow& w, const QString& folder)
 {
     QSignalSpy loaded(&w, &MainWindow::sessionLoaded);
-    QSignalSpy settled(&w, &MainWindow::poseSettled);
+    QSignalSpy settled(w.poseWorkspace(), &PoseWorkspace::poseSettled);
     w.openSession(folder);
     QVERIFY2(loaded.count() > 0 || loaded.wait(60000),
              qPrintable("not loaded: " + w.statusBar()->currentMessage()));
-    if (!w.isPoseSettled()) {
+    if (!w.poseWorkspace()->isPoseSettled()) {
         QVERIFY(settled.count() > 0 || settled.wait(120000));
     }
 }
@@ -165,9 +169,9 @@ private slots:
         // Nobody moves in this session: it is synchronized by the counters alone (issue 19:
         // quiet standing is a valid session), with a warning. Three nodes staggered by 0.4 s on
         // the same counter share 560 samples, 11.18 s.
-        QVERIFY(w.document()->synced != nullptr);
+        QVERIFY(w.document()->processed()->synced != nullptr);
         QVERIFY(w.statusBar()->toolTip().contains("no node moves"));
-        QCOMPARE(w.signalPlot()->graphPointCount(), 6 * 560);
+        QCOMPARE(w.poseWorkspace()->signalPlot()->graphPointCount(), 6 * 560);
         QCOMPARE(w.timeline()->range().duration(), TimeNs(559) * 20 * kNanosPerMilli);
 
         // Shortcuts work in the active window, as the user's is.
@@ -197,15 +201,15 @@ private slots:
         if (QTest::currentTestFailed()) {
             return;
         }
-        QVERIFY2(w.pose() != nullptr, qPrintable(w.statusBar()->currentMessage()));
-        QCOMPARE(w.poseEstimator(), QString("smoother"));
-        const SessionPose& pose = *w.pose();
-        QCOMPARE(pose.pose.size(), w.document()->stream(0).size());
+        QVERIFY2(w.poseWorkspace()->pose() != nullptr, qPrintable(w.statusBar()->currentMessage()));
+        QCOMPARE(w.poseWorkspace()->poseEstimator(), QString("smoother"));
+        const SessionPose& pose = *w.poseWorkspace()->pose();
+        QCOMPARE(pose.pose.size(), w.document()->processed()->stream(0).size());
         for (const double seconds : {0.0, 12.34, 47.0}) {
             TimelineController* t = w.timeline();
             t->setCursor(t->range().begin + static_cast<TimeNs>(seconds * 1e9));
             const auto frame = static_cast<std::size_t>(std::lround(seconds * 50.0));
-            QCOMPARE(w.currentFrame(), static_cast<std::ptrdiff_t>(frame));
+            QCOMPARE(w.poseWorkspace()->currentFrame(), static_cast<std::ptrdiff_t>(frame));
             const BodyAvatar* avatar = w.sceneView()->avatar();
             QVERIFY(avatar != nullptr);
             for (Segment s : kAllSegments) {
@@ -217,7 +221,7 @@ private slots:
                     QVERIFY((*joint - pose.pose.joints[frame][index(s)]).norm() < 1e-9);
                 }
             }
-            QCOMPARE(w.signalPlot()->cursorSeconds(), toSeconds(t->cursor()));
+            QCOMPARE(w.poseWorkspace()->signalPlot()->cursorSeconds(), toSeconds(t->cursor()));
         }
         // The timeline shows the demo's rests and movements (ADL 10: some thirty phases).
         QVERIFY(w.timelineBar()->phaseStrip()->phases().size() > 10);
@@ -234,7 +238,7 @@ private slots:
         const int joints = choice->findData("joints");
         QVERIFY(joints > 0);
         choice->setCurrentIndex(joints);
-        TimeSeriesPlot* plot = w.signalPlot();
+        TimeSeriesPlot* plot = w.poseWorkspace()->signalPlot();
         QCOMPARE(plot->rowCount(), 3);
         QCOMPARE(plot->graphPointCount(), 12 * static_cast<int>(pose.pose.size()));
         QCOMPARE(plot->cursorSeconds(), toSeconds(w.timeline()->cursor()));
@@ -296,7 +300,7 @@ private slots:
         QVERIFY(failed.count() > 0 || failed.wait(30000));
         QCOMPARE(failed.first().first().toString(), QString("cancelled"));
         QCOMPARE(loaded.count(), 0);
-        QVERIFY(w.document() == nullptr);
+        QVERIFY(w.document()->processed() == nullptr);
         QVERIFY(!cancel->isVisible());
         // The status bar said so (whatever came after it).
         bool said = false;
@@ -339,14 +343,14 @@ private slots:
         if (QTest::currentTestFailed()) {
             return;
         }
-        const SessionPose& pose = *w.pose();
-        const BodyModel model(w.document()->session.manifest().segmentLengths);
+        const SessionPose& pose = *w.poseWorkspace()->pose();
+        const BodyModel model(w.document()->processed()->session.manifest().segmentLengths);
         std::array<bool, kSegmentCount> tracked{};
         for (Segment s : kAllSegments) {
             tracked[index(s)] = pose.pose.tracked(s);
         }
         std::vector<BodyLocation> locations;
-        for (const SessionNode& node : w.document()->session.nodes()) {
+        for (const SessionNode& node : w.document()->processed()->session.nodes()) {
             locations.push_back(node.entry.location);
         }
         const auto boxes = BodyAvatar::boxesFor(locations, model, pose.mounts);
@@ -491,29 +495,30 @@ private slots:
         if (QTest::currentTestFailed()) {
             return;
         }
-        QVERIFY(w.pose() != nullptr);
+        QVERIFY(w.poseWorkspace()->pose() != nullptr);
         TimelineController* t = w.timeline();
         t->setCursor(t->range().begin + 60 * kNanosPerSecond);
         const Eigen::Vector3d wrist =
             w.sceneView()->avatar()->segmentOrigin(Segment::RightLowerArm);
         // The toolbar's choice, as a user picks it.
-        QComboBox* choice = w.estimatorChoice();
+        QComboBox* choice = w.poseWorkspace()->estimatorChoice();
         const int single = choice->findData("single");
         QVERIFY(single >= 0);
-        QSignalSpy settled(&w, &MainWindow::poseSettled);
+        QSignalSpy settled(w.poseWorkspace(), &PoseWorkspace::poseSettled);
         choice->setCurrentIndex(single);
         emit choice->activated(single);
         QVERIFY(settled.wait(60000));
-        QCOMPARE(w.poseEstimator(), QString("single"));
+        QCOMPARE(w.poseWorkspace()->poseEstimator(), QString("single"));
         // The thesis's single-order integration drifts: after a minute the elbow is elsewhere,
         // and the avatar shows the new track at the same frame.
         const Eigen::Vector3d moved =
             w.sceneView()->avatar()->segmentOrigin(Segment::RightLowerArm);
         QVERIFY2((moved - wrist).norm() > 0.01,
                  qPrintable(QString::number((moved - wrist).norm())));
-        const auto frame = static_cast<std::size_t>(w.currentFrame());
-        QVERIFY((moved - w.pose()->pose.joints[frame][index(Segment::RightLowerArm)]).norm() <
-                1e-9);
+        const auto frame = static_cast<std::size_t>(w.poseWorkspace()->currentFrame());
+        QVERIFY(
+            (moved - w.poseWorkspace()->pose()->pose.joints[frame][index(Segment::RightLowerArm)])
+                .norm() < 1e-9);
     }
 
     void theWorkbenchShowsWhatThePipelineComputes()
@@ -529,12 +534,12 @@ private slots:
         if (QTest::currentTestFailed()) {
             return;
         }
-        QSignalSpy settled(&w, &MainWindow::poseSettled);
-        w.setEstimator("filter");
+        QSignalSpy settled(w.poseWorkspace(), &PoseWorkspace::poseSettled);
+        w.poseWorkspace()->setEstimator("filter");
         QVERIFY(settled.wait(60000));
-        w.setEstimator("smoother");
+        w.poseWorkspace()->setEstimator("smoother");
         QVERIFY(settled.wait(60000));
-        QVERIFY(w.pose() != nullptr);
+        QVERIFY(w.poseWorkspace()->pose() != nullptr);
         SessionPoseOptions options;
         options.estimator = "smoother";
         options.root = w.findChild<QComboBox*>("rootChoice")->currentData().toString() == "feet"
@@ -546,7 +551,7 @@ private slots:
             ProcessedSession::open(demo.toStdString(), {}, {}, nullptr, false);
         const SessionPose direct =
             SessionPose::run(fresh.requireSynced(), fresh.session.manifest(), options);
-        const PoseTrack& shown = w.pose()->pose;
+        const PoseTrack& shown = w.poseWorkspace()->pose()->pose;
         QCOMPARE(shown.size(), direct.pose.size());
         for (std::size_t i = 0; i < shown.size(); ++i) {
             for (std::size_t s = 0; s < kSegmentCount; ++s) {
@@ -569,29 +574,30 @@ private slots:
         if (QTest::currentTestFailed()) {
             return;
         }
-        QComboBox* compare = w.compareChoice();
+        QComboBox* compare = w.poseWorkspace()->compareChoice();
         const int truth = compare->findData("truth");
         QVERIFY(truth > 0);
-        QSignalSpy settled(&w, &MainWindow::comparisonSettled);
+        QSignalSpy settled(w.poseWorkspace(), &PoseWorkspace::comparisonSettled);
         compare->setCurrentIndex(truth);
         emit compare->activated(truth);
         QVERIFY(settled.wait(60000));
-        QVERIFY(w.comparison() != nullptr);
-        QCOMPARE(w.comparison()->size(), w.pose()->pose.size());
+        QVERIFY(w.poseWorkspace()->comparison() != nullptr);
+        QCOMPARE(w.poseWorkspace()->comparison()->size(), w.poseWorkspace()->pose()->pose.size());
         TimelineController* t = w.timeline();
         t->setCursor(t->range().begin + 40 * kNanosPerSecond);
         const BodyAvatar* ghost = w.sceneView()->ghost();
         QVERIFY(ghost->isVisible());
         const Eigen::Vector3d hip = w.sceneView()->avatar()->segmentOrigin(Segment::Pelvis);
         QVERIFY((ghost->segmentOrigin(Segment::Pelvis) - hip).norm() < 1e-9);
-        w.setSideBySide(true);
+        w.poseWorkspace()->setSideBySide(true);
         QVERIFY((ghost->segmentOrigin(Segment::Pelvis) - hip - Eigen::Vector3d(0, -1, 0)).norm() <
                 1e-9);
         auto* choice = w.findChild<QComboBox*>("nodeChoice");
         choice->setCurrentIndex(choice->findData("difference"));
-        TimeSeriesPlot* plot = w.signalPlot();
+        TimeSeriesPlot* plot = w.poseWorkspace()->signalPlot();
         QCOMPARE(plot->rowCount(), 1);
-        QCOMPARE(plot->graphPointCount(), 10 * static_cast<int>(w.pose()->pose.size()));
+        QCOMPARE(plot->graphPointCount(),
+                 10 * static_cast<int>(w.poseWorkspace()->pose()->pose.size()));
         // Small with the smoother: a few degrees on average over the segments and frames.
         double sum = 0;
         int count = 0;
@@ -626,24 +632,24 @@ private slots:
             return;
         }
         int back = -1;
-        for (const SessionNode& n : w.document()->session.nodes()) {
+        for (const SessionNode& n : w.document()->processed()->session.nodes()) {
             back = n.entry.location == BodyLocation::Back ? n.entry.id : back;
         }
         QVERIFY(back > 0);
         TimelineController* t = w.timeline();
         t->setCursor(t->range().begin + 20 * kNanosPerSecond);
         const Eigen::Vector3d neck = w.sceneView()->avatar()->segmentOrigin(Segment::Head);
-        QSignalSpy settled(&w, &MainWindow::poseSettled);
+        QSignalSpy settled(w.poseWorkspace(), &PoseWorkspace::poseSettled);
         // Type a pitch for the back node: the trunk leans, the neck moves.
-        MountingPanel* panel = w.mountingPanel();
+        MountingPanel* panel = w.poseWorkspace()->mountingPanel();
         panel->spinBoxes(back)[1]->setValue(10.0);
         QVERIFY(settled.wait(30000));
         const Eigen::Vector3d leaned = w.sceneView()->avatar()->segmentOrigin(Segment::Head);
         QVERIFY2((leaned - neck).norm() > 0.05,
                  qPrintable(QString::number((leaned - neck).norm())));
-        QCOMPARE(w.corrections().at(back).pitchDeg, 10.0);
+        QCOMPARE(w.document()->settings().corrections.at(back).pitchDeg, 10.0);
         QVERIFY(w.windowTitle().endsWith(" *"));
-        QCOMPARE(w.undoStack()->count(), 1);
+        QCOMPARE(w.document()->undoStack()->count(), 1);
         // Drag the roll slider: the avatar follows while dragging (the trunk leans sideways
         // before the handle is let go); the whole drag is one undo step.
         QSlider* roll = panel->sliders(back)[0];
@@ -652,11 +658,11 @@ private slots:
             roll->setValue(v); // tenths of a degree
             QTest::qWait(20);
         }
-        while (!w.isPoseSettled() || w.pose() == nullptr) {
+        while (!w.poseWorkspace()->isPoseSettled() || w.poseWorkspace()->pose() == nullptr) {
             QVERIFY(settled.wait(30000));
         }
         QTest::qWait(100);
-        while (!w.isPoseSettled()) {
+        while (!w.poseWorkspace()->isPoseSettled()) {
             QVERIFY(settled.wait(30000));
         }
         QVERIFY(roll->isSliderDown());
@@ -664,28 +670,28 @@ private slots:
         QVERIFY2((dragging - leaned).norm() > 0.01,
                  qPrintable(QString::number((dragging - leaned).norm())));
         roll->setSliderDown(false);
-        QCOMPARE(w.corrections().at(back).rollDeg, 15.0);
-        QCOMPARE(w.undoStack()->count(), 2);
+        QCOMPARE(w.document()->settings().corrections.at(back).rollDeg, 15.0);
+        QCOMPARE(w.document()->undoStack()->count(), 2);
         // Ctrl+Z twice: back to the estimated mount and the avatar where it stood.
         w.sceneView()->setFocus();
         QTest::keyClick(w.sceneView(), Qt::Key_Z, Qt::ControlModifier);
-        QCOMPARE(w.corrections().at(back).rollDeg, 0.0);
+        QCOMPARE(w.document()->settings().corrections.at(back).rollDeg, 0.0);
         QTest::keyClick(w.sceneView(), Qt::Key_Z, Qt::ControlModifier);
-        QVERIFY(w.corrections().empty());
+        QVERIFY(w.document()->settings().corrections.empty());
         QCOMPARE(panel->spinBoxes(back)[1]->value(), 0.0);
-        while (!w.isPoseSettled()) {
+        while (!w.poseWorkspace()->isPoseSettled()) {
             QVERIFY(settled.wait(30000));
         }
         QVERIFY((w.sceneView()->avatar()->segmentOrigin(Segment::Head) - neck).norm() < 1e-9);
         // Ctrl+Shift+Z redoes; Ctrl+S saves atomically into processing/mounting.json.
         QTest::keyClick(w.sceneView(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
-        QCOMPARE(w.corrections().at(back).pitchDeg, 10.0);
+        QCOMPARE(w.document()->settings().corrections.at(back).pitchDeg, 10.0);
         QTest::keyClick(w.sceneView(), Qt::Key_S, Qt::ControlModifier);
         const auto file = MountingSettings::pathIn(dir.path().toStdString());
         QVERIFY(std::filesystem::exists(file));
         QCOMPARE(MountingSettings::load(file).corrections.at(back).pitchDeg, 10.0);
         QVERIFY(!w.windowTitle().endsWith(" *"));
-        while (!w.isPoseSettled()) {
+        while (!w.poseWorkspace()->isPoseSettled()) {
             QVERIFY(settled.wait(30000));
         }
     }
@@ -700,10 +706,10 @@ private slots:
         if (QTest::currentTestFailed()) {
             return;
         }
-        VideoPanel* panel = w.videoPanel();
+        VideoPanel* panel = w.videoWorkspace()->panel();
         QCOMPARE(panel->cameraCount(), 2);
         QVERIFY(videosSettle(panel));
-        const TimeNs origin = w.document()->sync->commonBeginTime();
+        const TimeNs origin = w.document()->processed()->sync->commonBeginTime();
         // Scrub to random times, forwards and back: each camera paints the frame whose interval
         // holds the cursor's session time, and its burned-in counter says so.
         std::mt19937 random(3);
@@ -756,7 +762,7 @@ private slots:
         if (QTest::currentTestFailed()) {
             return;
         }
-        VideoPanel* panel = w.videoPanel();
+        VideoPanel* panel = w.videoWorkspace()->panel();
         QCOMPARE(panel->cameraCount(), 2);
         QVERIFY(videosSettle(panel));
         const TimeNs trueOffset = panel->offset(0);
@@ -770,7 +776,7 @@ private slots:
         QVERIFY(videosSettle(panel));
         QCOMPARE(counterShown(panel->view(0)), shown - 1);
         QVERIFY(w.windowTitle().endsWith(" *"));
-        w.undoStack()->undo();
+        w.document()->undoStack()->undo();
         QVERIFY(videosSettle(panel));
         QCOMPARE(panel->offset(0), trueOffset);
         QCOMPARE(counterShown(panel->view(0)), shown);
@@ -784,7 +790,7 @@ private slots:
         VideoReader reader(dir.filePath("videos/front.mp4").toStdString());
         const auto moved = VideoMotionOnset::find(reader);
         QVERIFY(moved);
-        const TimeNs origin = w.document()->sync->commonBeginTime();
+        const TimeNs origin = w.document()->processed()->sync->commonBeginTime();
         t->setCursor(reader.frameTimes()[*moved] + panel->offset(0) - origin + kNanosPerMilli);
         QVERIFY(videosSettle(panel));
         QCOMPARE(panel->shownFrame(0), std::optional<std::size_t>(*moved));
@@ -803,8 +809,8 @@ private slots:
         QCOMPARE(VideoSyncSettings::load(file).offsets.at("videos/front.mp4"), aligned);
         MainWindow again;
         openAndWaitForPose(again, dir.path());
-        QCOMPARE(again.videoPanel()->offset(0), aligned);
-        QCOMPARE(again.videoPanel()->offset(1), panel->offset(1));
+        QCOMPARE(again.videoWorkspace()->panel()->offset(0), aligned);
+        QCOMPARE(again.videoWorkspace()->panel()->offset(1), panel->offset(1));
 
         // A camera started 30 s after the sensors: before that it says so (and stays settled,
         // with nothing decoding on its own), then shows its first frames.
@@ -849,7 +855,7 @@ private slots:
         if (QTest::currentTestFailed()) {
             return;
         }
-        VideoPanel* panel = w.videoPanel();
+        VideoPanel* panel = w.videoWorkspace()->panel();
         QCOMPARE(panel->cameraCount(), 3);
         QVERIFY(videosSettle(panel));
         QVERIFY2(panel->view(0)->message().contains("missing.mp4") &&
@@ -861,7 +867,7 @@ private slots:
         // The rest of the window works: the nodes are listed and the timeline scrubs.
         QCOMPARE(w.nodeTable()->rowCount(), 3);
         w.timeline()->setCursor(w.timeline()->range().begin + 5 * kNanosPerSecond);
-        QVERIFY(std::abs(w.signalPlot()->cursorSeconds() -
+        QVERIFY(std::abs(w.poseWorkspace()->signalPlot()->cursorSeconds() -
                          toSeconds(w.timeline()->range().begin + 5 * kNanosPerSecond)) < 1e-6);
     }
 
@@ -872,7 +878,7 @@ private slots:
         QSignalSpy loaded(&w, &MainWindow::sessionLoaded);
         w.openSession(qEnvironmentVariable("INERTIALAB_DEMO"));
         QVERIFY(loaded.wait(60000));
-        const SessionDocument* doc = w.document();
+        const SessionDocument* doc = w.document()->processed().get();
         QVERIFY2(doc->sync.has_value(), doc->syncError.c_str());
         // Every node on one time base: same samples, same times.
         for (std::size_t i = 0; i < doc->nodeCount(); ++i) {
