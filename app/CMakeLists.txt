@@ -34,7 +34,6 @@ if(INERTIALAB_BUILD_GUI)
     ScreenshotTaker.cpp
     OpenBenchmark.cpp
     ScrubBenchmark.cpp
-    SessionDocument.cpp
     SyncReportDialog.cpp
     VideoDecodeJob.cpp
     VideoOffsetCommand.cpp

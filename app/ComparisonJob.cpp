@@ -79,7 +79,7 @@ void ComparisonJob::launch(const Request& r)
         try {
             auto track = std::make_shared<Track>();
             if (what == "truth") {
-                const TruthAlignedSession a = TruthAlignedSession::open(document->session.folder());
+                const TruthAlignedSession a = TruthAlignedSession::of(*document);
                 const std::size_t n = a.synced.nodes.empty() ? 0 : a.synced.nodes[0].stream.size();
                 track->reserve(n);
                 for (std::size_t i = 0; i < n; ++i) {

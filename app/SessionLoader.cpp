@@ -69,7 +69,11 @@ void SessionLoader::load(const QString& folder)
                     },
                     Qt::QueuedConnection);
             };
-            return {openForWorkbench(path, onProgress, cancel.get(), diskCache), {}};
+            // Opening writes nothing: the sync report stays in memory for the report dialog
+            // (`inertialab-cli sync` keeps it in processing/sync.json).
+            return {std::make_shared<const SessionDocument>(ProcessedSession::open(
+                        path, SyncParams{}, onProgress, cancel.get(), diskCache)),
+                    {}};
         } catch (const SessionDocument::Cancelled&) {
             return {nullptr, {}, true};
         } catch (const std::exception& e) {

@@ -9,7 +9,11 @@ namespace inertialab {
 
 TruthAlignedSession TruthAlignedSession::open(const std::filesystem::path& sessionFolder)
 {
-    const ProcessedSession processed = ProcessedSession::open(sessionFolder);
+    return of(ProcessedSession::open(sessionFolder));
+}
+
+TruthAlignedSession TruthAlignedSession::of(const ProcessedSession& processed)
+{
     const Session& session = processed.session;
     if (!GroundTruth::existsIn(session.folder())) {
         throw FormatError("the session has no ground_truth/truth.json, so there is nothing to "

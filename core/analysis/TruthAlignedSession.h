@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/body/BodyPose.h"
+#include "core/pipeline/ProcessedSession.h"
 #include "core/simulate/GroundTruth.h"
 #include "core/session/SessionManifest.h"
 #include "core/sync/SessionSynchronizer.h"
@@ -34,6 +35,9 @@ struct TruthAlignedSession {
     /// without ground truth, truth at another rate, clocks that run off, a node missing from
     /// the truth, or truth that does not cover the samples.
     static TruthAlignedSession open(const std::filesystem::path& sessionFolder);
+    /// The same for a session already processed (the workbench's truth ghost): nothing is read
+    /// or synchronized again but the ground truth.
+    static TruthAlignedSession of(const ProcessedSession& processed);
 
     double rateHz() const { return synced.report.rateHz; }
     double timeOf(std::size_t node, std::size_t sample) const

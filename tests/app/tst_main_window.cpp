@@ -164,6 +164,9 @@ private slots:
         w.openSession(dir.path());
         QVERIFY(loaded.wait(20000));
         QCOMPARE(w.nodeTable()->rowCount(), 3);
+        // Opening writes nothing: no report, no settings (issue 20).
+        QVERIFY(!QFile::exists(dir.path() + "/processing/sync.json"));
+        QVERIFY(!QFile::exists(dir.path() + "/processing/mounting.json"));
         QCOMPARE(w.nodeTable()->item(1, 1)->text(), QString("right upper arm"));
         QCOMPARE(w.nodeTable()->item(0, 2)->text(), QString("600"));
         // Nobody moves in this session: it is synchronized by the counters alone (issue 19:
@@ -885,7 +888,6 @@ private slots:
             QCOMPARE(doc->stream(i).size(), doc->stream(0).size());
             QCOMPARE(doc->stream(i).time.front(), doc->range.begin);
         }
-        QVERIFY(QFile::exists(qEnvironmentVariable("INERTIALAB_DEMO") + "/processing/sync.json"));
         // View > Synchronization report lists the ten nodes.
         QAction* action = w.findChild<QAction*>("actionSyncReport");
         QVERIFY(action);
