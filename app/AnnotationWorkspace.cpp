@@ -254,7 +254,7 @@ void AnnotationWorkspace::edit(const QString& id)
     }
     controller_->select(a->id);
     const std::shared_ptr<const SessionDocument> editing = document_;
-    AnnotationEditDialog dialog(*a, controller_->set(), window_);
+    AnnotationEditDialog dialog(*a, controller_->set(), timeline_->range(), window_);
     editDialog_ = &dialog;
     const bool accepted = dialog.exec() == QDialog::Accepted;
     editDialog_ = nullptr;

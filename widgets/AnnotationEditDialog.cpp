@@ -4,6 +4,7 @@
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QLabel>
 #include <QPlainTextEdit>
 
 #include <cmath>
@@ -35,14 +36,16 @@ TimeNs timeOf(const QDoubleSpinBox* box, TimeNs original)
 } // namespace
 
 AnnotationEditDialog::AnnotationEditDialog(const Annotation& annotation, const AnnotationSet& set,
-                                           QWidget* parent)
+                                           TimeRange session, QWidget* parent)
     : QDialog(parent)
     , original_(annotation)
+    , session_(session)
     , tier_(new QComboBox(this))
     , label_(new QComboBox(this))
     , begin_(secondsBox(this, annotation.begin))
     , end_(secondsBox(this, annotation.end))
     , text_(new QPlainTextEdit(this))
+    , problem_(new QLabel(this))
 {
     setWindowTitle(tr("Annotation %1").arg(QString::fromStdString(annotation.id)));
     setObjectName("annotationEditDialog");
@@ -64,17 +67,10 @@ AnnotationEditDialog::AnnotationEditDialog(const Annotation& annotation, const A
     text_->setObjectName("annotationText");
     text_->setPlainText(QString::fromStdString(annotation.text));
     text_->setTabChangesFocus(true);
-    // The end never before the begin.
-    connect(begin_, &QDoubleSpinBox::valueChanged, this, [this](double b) {
-        if (end_->value() < b) {
-            end_->setValue(b);
-        }
-    });
-    connect(end_, &QDoubleSpinBox::valueChanged, this, [this](double e) {
-        if (begin_->value() > e) {
-            begin_->setValue(e);
-        }
-    });
+    problem_->setObjectName("annotationProblem");
+    problem_->setWordWrap(true);
+    problem_->setStyleSheet(QStringLiteral("color: #b00020;"));
+    problem_->setVisible(false);
 
     auto* form = new QFormLayout(this);
     form->addRow(tr("&Tier"), tier_);
@@ -82,6 +78,7 @@ AnnotationEditDialog::AnnotationEditDialog(const Annotation& annotation, const A
     form->addRow(tr("&Begin"), begin_);
     form->addRow(tr("&End"), end_);
     form->addRow(tr("Te&xt"), text_);
+    form->addRow(problem_);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -97,6 +94,38 @@ Annotation AnnotationEditDialog::result() const
     a.end = timeOf(end_, original_.end);
     a.text = text_->toPlainText().toStdString();
     return a;
+}
+
+QString AnnotationEditDialog::problem() const
+{
+    const Annotation a = result();
+    auto s = [](TimeNs t) { return QString::number(toSeconds(t), 'f', 3) + tr(" s"); };
+    if (a.tier.empty()) {
+        return tr("The tier needs a name.");
+    }
+    if (a.end < a.begin) {
+        return tr("The end (%1) is before the begin (%2): make the end later or the begin "
+                  "earlier.")
+            .arg(s(a.end), s(a.begin));
+    }
+    if (a.begin < session_.begin) {
+        return tr("The begin (%1) is before the session starts (%2).")
+            .arg(s(a.begin), s(session_.begin));
+    }
+    if (a.end > session_.end) {
+        return tr("The end (%1) is after the session ends (%2).").arg(s(a.end), s(session_.end));
+    }
+    return {};
+}
+
+void AnnotationEditDialog::accept()
+{
+    const QString why = problem();
+    problem_->setText(why);
+    problem_->setVisible(!why.isEmpty());
+    if (why.isEmpty()) {
+        QDialog::accept();
+    }
 }
 
 } // namespace inertialab

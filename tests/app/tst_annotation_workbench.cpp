@@ -311,6 +311,87 @@ private slots:
         QCOMPARE(c->set().find(id)->label, std::string("ADL 1"));
     }
 
+    void editDialogNeverChangesOneFieldWhileTheOtherIsTyped()
+    {
+        // Issue 21: typing "60" into End of a 48.587-56.625 s annotation used to clamp Begin
+        // down to 6 at the first keystroke, and OK saved 6-60 s.
+        const QString folder = copy("typing");
+        const auto w = openWindow(folder);
+        QVERIFY(w);
+        AnnotationController* c = controller(*w);
+        const TimeRange all = w->timeline()->range();
+        const TimeNs begin = all.begin + seconds(48.587);
+        const std::string id = *c->create("ADL", {begin, all.begin + seconds(56.625)});
+        const TimeNs stored = c->set().find(id)->begin;
+        QString refused;
+        bool closedOnBadRange = true;
+        QList<double> beginsSeen; // after the early end, after the meant one, as first shown
+        const bool sawDialog = editAnswering(*w, id, [&](AnnotationEditDialog* d) {
+            const double shownBegin = d->beginBox()->value();
+            auto type = [d](const QString& text) {
+                auto* edit = d->endBox()->findChild<QLineEdit*>();
+                edit->selectAll();
+                QTest::keyClicks(edit, text);
+                QTest::keyClick(edit, Qt::Key_Tab); // leaves the field: the value is taken
+            };
+            // Too early an end: the begin stays, and OK says why and stays open.
+            type(QString::number(toSeconds(all.begin) + 6.0, 'f', 3));
+            beginsSeen << d->beginBox()->value();
+            d->accept();
+            closedOnBadRange = !d->isVisible();
+            refused = d->problemLabel()->text();
+            if (!qEnvironmentVariable("INERTIALAB_TEST_SHOTS").isEmpty()) {
+                d->grab().save(qEnvironmentVariable("INERTIALAB_TEST_SHOTS") +
+                               "/annotation-edit-refused.png");
+            }
+            // The end the user meant.
+            type(QString::number(toSeconds(all.begin) + 60.0, 'f', 3));
+            beginsSeen << d->beginBox()->value();
+            beginsSeen << shownBegin;
+            d->accept(); // (no check in here: a failed one would leave the dialog up)
+        });
+        QVERIFY(sawDialog);
+        QCOMPARE(beginsSeen.size(), 3);
+        QCOMPARE(beginsSeen[0], beginsSeen[2]);
+        QCOMPARE(beginsSeen[1], beginsSeen[2]);
+        QVERIFY(!closedOnBadRange);
+        QVERIFY2(refused.contains("before the begin"), qPrintable(refused));
+        const Annotation* a = c->set().find(id);
+        QVERIFY(a != nullptr);
+        QCOMPARE(a->begin, stored); // untouched: kept to the ns
+        QVERIFY(std::abs(toSeconds(a->end - all.begin) - 60.0) < 1e-3);
+    }
+
+    void editDialogRefusesTimesOutsideTheSession()
+    {
+        const QString folder = copy("outside");
+        const auto w = openWindow(folder);
+        QVERIFY(w);
+        AnnotationController* c = controller(*w);
+        const TimeRange all = w->timeline()->range();
+        const std::string id =
+            *c->create("ADL", {all.begin + seconds(2.0), all.begin + seconds(3.0)});
+        const Annotation before = *c->set().find(id);
+        QStringList said;
+        const bool sawDialog = editAnswering(*w, id, [&](AnnotationEditDialog* d) {
+            d->endBox()->setValue(toSeconds(all.end) + 100.0);
+            said << d->problem();
+            d->endBox()->setValue(toSeconds(all.begin) + 3.0);
+            d->beginBox()->setValue(toSeconds(all.begin) - 5.0);
+            said << d->problem();
+            d->beginBox()->setValue(toSeconds(all.begin) + 2.0);
+            d->tierChoice()->setCurrentText("  ");
+            said << d->problem();
+            d->reject();
+        });
+        QVERIFY(sawDialog);
+        QCOMPARE(said.size(), 3);
+        QVERIFY2(said[0].contains("after the session ends"), qPrintable(said[0]));
+        QVERIFY2(said[1].contains("before the session starts"), qPrintable(said[1]));
+        QVERIFY2(said[2].contains("tier needs a name"), qPrintable(said[2]));
+        QCOMPARE(c->set().find(id)->end, before.end); // cancelled: nothing changed
+    }
+
     void editOfAnAnnotationRemovedMeanwhileSaysSo()
     {
         const QString folder = copy("vanished");
