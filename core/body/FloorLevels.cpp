@@ -1,5 +1,6 @@
 #include "core/body/FloorLevels.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace inertialab {
@@ -10,7 +11,7 @@ FloorLevels::FloorLevels(double ground, double tolerance)
 {
 }
 
-double FloorLevels::landing(double height)
+double FloorLevels::landing(double height, double travel)
 {
     const double* nearest = nullptr;
     for (const double& level : levels_) {
@@ -18,11 +19,17 @@ double FloorLevels::landing(double height)
             nearest = &level;
         }
     }
-    if (nearest != nullptr && std::abs(*nearest - height) <= tolerance_) {
+    const double off = std::abs(*nearest - height);
+    if (off <= tolerance_ || off < kMinStairSlope * travel) {
         return *nearest;
     }
     levels_.push_back(height);
     return height;
+}
+
+double FloorLevels::lowest() const
+{
+    return *std::min_element(levels_.begin(), levels_.end());
 }
 
 } // namespace inertialab

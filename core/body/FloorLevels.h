@@ -7,17 +7,29 @@ namespace inertialab {
 /// The heights the feet have stood at (docs/body.md, "Root motion"). A foot that comes down
 /// within `tolerance` of a level already stood on is taken to be on it, so that the estimated
 /// legs' small errors at every step do not add up into a floor that climbs or sinks while
-/// walking on the level; a foot farther from every level (a stair) starts a new one.
+/// walking on the level. A foot farther from every level starts a new one only where it has
+/// come down as steeply as on a stair or a stool; a step that rises or falls less for the
+/// way it went is on the nearest level (else errors of a few cm a step chain new levels one
+/// under the other, and a 10-minute walk sinks by metres).
 class FloorLevels {
 public:
     /// Half of the lowest stair riser building codes allow (about 0.1 m), m.
     static constexpr double kTolerance = 0.05;
 
+    /// The least rise (or fall) per metre of horizontal way for a new level: stairs rise
+    /// 0.5-0.8 m per m (building codes: risers 0.10-0.20 m over treads 0.22-0.35 m), a step
+    /// onto a stool more; ramps rise at most 1:12 and are walked as a floor.
+    static constexpr double kMinStairSlope = 0.3;
+
     explicit FloorLevels(double ground, double tolerance = kTolerance);
 
-    /// The level a foot that comes down at `height` stands on: the nearest known level within
-    /// the tolerance, or `height` itself, which becomes a new level.
-    double landing(double height);
+    /// The level a foot that comes down at `height`, `travel` m (horizontally) from where it
+    /// last stood, stands on: the nearest known level within the tolerance; else `height`
+    /// itself as a new level when it is at least kMinStairSlope x travel from that level;
+    /// else the nearest level.
+    double landing(double height, double travel);
+    /// The lowest level stood on: nothing of the body goes under it.
+    double lowest() const;
 
     const std::vector<double>& levels() const { return levels_; }
 

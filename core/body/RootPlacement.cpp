@@ -51,16 +51,22 @@ void RootPlacement::apply(const BodyModel& model, RootMotion motion, std::vector
     FloorLevels floor(BodyModel::kAnkleHeight);
     double settling = 0.0; // height correction still to apply, m
     const double settlePerFrame = 1.0 - std::pow(1.0 - kSettlePerFrameAt50Hz, 50.0 / rateHz);
+    // Where each ankle last stood (earth frame): how far a foot went before it comes down.
+    std::array<Eigen::Vector3d, 2> stood = {root + ankles[0][0], root + ankles[0][1]};
     poses[0].root = root;
     for (std::size_t t = 1; t < poses.size(); ++t) {
         const std::uint8_t f = stance[t];
         root += ankles[t - 1][f] - ankles[t][f];
         if (f != stance[t - 1]) {
-            // A foot comes down: on the level it is nearest to, if it is near one. Its height
-            // counts the correction still settling, which the new level replaces.
-            const double height = root.z() + ankles[t][f].z();
-            settling = floor.landing(height + settling) - height;
+            // A foot comes down: on the level it is nearest to, if it is near one or did not
+            // come down as on a stair. Its height counts the correction still settling, which
+            // the new level replaces.
+            const Eigen::Vector3d at = root + ankles[t][f];
+            const double travel = (at - stood[f]).head<2>().norm();
+            const double height = at.z();
+            settling = floor.landing(height + settling, travel) - height;
         }
+        stood[f] = root + ankles[t][f];
         const double now = settlePerFrame * settling;
         root.z() += now;
         settling -= now;

@@ -1,6 +1,7 @@
 // The moving body from simulated sessions, end to end, against the simulator's truth.
 #include "core/analysis/PoseEvaluation.h"
 #include "core/analysis/TruthAlignedSession.h"
+#include "core/body/BodyModel.h"
 #include "core/body/SessionPose.h"
 #include "core/simulate/SessionSimulator.h"
 
@@ -212,6 +213,69 @@ private slots:
                 again.pose.poses[1000][Segment::Trunk]);
             QVERIFY2(turned > 0.05, qPrintable(QString::number(turned)));
         }
+    }
+
+    void theBodyStaysOnItsFloorOverTenMinutes_data()
+    {
+        QTest::addColumn<int>("adl");
+        QTest::addColumn<int>("seed");
+        QTest::addColumn<int>("repetitions");
+        // Issue 21: walking and turning (ADL 4) 31 times sank the avatar to its head by 9:59.
+        QTest::newRow("ADL 4, 10 min, seed 3") << 4 << 3 << 31;
+        QTest::newRow("ADL 4, 10 min, seed 41") << 4 << 41 << 31;
+        QTest::newRow("ADL 1 (lying to standing), 3 times, seed 5") << 1 << 5 << 3;
+    }
+
+    void theBodyStaysOnItsFloorOverTenMinutes()
+    {
+        // With foot contact the lowest point of the body (a foot's sole: flat under its
+        // ankle; any joint when lying) stays on the floor, within a few cm, however long the
+        // session: the vertical is held by the floor, not integrated from the legs.
+        QFETCH(int, adl);
+        QFETCH(int, seed);
+        QFETCH(int, repetitions);
+        QTemporaryDir dir;
+        SimulationOptions o;
+        o.adl = adl;
+        o.seed = static_cast<std::uint64_t>(seed);
+        o.repetitions = repetitions;
+        SessionSimulator(o).write(dir.path().toStdString());
+        const TruthAlignedSession a = TruthAlignedSession::open(dir.path().toStdString());
+        SessionPoseOptions feet;
+        feet.root = RootMotion::FootContact;
+        const PoseTrack track = SessionPose::run(a.synced, a.manifest, feet).pose;
+        const BodyModel model(a.manifest.segmentLengths);
+        const auto perMinute = static_cast<std::size_t>(60.0 * track.rateHz);
+        double lowest = 1e9;
+        double highest = -1e9;
+        QString minutes;
+        double minuteLow = 1e9;
+        double firstMinuteLow = 0;
+        double lastMinuteLow = 0;
+        for (std::size_t i = 0; i < track.size(); ++i) {
+            const auto joints = model.jointPositions(track.poses[i]);
+            double low = 1e9;
+            for (Segment s : kAllSegments) {
+                const bool foot = s == Segment::RightFoot || s == Segment::LeftFoot;
+                low = std::min(low, joints[index(s)].z() - (foot ? BodyModel::kAnkleHeight : 0.0));
+            }
+            lowest = std::min(lowest, low);
+            highest = std::max(highest, low);
+            minuteLow = std::min(minuteLow, low);
+            if ((i + 1) % perMinute == 0 || i + 1 == track.size()) {
+                minutes += QString(" %1").arg(minuteLow * 100.0, 0, 'f', 1);
+                firstMinuteLow = i + 1 == perMinute ? minuteLow : firstMinuteLow;
+                lastMinuteLow = minuteLow;
+                minuteLow = 1e9;
+            }
+        }
+        qInfo("%.1f min; the body's lowest point per minute, cm:%s; over all %.1f to %.1f cm",
+              static_cast<double>(track.size()) / track.rateHz / 60.0, qPrintable(minutes),
+              lowest * 100.0, highest * 100.0);
+        QVERIFY2(lowest > -0.08, qPrintable(QString::number(lowest)));
+        QVERIFY2(highest < 0.05, qPrintable(QString::number(highest)));
+        // And it does not drift: the last minute's lowest point is the first's.
+        QVERIFY2(std::abs(lastMinuteLow - firstMinuteLow) < 0.02, qPrintable(minutes));
     }
 
     void footContactMovesTheHipAndFixedHipDoesNot()
