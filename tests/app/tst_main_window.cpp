@@ -54,6 +54,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <random>
 #include <set>
 
@@ -501,8 +502,8 @@ private slots:
         QVERIFY(w.poseWorkspace()->pose() != nullptr);
         TimelineController* t = w.timeline();
         t->setCursor(t->range().begin + 60 * kNanosPerSecond);
-        const Eigen::Vector3d wrist =
-            w.sceneView()->avatar()->segmentOrigin(Segment::RightLowerArm);
+        const BodyPose before = w.poseWorkspace()->pose()->pose.poses[static_cast<std::size_t>(
+            w.poseWorkspace()->currentFrame())];
         // The toolbar's choice, as a user picks it.
         QComboBox* choice = w.poseWorkspace()->estimatorChoice();
         const int single = choice->findData("single");
@@ -512,13 +513,18 @@ private slots:
         emit choice->activated(single);
         QVERIFY(settled.wait(60000));
         QCOMPARE(w.poseWorkspace()->poseEstimator(), QString("single"));
-        // The thesis's single-order integration drifts: after a minute the elbow is elsewhere,
-        // and the avatar shows the new track at the same frame.
+        // The thesis's single-order integration drifts: after a minute some segment is turned
+        // by more than a degree (the positions say little: the floor holds both bodies), and
+        // the avatar shows the new track at the same frame.
+        const auto frame = static_cast<std::size_t>(w.poseWorkspace()->currentFrame());
+        const BodyPose& after = w.poseWorkspace()->pose()->pose.poses[frame];
+        double turned = 0;
+        for (Segment s : kAllSegments) {
+            turned = std::max(turned, before[s].angularDistance(after[s]));
+        }
+        QVERIFY2(turned > 1.0 * std::numbers::pi / 180.0, qPrintable(QString::number(turned)));
         const Eigen::Vector3d moved =
             w.sceneView()->avatar()->segmentOrigin(Segment::RightLowerArm);
-        QVERIFY2((moved - wrist).norm() > 0.01,
-                 qPrintable(QString::number((moved - wrist).norm())));
-        const auto frame = static_cast<std::size_t>(w.poseWorkspace()->currentFrame());
         QVERIFY(
             (moved - w.poseWorkspace()->pose()->pose.joints[frame][index(Segment::RightLowerArm)])
                 .norm() < 1e-9);
