@@ -5,11 +5,12 @@
 namespace inertialab {
 
 NodeTable::NodeTable(QWidget* parent)
-    : QTableWidget(0, 8, parent)
+    : QTableWidget(0, 9, parent)
 {
     setObjectName("nodeTable");
     setHorizontalHeaderLabels({tr("Node"), tr("Location"), tr("Samples"), tr("Duration"),
-                               tr("Rate (Hz)"), tr("Missing"), tr("Clipped"), tr("Calibration")});
+                               tr("Rate (Hz)"), tr("Missing"), tr("Clipped"), tr("Calibration"),
+                               tr("Notes")});
     horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     horizontalHeader()->setStretchLastSection(true);
     setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -36,13 +37,20 @@ void NodeTable::showSession(const SessionDocument& document)
             !node.recording.raw
                 ? tr("in physical units (%1)").arg(QString::fromStdString(node.recording.format))
             : defaults ? tr("factory defaults (not calibrated)")
-                       : QString::fromStdString(node.calibration.source)};
+                       : QString::fromStdString(node.calibration.source),
+            r.cutOffLine > 0
+                ? tr("last line (%1) cut off mid-write: read without it").arg(r.cutOffLine)
+                : QString()};
         for (int col = 0; col < cells.size(); ++col) {
             auto* item = new QTableWidgetItem(cells[col]);
-            if (col == 7 && defaults) {
+            if ((col == 7 && defaults) || (col == 8 && r.cutOffLine > 0)) {
                 item->setForeground(QColor(200, 120, 0));
-                item->setToolTip(tr("No calibration file: values use the factory zero levels and "
-                                    "sensitivities and may be off by several percent."));
+                item->setToolTip(col == 7 ? tr("No calibration file: values use the factory zero "
+                                               "levels and sensitivities and may be off by "
+                                               "several percent.")
+                                          : tr("The logger stopped in the middle of this line "
+                                               "(a battery that died): the samples before it "
+                                               "are whole."));
             }
             setItem(row, col, item);
         }

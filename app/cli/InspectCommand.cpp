@@ -44,6 +44,8 @@ int runInspect(const InspectOptions& options)
                          {"missing_samples", r.missingSamples},
                          {"repeated_timestamps", r.repeatedTimestamps},
                          {"clipped_samples", r.clippedSamples},
+                         {"cut_off_line", r.cutOffLine > 0 ? nlohmann::json(r.cutOffLine)
+                                                           : nlohmann::json(nullptr)},
                          {"clipped_per_channel", clipped},
                          {"calibration",
                           {{"source", node.calibration.source},

@@ -10,6 +10,7 @@ RecordingInspection RecordingInspection::of(const NodeRecording& recording)
 {
     RecordingInspection r;
     r.samples = recording.size();
+    r.cutOffLine = recording.cutOffLine;
     if (recording.raw) {
         const RawStream& raw = *recording.raw;
         const std::vector<std::int64_t> ticks = CounterClock::unwrap(raw.counter);

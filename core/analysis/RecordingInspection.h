@@ -21,6 +21,8 @@ struct RecordingInspection {
     /// Per channel, samples at the ADC rails (0 or 4095): the reading was clipped.
     std::array<std::size_t, 6> clipped{};
     std::size_t clippedSamples = 0; ///< samples with any channel clipped
+    /// The file's last line, cut off mid-write and left out; 0 when it ends cleanly.
+    std::int64_t cutOffLine = 0;
 
     static RecordingInspection of(const NodeRecording& recording);
 };

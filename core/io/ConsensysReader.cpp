@@ -152,6 +152,11 @@ NodeRecording ConsensysReader::parse(std::string_view text, const std::filesyste
             continue;
         }
         const std::vector<std::string_view> cells = splitTabs(cursor.line());
+        if (cursor.lineUnterminated() && stream.size() > 0 && cells.size() < names.size()) {
+            // The export ends mid-row (the recording was cut off): the rows before are whole.
+            recording.cutOffLine = cursor.lineNumber();
+            break;
+        }
         std::array<double, 7> v{};
         std::int64_t unixNs = 0;
         for (std::size_t i = 0; i < columns.size(); ++i) {

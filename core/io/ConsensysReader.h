@@ -15,7 +15,8 @@ public:
     int score(const std::filesystem::path& file, std::string_view head) const override;
     NodeRecording read(const std::filesystem::path& file) const override;
 
-    /// Parses export text already in memory; `file` only names it in errors.
+    /// Parses export text already in memory; `file` only names it in errors. A last row cut
+    /// off mid-write (no line ending, too few cells) is left out (NodeRecording::cutOffLine).
     static NodeRecording parse(std::string_view text, const std::filesystem::path& file);
 };
 

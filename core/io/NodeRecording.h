@@ -19,6 +19,9 @@ struct NodeRecording {
     std::optional<RawStream> raw;
     std::optional<CalibratedStream> physical;
     std::int64_t unixStartNs = 0; ///< Unix time of the first sample, 0 when unknown
+    /// The file's last line, cut off mid-write (no line ending and too few values: a battery
+    /// that died while logging), which was left out; 0 when the file ends cleanly.
+    std::int64_t cutOffLine = 0;
 
     std::size_t size() const { return raw ? raw->size() : (physical ? physical->size() : 0); }
 };

@@ -80,11 +80,12 @@ NodeRecording ShimmerCsvReader::read(const std::filesystem::path& file) const
     NodeRecording recording;
     recording.file = file;
     recording.format = name();
-    recording.raw = parse(TextFile::readAll(file), file);
+    recording.raw = parse(TextFile::readAll(file), file, &recording.cutOffLine);
     return recording;
 }
 
-RawStream ShimmerCsvReader::parse(std::string_view text, const std::filesystem::path& file)
+RawStream ShimmerCsvReader::parse(std::string_view text, const std::filesystem::path& file,
+                                  std::int64_t* cutOffLine)
 {
     constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF"; // spreadsheet tools add it on export
     if (text.substr(0, kUtf8Bom.size()) == kUtf8Bom) {
@@ -115,6 +116,13 @@ RawStream ShimmerCsvReader::parse(std::string_view text, const std::filesystem::
         const std::string_view line = cursor.line();
         if (line.empty()) {
             continue; // blank lines (e.g. trailing ones) carry no sample
+        }
+        if (cutOffLine != nullptr && cursor.lineUnterminated() && stream.size() > 0 &&
+            (countFields(line) < kFieldCount || line.back() == ',')) {
+            // The logger stopped mid-line (its battery died): the normal end of a field
+            // recording, not damage. The samples before it are whole.
+            *cutOffLine = cursor.lineNumber();
+            break;
         }
         std::array<std::uint32_t, kFieldCount> values{};
         const char* p = line.data();

@@ -20,8 +20,11 @@ public:
     int score(const std::filesystem::path& file, std::string_view head) const override;
     NodeRecording read(const std::filesystem::path& file) const override;
 
-    /// Parses CSV text already in memory; `file` only names it in errors.
-    static RawStream parse(std::string_view text, const std::filesystem::path& file);
+    /// Parses CSV text already in memory; `file` only names it in errors. With `cutOffLine`,
+    /// a last line cut off mid-write (no line ending, too few values) is left out and its
+    /// number kept there; without, it is an error like any other.
+    static RawStream parse(std::string_view text, const std::filesystem::path& file,
+                           std::int64_t* cutOffLine = nullptr);
     /// The header line this format requires, for messages and writers.
     static std::string header();
 };

@@ -94,6 +94,13 @@ Session Session::open(const std::filesystem::path& folderOrManifest, const Progr
                                   " Hz, not the session's " +
                                   std::to_string(s.manifest_.samplingRateHz) + " Hz.");
         }
+        if (node.recording.cutOffLine > 0) {
+            s.warnings_.push_back(nodeName(entry) + ": the last line of " +
+                                  entry.dataFile.generic_string() + " (line " +
+                                  std::to_string(node.recording.cutOffLine) +
+                                  ") was cut off mid-write, as when a battery dies while "
+                                  "logging; the node is read without it.");
+        }
         s.nodes_.push_back(std::move(node));
         if (progress) {
             progress(s.nodes_.size(), total);

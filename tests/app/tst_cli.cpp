@@ -51,6 +51,36 @@ private slots:
         QCOMPARE(root["adl"].toInt(), 6);
     }
 
+    void aRecordingCutOffMidLineOpensWithAWarning()
+    {
+        // Issue 21: the battery of node 2 died while it wrote its last line.
+        QTemporaryDir dir;
+        const nlohmann::json manifest = test::TestSessionWriter::write(dir.path().toStdString());
+        const std::filesystem::path file =
+            dir.path().toStdString() /
+            std::filesystem::path(manifest["nodes"][1]["data"].get<std::string>());
+        std::string text;
+        {
+            std::ifstream in(file, std::ios::binary);
+            text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        }
+        const auto lines = std::count(text.begin(), text.end(), '\n');
+        text.resize(text.size() - 10); // into the last line, its newline gone
+        std::ofstream(file, std::ios::binary | std::ios::trunc) << text;
+        const Run r = cli({"inspect", dir.path(), "--json"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject root = QJsonDocument::fromJson(r.out).object();
+        const QJsonObject node = root["nodes"].toArray()[1].toObject();
+        QCOMPARE(node["cut_off_line"].toInteger(), static_cast<qint64>(lines));
+        QCOMPARE(node["samples"].toInt(), static_cast<int>(lines) - 2); // header and cut line
+        QVERIFY(root["nodes"].toArray()[0].toObject()["cut_off_line"].isNull());
+        const QString warnings = QJsonDocument(root["warnings"].toArray()).toJson();
+        QVERIFY2(warnings.contains("was cut off mid-write"), qPrintable(warnings));
+        // And the commands that process it go on (with the warning).
+        const Run sync = cli({"sync", dir.path()});
+        QVERIFY2(sync.exitCode == 0, sync.err.constData());
+    }
+
     void nobodyMovingIsASessionWithoutCandidates()
     {
         // Quiet standing: ten nodes that never move. Synchronized by the counters with a

@@ -155,6 +155,32 @@ private slots:
         QVERIFY(about.contains(QRegularExpression("FFmpeg \\d")));
     }
 
+    void aRecordingCutOffMidLineOpensWithANote()
+    {
+        // Issue 21: a battery that died mid-write; the node list says so, the session opens.
+        QTemporaryDir dir;
+        const nlohmann::json manifest = test::TestSessionWriter::write(dir.path().toStdString());
+        const std::filesystem::path file =
+            dir.path().toStdString() /
+            std::filesystem::path(manifest["nodes"][2]["data"].get<std::string>());
+        const auto size = std::filesystem::file_size(file);
+        std::filesystem::resize_file(file, size - 9);
+        MainWindow w;
+        w.show();
+        QSignalSpy loaded(&w, &MainWindow::sessionLoaded);
+        w.openSession(dir.path());
+        QVERIFY2(loaded.wait(20000), qPrintable(w.lastError()));
+        QCOMPARE(w.nodeTable()->rowCount(), 3);
+        QVERIFY(w.nodeTable()->item(0, 8)->text().isEmpty());
+        const QString note = w.nodeTable()->item(2, 8)->text();
+        QVERIFY2(note.contains("cut off mid-write"), qPrintable(note));
+        QVERIFY(w.statusBar()->toolTip().contains("was cut off mid-write"));
+        if (!qEnvironmentVariable("INERTIALAB_TEST_SHOTS").isEmpty()) {
+            w.nodeTable()->grab().save(qEnvironmentVariable("INERTIALAB_TEST_SHOTS") +
+                                       "/node-table-cut-off.png");
+        }
+    }
+
     void opensSessionAndScrubs()
     {
         QTemporaryDir dir;

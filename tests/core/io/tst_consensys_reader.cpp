@@ -48,6 +48,21 @@ private slots:
         QVERIFY(std::abs(r.nominalRateHz - 51.2) < 0.01);
     }
 
+    void aLastRowCutOffMidWriteIsLeftOut()
+    {
+        const std::string whole = header() +
+                                  "1600000000000.000\t0.1\t-0.2\t9.81\t180\t-90\t0\t0.5\t\n"
+                                  "1600000000019.531\t0.1\t-0.2\t9.81\t0\t0\t0\t0.5\t\n";
+        const NodeRecording r =
+            ConsensysReader::parse(whole + "1600000000039.062\t0.1\t-0.", "export.csv");
+        QCOMPARE(r.physical->size(), std::size_t(2));
+        QCOMPARE(r.cutOffLine, std::int64_t(6));
+        QCOMPARE(ConsensysReader::parse(whole, "export.csv").cutOffLine, std::int64_t(0));
+        // A short row the export finished (it has its line ending) is damage.
+        QVERIFY_THROWS_EXCEPTION(
+            FormatError, ConsensysReader::parse(whole + "1600000000039.062\t0.1\n", "export.csv"));
+    }
+
     void registryRecognisesExport()
     {
         QTemporaryDir dir;

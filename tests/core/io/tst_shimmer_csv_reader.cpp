@@ -55,6 +55,43 @@ private slots:
         QCOMPARE(s.adc[0][0], std::uint16_t(2));
     }
 
+    void aLastLineCutOffMidWriteIsLeftOut_data()
+    {
+        QTest::addColumn<QString>("tail");
+        QTest::addColumn<int>("samples");
+        QTest::addColumn<int>("cutOff");
+        QTest::addColumn<QString>("error");
+        QTest::newRow("three of seven values") << "656,2,3" << 1 << 3 << "";
+        QTest::newRow("cut after a comma") << "656,2,3,4,5,6," << 1 << 3 << "";
+        QTest::newRow("one digit") << "6" << 1 << 3 << "";
+        // Whole but without its line ending: a sample like any other.
+        QTest::newRow("complete, no newline") << "656,2,3,4,5,6,7" << 2 << 0 << "";
+        // With its line ending the logger finished the line: short is damage.
+        QTest::newRow("short, with a newline") << "656,2,3\n" << 0 << 0 << "but found 3";
+        QTest::newRow("damage in a whole line") << "656,2,x,4,5,6,7\n" << 0 << 0 << "accel_y";
+    }
+
+    void aLastLineCutOffMidWriteIsLeftOut()
+    {
+        // Issue 21: a battery that dies mid-write is the normal end of a field recording.
+        QFETCH(QString, tail);
+        QFETCH(int, samples);
+        QFETCH(int, cutOff);
+        QFETCH(QString, error);
+        const std::string text =
+            ShimmerCsvReader::header() + "\n1,2,3,4,5,6,7\n" + tail.toStdString();
+        std::int64_t cutOffLine = -1;
+        try {
+            const RawStream s = ShimmerCsvReader::parse(text, "node.csv", &cutOffLine);
+            QVERIFY2(error.isEmpty(), "expected a FormatError");
+            QCOMPARE(s.size(), std::size_t(samples));
+            QCOMPARE(cutOffLine, std::int64_t(cutOff == 0 ? -1 : cutOff));
+        } catch (const FormatError& e) {
+            QVERIFY2(!error.isEmpty(), e.what());
+            QVERIFY2(QString(e.what()).contains(error), e.what());
+        }
+    }
+
     void rejects_data()
     {
         QTest::addColumn<QString>("text");
@@ -85,8 +122,12 @@ private slots:
             << 2 << "gyro_x value 4096 is outside the 12-bit ADC range 0..4095";
         QTest::newRow("counter above 65535") << h + "65536,2,3,4,5,6,7\n"
                                              << 2 << "16-bit counter range";
+        // Parsed without asking for cut-off lines (aLastLineCutOffMidWriteIsLeftOut):
         QTest::newRow("truncated last line")
             << h + "1,2,3,4,5,6,7\n656,2,3" << 3 << "The last line is incomplete";
+        QTest::newRow("short line before the end")
+            << h + "1,2,3,4,5,6,7\n656,2,3\n657,2,3,4,5,6,7\n"
+            << 3 << "but found 3";
         QTest::newRow("crlf bad cell")
             << "timestamp,accel_x,accel_y,accel_z,gyro_x,gyro_y,gyro_z\r\n"
                "1,2,3,4,5,6,7\r\n1,2,3,4,5,6,abc\r\n"
