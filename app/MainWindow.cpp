@@ -280,6 +280,7 @@ void MainWindow::buildMenus()
         view->addAction(tr("&Synchronization report..."), this, &MainWindow::showSyncReport);
     syncReport->setObjectName("actionSyncReport");
     QAction* reset = view->addAction(tr("&Reset 3D camera"), scene_, &VtkSceneWidget::resetCamera);
+    reset->setObjectName("actionResetCamera");
     reset->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
     buildPlaybackMenu();
     QMenu* annotate = menuBar()->addMenu(tr("&Annotate"));

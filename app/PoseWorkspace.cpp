@@ -17,6 +17,7 @@
 #include <QLabel>
 #include <QMainWindow>
 #include <QMessageBox>
+#include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QVBoxLayout>
@@ -27,6 +28,8 @@
 
 namespace inertialab {
 namespace {
+
+constexpr const char* kFollowKey = "view/follow";
 
 void addEstimators(QComboBox* choice)
 {
@@ -147,8 +150,14 @@ void PoseWorkspace::buildToolBar()
     follow->setObjectName("cameraFollow");
     follow->setCheckable(true);
     follow->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_5));
-    follow->setToolTip(tr("Move the camera with the hip (Ctrl+5)"));
-    connect(follow, &QAction::toggled, scene_, &VtkSceneWidget::setFollow);
+    follow->setToolTip(tr("Keep the camera centred on the hip (Ctrl+5); on unless you turn it "
+                          "off, which is remembered"));
+    follow->setChecked(QSettings().value(kFollowKey, true).toBool());
+    scene_->setFollow(follow->isChecked());
+    connect(follow, &QAction::toggled, this, [this](bool on) {
+        scene_->setFollow(on);
+        QSettings().setValue(kFollowKey, on);
+    });
     toolBar_->addSeparator();
     toolBar_->addWidget(new QLabel(tr(" Compare: "), toolBar_));
     compareChoice_ = new QComboBox(toolBar_);
@@ -342,6 +351,8 @@ void PoseWorkspace::onPoseFinished(const std::shared_ptr<const SessionPose>& pos
                                    const SessionPoseOptions& options)
 {
     const bool first = !pose_;
+    // Another hip motion puts the body elsewhere: frame it again.
+    const bool moved = shownOptions_ && shownOptions_->root != options.root;
     pose_ = pose;
     poseEstimator_ = QString::fromStdString(options.estimator);
     shownOptions_ = options;
@@ -364,8 +375,8 @@ void PoseWorkspace::onPoseFinished(const std::shared_ptr<const SessionPose>& pos
         scene_->avatar()->setNodes(boxes);
     }
     showFrame();
-    if (first) {
-        scene_->setCameraPreset(VtkSceneWidget::CameraPreset::Perspective);
+    if (first || moved) {
+        scene_->resetCamera();
     }
     if (!plotChoice_->currentData().toString().isEmpty()) {
         showPlot(plotChoice_->currentIndex()); // the body's plots follow the new pose

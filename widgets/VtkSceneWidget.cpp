@@ -22,7 +22,10 @@
 #include <vtkRenderer.h>
 
 #include "scene/WorkbenchFloor.h"
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace inertialab {
 namespace {
@@ -112,14 +115,48 @@ void VtkSceneWidget::buildScene()
 
 void VtkSceneWidget::resetCamera()
 {
-    // A person-height view of a standing subject at the origin, z up.
+    // The joints' box, widened by the head, hands and feet beyond them (m); a standing
+    // subject at the origin without an avatar.
+    constexpr double kBeyondJoints = 0.25;
+    Eigen::AlignedBox3d box(Eigen::Vector3d(-0.3, -0.3, 0.0), Eigen::Vector3d(0.3, 0.3, 1.8));
+    if (avatar_) {
+        box.setEmpty();
+        for (Segment s : kAllSegments) {
+            box.extend(avatar_->segmentOrigin(s));
+        }
+        box.min().array() -= kBeyondJoints;
+        box.max().array() += kBeyondJoints;
+    }
+    // Far enough that a sphere around the box fits the 40-degree view, from the front right
+    // and a little above.
+    constexpr double kViewAngleDeg = 40.0;
+    const double radius = std::max(0.9, 0.5 * box.diagonal().norm());
+    const double distance = radius / std::sin(0.5 * kViewAngleDeg * std::numbers::pi / 180.0);
+    const Eigen::Vector3d f = box.center();
+    const Eigen::Vector3d from = f + distance * Eigen::Vector3d(0.72, -0.62, 0.31).normalized();
     vtkCamera* camera = renderer_->GetActiveCamera();
-    camera->SetFocalPoint(0.0, 0.0, 0.8);
-    camera->SetPosition(4.0, -3.5, 2.6);
+    camera->SetFocalPoint(f.x(), f.y(), f.z());
+    camera->SetPosition(from.x(), from.y(), from.z());
     camera->SetViewUp(0.0, 0.0, 1.0);
-    camera->SetViewAngle(40.0);
+    camera->SetViewAngle(kViewAngleDeg);
+    if (follow_) {
+        centre();
+    }
     renderer_->ResetCameraClippingRange();
     redraw();
+}
+
+void VtkSceneWidget::centre()
+{
+    const Eigen::Vector3d f = lookAt();
+    vtkCamera* camera = renderer_->GetActiveCamera();
+    double p[3];
+    double fp[3];
+    camera->GetPosition(p);
+    camera->GetFocalPoint(fp);
+    camera->SetPosition(f.x() + p[0] - fp[0], f.y() + p[1] - fp[1], f.z() + p[2] - fp[2]);
+    camera->SetFocalPoint(f.x(), f.y(), f.z());
+    renderer_->ResetCameraClippingRange();
 }
 
 Eigen::Vector3d VtkSceneWidget::lookAt() const
@@ -151,7 +188,6 @@ void VtkSceneWidget::setCameraPreset(CameraPreset preset)
     camera->SetPosition(f.x() + offset.x(), f.y() + offset.y(), f.z() + offset.z());
     camera->SetViewUp(up.x(), up.y(), up.z());
     camera->SetViewAngle(40.0);
-    followed_ = f;
     renderer_->ResetCameraClippingRange();
     redraw();
 }
@@ -159,7 +195,10 @@ void VtkSceneWidget::setCameraPreset(CameraPreset preset)
 void VtkSceneWidget::setFollow(bool follow)
 {
     follow_ = follow;
-    followed_ = lookAt();
+    if (follow_) {
+        centre();
+        redraw();
+    }
 }
 
 void VtkSceneWidget::showBody(const BodyModel& model,
@@ -193,17 +232,7 @@ void VtkSceneWidget::setPose(const BodyPose& pose)
     }
     avatar_->setPose(pose);
     if (follow_) {
-        const Eigen::Vector3d now = lookAt();
-        const Eigen::Vector3d d = now - followed_;
-        vtkCamera* camera = renderer_->GetActiveCamera();
-        double p[3];
-        double fp[3];
-        camera->GetPosition(p);
-        camera->GetFocalPoint(fp);
-        camera->SetPosition(p[0] + d.x(), p[1] + d.y(), p[2] + d.z());
-        camera->SetFocalPoint(fp[0] + d.x(), fp[1] + d.y(), fp[2] + d.z());
-        followed_ = now;
-        renderer_->ResetCameraClippingRange();
+        centre();
     }
     requestRender();
 }

@@ -35,11 +35,14 @@ public:
     ~VtkSceneWidget() override;
 
     vtkRenderer* renderer() const;
+    /// The three-quarter view framing the whole avatar where it is now (a standing subject at
+    /// the origin before there is one).
     void resetCamera();
     /// Looks at the avatar from the front (along -x), the right side (+y), above, or the
     /// default three-quarter view, at the avatar's current place.
     void setCameraPreset(CameraPreset preset);
-    /// Follow: the camera keeps its direction and distance and moves with the hip.
+    /// Follow: the camera keeps its direction and distance and stays centred on the hip
+    /// (centred at once when turned on).
     void setFollow(bool follow);
     bool follows() const { return follow_; }
 
@@ -77,6 +80,8 @@ private:
     void forwardMouse(const QMouseEvent* event, unsigned long vtkEvent);
 
     Eigen::Vector3d lookAt() const;
+    /// Puts the focal point at lookAt(), the camera keeping its direction and distance.
+    void centre();
 
     SceneGlWindow* gl_; ///< owned by its window container, a child of this widget
     vtkNew<vtkGenericOpenGLRenderWindow> window_;
@@ -85,8 +90,7 @@ private:
     std::unique_ptr<BodyAvatar> avatar_;
     std::unique_ptr<BodyAvatar> ghost_;
     bool follow_ = false;
-    Eigen::Vector3d followed_ = Eigen::Vector3d::Zero(); ///< the hip the camera last moved with
-    double renderMs_ = 0.0;                              ///< the last render's time
+    double renderMs_ = 0.0; ///< the last render's time
     std::size_t renders_ = 0;
     QElapsedTimer sinceRender_; ///< since the last render
     QTimer throttle_;           ///< a render held back by requestRender()

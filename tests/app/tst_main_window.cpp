@@ -36,6 +36,7 @@
 #include <QMimeData>
 #include <QProcess>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStatusBar>
@@ -47,6 +48,8 @@
 #include <QUrl>
 #include <QtTest>
 #include <qcustomplot.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 
 #include "scene/BodyAvatar.h"
 #include <cmath>
@@ -104,6 +107,24 @@ bool videosSettle(const VideoPanel* panel)
 }
 
 /// Opens a session and waits until its body has been computed (or failed).
+/// The avatar's joints that the 3D view does not show (projected outside it), by name.
+QStringList jointsOutOfView(VtkSceneWidget* view)
+{
+    vtkRenderer* renderer = view->renderer();
+    const int* size = renderer->GetRenderWindow()->GetSize();
+    QStringList out;
+    for (Segment s : kAllSegments) {
+        const Eigen::Vector3d p = view->avatar()->segmentOrigin(s);
+        renderer->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+        renderer->WorldToDisplay();
+        const double* d = renderer->GetDisplayPoint();
+        if (d[0] < 0 || d[1] < 0 || d[0] > size[0] || d[1] > size[1] || d[2] < 0 || d[2] > 1) {
+            out << QString::fromUtf8(toKey(s).data());
+        }
+    }
+    return out;
+}
+
 void openAndWaitForPose(MainWindow& w, const QString& folder)
 {
     QSignalSpy loaded(&w, &MainWindow::sessionLoaded);
@@ -514,6 +535,69 @@ private slots:
         QVERIFY(!t->loop().has_value());
         bar->findChild<QToolButton*>("zoomOut")->click();
         QVERIFY(bar->view().duration() > view.duration());
+    }
+
+    void theCameraKeepsTheAvatarInView()
+    {
+        // Issue 21: Follow is on by default and remembered; it centres the avatar however far
+        // it walked; Reset frames the whole body wherever it is; another hip motion re-frames.
+        QSettings().remove("view/follow");
+        MainWindow w;
+        w.resize(1600, 1000);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        openAndWaitForPose(w, qEnvironmentVariable("INERTIALAB_DEMO"));
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        QAction* follow = w.findChild<QAction*>("cameraFollow");
+        QVERIFY(follow != nullptr && follow->isChecked());
+        QVERIFY(w.sceneView()->follows());
+        VtkSceneWidget* view = w.sceneView();
+        TimelineController* t = w.timeline();
+        const Eigen::Vector3d start = view->avatar()->segmentOrigin(Segment::Pelvis);
+        // The moment the hip is farthest from where it started.
+        const PoseTrack& track = w.poseWorkspace()->pose()->pose;
+        std::size_t farthest = 0;
+        for (std::size_t i = 0; i < track.size(); ++i) {
+            if ((track.poses[i].root - track.poses[0].root).head<2>().norm() >
+                (track.poses[farthest].root - track.poses[0].root).head<2>().norm()) {
+                farthest = i;
+            }
+        }
+        t->setCursor(t->range().begin + static_cast<TimeNs>(std::llround(
+                                            static_cast<double>(farthest) * 1e9 / track.rateHz)));
+        const double walked =
+            (view->avatar()->segmentOrigin(Segment::Pelvis) - start).head<2>().norm();
+        qInfo("the hip is %.2f m from where it started", walked);
+        QVERIFY(walked > 1.0); // far enough that a camera left behind loses it
+        QVERIFY2(jointsOutOfView(view).isEmpty(), qPrintable(jointsOutOfView(view).join(' ')));
+
+        // Off: remembered for the next window; the camera stays where it is.
+        follow->trigger();
+        QVERIFY(!view->follows());
+        t->setCursor(t->range().begin);
+        {
+            MainWindow next;
+            QVERIFY(!next.findChild<QAction*>("cameraFollow")->isChecked());
+        }
+        t->setCursor(t->range().begin + (t->range().end - t->range().begin) * 9 / 10);
+        w.findChild<QAction*>("actionResetCamera")->trigger();
+        QVERIFY2(jointsOutOfView(view).isEmpty(), qPrintable(jointsOutOfView(view).join(' ')));
+        if (!qEnvironmentVariable("INERTIALAB_TEST_SHOTS").isEmpty()) {
+            w.screenshot().save(qEnvironmentVariable("INERTIALAB_TEST_SHOTS") +
+                                "/camera-reset.png");
+        }
+
+        // Another hip motion: the body moves, and the view follows it there.
+        auto* root = w.findChild<QComboBox*>("rootChoice");
+        QSignalSpy settled(w.poseWorkspace(), &PoseWorkspace::poseSettled);
+        root->setCurrentIndex(root->findData("fixed"));
+        emit root->activated(root->currentIndex());
+        QVERIFY(settled.wait(60000));
+        QVERIFY2(jointsOutOfView(view).isEmpty(), qPrintable(jointsOutOfView(view).join(' ')));
+        follow->trigger(); // back on, as the other tests expect
+        QVERIFY(QSettings().value("view/follow").toBool());
     }
 
     void switchingTheEstimatorRecomputesTheBody()
