@@ -15,6 +15,7 @@
 #include "widgets/AnnotationPanel.h"
 #include "widgets/MountingPanel.h"
 #include "widgets/NearFallReviewPanel.h"
+#include "widgets/SignalPlotWidget.h"
 #include "widgets/TimelineBar.h"
 #include "widgets/TimelineController.h"
 #include "widgets/VtkSceneWidget.h"
@@ -118,6 +119,11 @@ MainWindow::MainWindow(QWidget* parent)
         emit sessionFailed(tr("cancelled"));
     });
     connect(loader_, &SessionLoader::failed, this, &MainWindow::onFailed);
+    // One visible range: the timeline's, which the plots show and set when zoomed by hand.
+    connect(timelineBar_, &TimelineBar::viewChanged, pose_->signalPlot(),
+            &TimeSeriesPlot::setVisibleRange);
+    connect(pose_->signalPlot(), &TimeSeriesPlot::visibleRangeChanged, timelineBar_,
+            &TimelineBar::setView);
 }
 
 void MainWindow::restoreLayout()
@@ -240,6 +246,14 @@ void MainWindow::buildPlaybackMenu()
         [t] { t->shuttleStop(); });
     add(tr("Shuttle forwards"), "actionShuttleForward", {QKeySequence(Qt::Key_L)},
         [t] { t->shuttleForward(); });
+    playback->addSeparator();
+    TimelineBar* bar = timelineBar_;
+    add(tr("Zoom in (timeline and plots)"), "actionZoomIn",
+        // "+" as typed: Shift+= on most layouts, its own key on a keypad.
+        {QKeySequence(Qt::Key_Plus), QKeySequence(Qt::SHIFT | Qt::Key_Plus),
+         QKeySequence(Qt::Key_Equal)},
+        [bar] { bar->zoomIn(); });
+    add(tr("Zoom out"), "actionZoomOut", {QKeySequence(Qt::Key_Minus)}, [bar] { bar->zoomOut(); });
 }
 
 void MainWindow::buildMenus()

@@ -27,6 +27,7 @@ public:
     /// The set to draw (not owned; null draws nothing). Call again after it changes.
     void setAnnotations(const AnnotationSet* set);
     void setView(TimeRange view);
+    TimeRange view() const { return view_; }
     void setCursorTime(TimeNs t);
     void setSelected(const std::string& id);
     void setFilter(AnnotationFilter filter);

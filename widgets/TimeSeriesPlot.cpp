@@ -75,7 +75,27 @@ void TimeSeriesPlot::rebuild(int rows)
     }
     if (!rects_.empty()) {
         rects_.back()->axis(QCPAxis::atBottom)->setLabel(tr("session time (s)"));
+        connect(
+            rects_.front()->axis(QCPAxis::atBottom),
+            qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this, [this](const QCPRange& r) {
+                if (!quiet_) {
+                    emit visibleRangeChanged({static_cast<TimeNs>(std::llround(r.lower * 1e9)),
+                                              static_cast<TimeNs>(std::llround(r.upper * 1e9))});
+                }
+            });
     }
+}
+
+void TimeSeriesPlot::setVisibleRange(TimeRange view)
+{
+    view_ = view;
+    if (rects_.empty()) {
+        return;
+    }
+    quiet_ = true;
+    rects_.front()->axis(QCPAxis::atBottom)->setRange(toSeconds(view.begin), toSeconds(view.end));
+    quiet_ = false;
+    plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void TimeSeriesPlot::setRows(const QVector<double>& t, const std::vector<Row>& rows)
@@ -88,6 +108,7 @@ void TimeSeriesPlot::setRows(const QVector<double>& t, const std::vector<Row>& r
         (plot_->graph(0)->data()->constEnd() - 1)->key == t.back()) {
         zoom = rects_.front()->axis(QCPAxis::atBottom)->range();
     }
+    quiet_ = true; // building the rows moves their axes: not the user's zoom
     rebuild(static_cast<int>(rows.size()));
     for (std::size_t r = 0; r < rows.size(); ++r) {
         QCPAxisRect* rect = rects_[r];
@@ -120,9 +141,14 @@ void TimeSeriesPlot::setRows(const QVector<double>& t, const std::vector<Row>& r
         const double pad = 0.06 * std::max(y->range().size(), 1e-3); // keep peaks off the frame
         y->setRange(y->range().lower - pad, y->range().upper + pad);
     }
-    if (zoom && !rects_.empty()) {
+    if (view_ && !rects_.empty()) {
+        rects_.front()
+            ->axis(QCPAxis::atBottom)
+            ->setRange(toSeconds(view_->begin), toSeconds(view_->end));
+    } else if (zoom && !rects_.empty()) {
         rects_.front()->axis(QCPAxis::atBottom)->setRange(*zoom); // the others follow
     }
+    quiet_ = false;
     plot_->replot();
 }
 

@@ -7,6 +7,7 @@
 #include <QVector>
 #include <QWidget>
 
+#include <optional>
 #include <vector>
 
 class QCustomPlot;
@@ -42,6 +43,9 @@ public:
     void setRows(const QVector<double>& t, const std::vector<Row>& rows);
     void clear();
     void setCursor(TimeNs t);
+    /// The time span shown (the workbench's one visible range: the timeline's); kept for
+    /// the rows set later. Does not emit visibleRangeChanged().
+    void setVisibleRange(TimeRange view);
     /// Where the cursor line is drawn, s of session time.
     double cursorSeconds() const;
     QCustomPlot* plot() const { return plot_; }
@@ -53,6 +57,8 @@ public:
 signals:
     /// The user clicked a plot at this session time.
     void seekRequested(inertialab::TimeNs t);
+    /// The user zoomed or panned the time axis (wheel, drag) to this span of session time.
+    void visibleRangeChanged(inertialab::TimeRange view);
 
 private:
     void rebuild(int rows);
@@ -62,6 +68,8 @@ private:
     std::vector<QCPAxisRect*> rects_;
     std::vector<QCPItemStraightLine*> cursors_;
     double cursorS_ = 0.0;
+    std::optional<TimeRange> view_; ///< what setVisibleRange() asked for
+    bool quiet_ = false;            ///< the axis changes by our hand: not the user's
     QPoint pressedAt_;
 };
 

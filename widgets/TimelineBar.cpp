@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QProxyStyle>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QStyle>
@@ -20,6 +21,20 @@ namespace inertialab {
 namespace {
 constexpr TimeNs kStepNs = 10 * kNanosPerMilli;
 constexpr TimeNs kMinViewNs = 2 * kNanosPerSecond;
+
+/// The slider's style, but a left click on the groove jumps the handle there.
+class SeekOnClickStyle : public QProxyStyle {
+public:
+    using QProxyStyle::QProxyStyle;
+    int styleHint(StyleHint hint, const QStyleOption* option, const QWidget* widget,
+                  QStyleHintReturn* returned) const override
+    {
+        if (hint == QStyle::SH_Slider_AbsoluteSetButtons) {
+            return Qt::LeftButton;
+        }
+        return QProxyStyle::styleHint(hint, option, widget, returned);
+    }
+};
 constexpr std::array<double, 7> kSpeeds = {0.1, 0.25, 0.5, 1.0, 2.0, 3.0, 4.0};
 } // namespace
 
@@ -84,8 +99,12 @@ TimelineBar::TimelineBar(TimelineController* timeline, QWidget* parent)
         speed_->addItem(QString::number(s) + QStringLiteral("x"), s);
     }
     slider_->setObjectName("timelineSlider");
-    slider_->setToolTip(tr("Session time: drag, or Left/Right one frame, Shift+Left/Right one "
-                           "second, Home/End, Space to play"));
+    // A click on the groove seeks there, as in video players (Qt's default pages by a step).
+    auto* seekOnClick = new SeekOnClickStyle(slider_->style()->name());
+    seekOnClick->setParent(slider_);
+    slider_->setStyle(seekOnClick);
+    slider_->setToolTip(tr("Session time: click or drag, or Left/Right one frame, Shift+Left/"
+                           "Right one second, Home/End, Space to play, + and - to zoom"));
     slider_->setSingleStep(1);
     slider_->setPageStep(static_cast<int>(kNanosPerSecond / kStepNs));
     // The window's shortcuts own the arrow keys (one frame), so the slider does not take focus.
@@ -142,9 +161,15 @@ void TimelineBar::addTrack(QWidget* track)
 void TimelineBar::setView(TimeRange view)
 {
     const TimeRange range = timeline_->range();
+    if (range.isEmpty()) {
+        return;
+    }
     const TimeNs length =
         std::clamp(view.duration(), std::min(kMinViewNs, range.duration()), range.duration());
     TimeNs begin = std::clamp(view.begin, range.begin, range.end - length);
+    if (view_.begin == begin && view_.end == begin + length) {
+        return; // (what a plot reports back after following this bar)
+    }
     view_ = {begin, begin + length};
     strip_->setView(view_);
     emit viewChanged(view_);

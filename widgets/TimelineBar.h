@@ -18,7 +18,9 @@ class TimelineController;
 /// The strip under the 3D view: play/pause, the speed, a slider over the visible time range
 /// with the rest and movement phases above it, zoom in and out of that range (around the
 /// cursor), loop it, and the cursor as time (m:ss.mmm) and sample index. Disabled until a
-/// session is open. Slider steps are 10 ms.
+/// session is open. Slider steps are 10 ms; a click anywhere on the slider seeks there. Its
+/// visible range is the workbench's one: the plots and the annotation track show it too
+/// (viewChanged), and a plot the user zooms sets it (setView).
 class TimelineBar : public QWidget {
     Q_OBJECT
 public:
@@ -47,11 +49,13 @@ public slots:
     /// session.
     void zoomIn();
     void zoomOut();
+    /// Shows this part of the session (clamped to it, at least 2 s): what a plot zoomed or
+    /// panned by the user asks for.
+    void setView(inertialab::TimeRange view);
 
 private:
     void syncFromController();
     void syncPlayState();
-    void setView(TimeRange view);
 
     TimelineController* timeline_;
     QToolButton* play_;

@@ -1,4 +1,5 @@
 // Drives the real workbench window under Xvfb as a user would.
+#include "app/AnnotationWorkspace.h"
 #include "app/MainWindow.h"
 #include "app/NodeTable.h"
 #include "app/PoseWorkspace.h"
@@ -14,6 +15,7 @@
 #include "core/video/VideoSyncSettings.h"
 #include "tests/support/GuiTestMain.h"
 #include "tests/support/TestSessionWriter.h"
+#include "widgets/AnnotationTrack.h"
 #include "widgets/MountingPanel.h"
 #include "widgets/NodePalette.h"
 #include "widgets/SignalPlotWidget.h"
@@ -535,6 +537,74 @@ private slots:
         QVERIFY(!t->loop().has_value());
         bar->findChild<QToolButton*>("zoomOut")->click();
         QVERIFY(bar->view().duration() > view.duration());
+    }
+
+    void theTimelineThePlotsAndTheTrackShowOneRange()
+    {
+        // Issue 21: + and - zoom the timeline, the plots and the annotation track together; a
+        // plot zoomed with the wheel sets the timeline; playing past the range takes the plots
+        // along; a click on the slider seeks there.
+        MainWindow w;
+        w.resize(1600, 1000);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        openAndWaitForPose(w, qEnvironmentVariable("INERTIALAB_DEMO"));
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        TimelineController* t = w.timeline();
+        TimelineBar* bar = w.timelineBar();
+        TimeSeriesPlot* plot = w.poseWorkspace()->signalPlot();
+        auto shown = [plot] {
+            const QCPRange r = plot->plot()->axisRect(0)->axis(QCPAxis::atBottom)->range();
+            return std::pair{r.lower, r.upper};
+        };
+        auto same = [&](TimeRange v) {
+            const auto [lo, hi] = shown();
+            return std::abs(lo - toSeconds(v.begin)) < 1e-3 &&
+                   std::abs(hi - toSeconds(v.end)) < 1e-3 &&
+                   w.annotations()->track()->view().begin == v.begin &&
+                   w.annotations()->track()->view().end == v.end;
+        };
+        const TimeRange all = t->range();
+        t->setCursor(all.begin + 30 * kNanosPerSecond);
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        QWidget* focus = w.sceneView();
+        focus->setFocus();
+        QTest::keyClick(focus, Qt::Key_Plus);
+        QTest::keyClick(focus, Qt::Key_Plus, Qt::ShiftModifier); // as Shift+= types it
+        QCOMPARE(bar->view().duration(), all.duration() / 4);
+        QVERIFY(same(bar->view()));
+        QTest::keyClick(focus, Qt::Key_Minus);
+        QCOMPARE(bar->view().duration(), all.duration() / 2);
+        QVERIFY(same(bar->view()));
+
+        // The wheel over the plot: the timeline takes the plot's range.
+        QCustomPlot* qcp = plot->plot();
+        const QPoint at = qcp->axisRect(0)->rect().center();
+        QWheelEvent wheel(at, qcp->mapToGlobal(at), QPoint(), QPoint(0, 240), Qt::NoButton,
+                          Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(qcp, &wheel);
+        QVERIFY2(bar->view().duration() < all.duration() / 2,
+                 qPrintable(QString::number(toSeconds(bar->view().duration()))));
+        QVERIFY(same(bar->view()));
+
+        // Past the end of the range: the plots follow the cursor.
+        const TimeRange before = bar->view();
+        t->setCursor(before.end + 2 * kNanosPerSecond);
+        QVERIFY(bar->view().begin > before.begin);
+        QVERIFY(same(bar->view()));
+        const auto [lo, hi] = shown();
+        QVERIFY(lo <= toSeconds(t->cursor()) && toSeconds(t->cursor()) <= hi);
+
+        // A click three quarters along the slider seeks there (it paged by 1 s).
+        QSlider* slider = bar->slider();
+        const TimeRange view = bar->view();
+        QTest::mouseClick(slider, Qt::LeftButton, {},
+                          QPoint(slider->width() * 3 / 4, slider->height() / 2));
+        const double along = toSeconds(t->cursor() - view.begin) / toSeconds(view.duration());
+        QVERIFY2(std::abs(along - 0.75) < 0.05, qPrintable(QString::number(along)));
     }
 
     void theCameraKeepsTheAvatarInView()
