@@ -28,6 +28,7 @@ if(INERTIALAB_BUILD_GUI)
     BodyPlots.cpp
     ClipExportDialog.cpp
     ComparisonJob.cpp
+    EstimatorScores.cpp
     MainWindow.cpp
     MountingEditCommand.cpp
     NodeTable.cpp

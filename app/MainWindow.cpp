@@ -2,6 +2,7 @@
 
 #include "app/AnnotationController.h"
 #include "app/AnnotationWorkspace.h"
+#include "app/EstimatorScores.h"
 #include "app/NodeTable.h"
 #include "app/PoseWorkspace.h"
 #include "app/SessionLoader.h"
@@ -82,6 +83,7 @@ MainWindow::MainWindow(QWidget* parent)
     , video_(new VideoWorkspace(this, document_, timeline_))
     , annotations_(new AnnotationWorkspace(this, document_, timeline_, timelineBar_))
     , nodeTable_(new NodeTable(this))
+    , scores_(new EstimatorScores(document_, this))
 {
     setWindowTitle(tr("InertiaLab"));
     setObjectName("mainWindow");
@@ -106,7 +108,12 @@ MainWindow::MainWindow(QWidget* parent)
 
     connect(document_, &WorkbenchDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(pose_, &PoseWorkspace::progress, this, &MainWindow::showProgress);
-    connect(pose_, &PoseWorkspace::poseSettled, this, &MainWindow::hideProgress);
+    connect(pose_, &PoseWorkspace::poseSettled, this, [this] {
+        hideProgress();
+        if (!pose_->poseEstimator().isEmpty()) {
+            scores_->setShown(pose_->poseEstimator());
+        }
+    });
     connect(loader_, &SessionLoader::progress, this, [this](int done, int total) {
         showProgress(done, total);
         statusBar()->showMessage(
@@ -202,6 +209,8 @@ void MainWindow::buildDocks()
                                            annotations_->panel(), Qt::BottomDockWidgetArea);
     QDockWidget* reviewDock = addDock(tr("Near-fall review"), "nearFallReviewDock",
                                       annotations_->review(), Qt::BottomDockWidgetArea);
+    QDockWidget* scoresDock =
+        addDock(tr("Estimators"), "estimatorsDock", scores_, Qt::BottomDockWidgetArea);
     QDockWidget* mountingDock =
         addDock(tr("Mounting"), "mountingDock", pose_->mountingPanel(), Qt::RightDockWidgetArea);
     splitDockWidget(signalsDock, videoDock, Qt::Vertical);
@@ -209,6 +218,7 @@ void MainWindow::buildDocks()
     videoDock->raise();
     tabifyDockWidget(nodesDock, annotationsDock);
     tabifyDockWidget(annotationsDock, reviewDock);
+    tabifyDockWidget(reviewDock, scoresDock);
     nodesDock->raise();
     resizeDocks({signalsDock}, {620}, Qt::Horizontal);
     resizeDocks({signalsDock, videoDock}, {520, 340}, Qt::Vertical);

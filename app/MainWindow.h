@@ -14,6 +14,7 @@ class QPushButton;
 namespace inertialab {
 
 class AnnotationWorkspace;
+class EstimatorScores;
 class NodeTable;
 class PoseWorkspace;
 class SessionLoader;
@@ -43,6 +44,7 @@ public:
     PoseWorkspace* poseWorkspace() const { return pose_; }
     VideoWorkspace* videoWorkspace() const { return video_; }
     AnnotationWorkspace* annotations() const { return annotations_; }
+    EstimatorScores* estimatorScores() const { return scores_; }
     static QString aboutText();
 
     VtkSceneWidget* sceneView() const { return scene_; }
@@ -99,6 +101,7 @@ private:
     VideoWorkspace* video_;
     AnnotationWorkspace* annotations_;
     NodeTable* nodeTable_;
+    EstimatorScores* scores_;
     QMenu* recentMenu_ = nullptr;
     QProgressBar* progress_ = nullptr;
     QPushButton* cancelButton_ = nullptr;

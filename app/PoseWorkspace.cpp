@@ -35,6 +35,8 @@ void addEstimators(QComboBox* choice)
 {
     for (const EstimatorRegistry::Choice& c : EstimatorRegistry::choices()) {
         choice->addItem(QString::fromStdString(c.label), QString::fromStdString(c.id));
+        choice->setItemData(choice->count() - 1, QString::fromStdString(c.description),
+                            Qt::ToolTipRole);
     }
 }
 

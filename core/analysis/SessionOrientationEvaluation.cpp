@@ -13,7 +13,13 @@ namespace inertialab {
 SessionOrientationEvaluation::Prepared
 SessionOrientationEvaluation::prepare(const std::filesystem::path& sessionFolder)
 {
-    const TruthAlignedSession a = TruthAlignedSession::open(sessionFolder);
+    return prepare(ProcessedSession::open(sessionFolder));
+}
+
+SessionOrientationEvaluation::Prepared
+SessionOrientationEvaluation::prepare(const ProcessedSession& processed)
+{
+    const TruthAlignedSession a = TruthAlignedSession::of(processed);
     Prepared p;
     p.rateHz = a.rateHz();
     for (std::size_t i = 0; i < a.synced.nodes.size(); ++i) {
@@ -43,22 +49,30 @@ SessionOrientationEvaluation::score(const Prepared& data, const std::string& est
     std::vector<NodeOrientationScore> out;
     for (std::size_t k = 0; k < data.nodes.size(); ++k) {
         const Node& n = data.nodes[k];
-        const std::vector<Eigen::Quaterniond>& q = tracks[k];
-        NodeOrientationScore s;
-        s.id = n.id;
-        s.location = n.location;
-        double sum = 0.0;
-        for (std::size_t i = 0; i < q.size(); ++i) {
-            const double e = OrientationError::between(q[i], n.truth[i]).inclinationDeg;
-            sum += e * e;
-            s.inclinationMaxDeg = std::max(s.inclinationMaxDeg, e);
-        }
-        s.samples = q.size();
-        s.inclinationRmseDeg = q.empty() ? std::numeric_limits<double>::quiet_NaN()
-                                         : std::sqrt(sum / static_cast<double>(q.size()));
-        out.push_back(s);
+        out.push_back(scoreTrack(n.id, n.location, tracks[k], n.truth));
     }
     return out;
+}
+
+NodeOrientationScore
+SessionOrientationEvaluation::scoreTrack(int id, BodyLocation location,
+                                         const std::vector<Eigen::Quaterniond>& track,
+                                         const std::vector<Eigen::Quaterniond>& reference)
+{
+    NodeOrientationScore s;
+    s.id = id;
+    s.location = location;
+    const std::size_t n = std::min(track.size(), reference.size());
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double e = OrientationError::between(track[i], reference[i]).inclinationDeg;
+        sum += e * e;
+        s.inclinationMaxDeg = std::max(s.inclinationMaxDeg, e);
+    }
+    s.samples = n;
+    s.inclinationRmseDeg =
+        n == 0 ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(sum / static_cast<double>(n));
+    return s;
 }
 
 } // namespace inertialab

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/io/BodyLocation.h"
+#include "core/pipeline/ProcessedSession.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -38,9 +39,16 @@ public:
     /// Throws the loaders' errors, SyncError, or FormatError when the session has no
     /// ground_truth/ or a node is missing from it.
     static Prepared prepare(const std::filesystem::path& sessionFolder);
+    /// The same for a session already processed (the workbench's): only the truth is read.
+    static Prepared prepare(const ProcessedSession& processed);
     /// Per node, in the session's order. Throws Error for an unknown estimator id.
     static std::vector<NodeOrientationScore> score(const Prepared& data,
                                                    const std::string& estimatorId);
+    /// One node's track (node to earth per sample) against a reference (the truth, or another
+    /// estimator's track): BROAD's inclination error over the samples both have.
+    static NodeOrientationScore scoreTrack(int id, BodyLocation location,
+                                           const std::vector<Eigen::Quaterniond>& track,
+                                           const std::vector<Eigen::Quaterniond>& reference);
 };
 
 } // namespace inertialab

@@ -17,12 +17,24 @@ std::vector<std::string> EstimatorRegistry::ids()
 
 std::vector<EstimatorRegistry::Choice> EstimatorRegistry::choices()
 {
+    const std::string order = toString(SingleOrderEstimator::kThesisOrder);
     std::vector<Choice> out = {
-        {"smoother", "Smoother (whole recording)"},
-        {"filter", "Filter (causal)"},
-        {"optimal", "Thesis: optimal"},
-        {"exact", "Gyroscope only (exact)"},
-        {"single", "Thesis: single, " + toString(SingleOrderEstimator::kThesisOrder)}};
+        {"smoother", "Smoother (whole recording)",
+         "Uses the whole recording, before and after each moment, and every moment the node is "
+         "still to correct the gyroscope's drift: the most accurate, for review after the "
+         "session."},
+        {"filter", "Filter (causal)",
+         "Uses only what came before each moment, as a live system must: the gyroscope's turns, "
+         "pulled towards gravity as the accelerometer measures it."},
+        {"optimal", "Thesis: optimal",
+         "The thesis's method (3.2): the gyroscope's turns applied, at each sample, in the order "
+         "that agrees best with gravity; nothing else corrects it, so it drifts over minutes."},
+        {"exact", "Gyroscope only (exact)",
+         "The gyroscope alone, integrated exactly: nothing corrects it, so it drifts with the "
+         "gyroscope's bias (a reference for how much the others correct)."},
+        {"single", "Thesis: single, " + order,
+         "The thesis's first method (3.1): the gyroscope's turns applied in one fixed order (" +
+             order + "); it drifts, and the fixed order adds errors in fast movements."}};
     // Z-Y-X (the aerospace convention) next, then the others in alphabetical order.
     std::vector<RotationOrder> others = {RotationOrder::ZYX};
     for (RotationOrder o : kAllRotationOrders) {
@@ -31,7 +43,9 @@ std::vector<EstimatorRegistry::Choice> EstimatorRegistry::choices()
         }
     }
     for (RotationOrder o : others) {
-        out.push_back({"single:" + toString(o), "Thesis: single, " + toString(o)});
+        out.push_back({"single:" + toString(o), "Thesis: single, " + toString(o),
+                       "The thesis's first method (3.1) in the order " + toString(o) +
+                           " instead of " + order + "."});
     }
     return out;
 }

@@ -13,7 +13,8 @@ class EstimatorRegistry {
 public:
     struct Choice {
         std::string id;    ///< what create() takes
-        std::string label; ///< what a menu shows
+        std::string label;       ///< what a menu shows
+        std::string description; ///< what it does, in a sentence a clinician reads (tooltips)
     };
 
     static std::vector<std::string> ids();

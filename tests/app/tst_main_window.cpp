@@ -1,5 +1,6 @@
 // Drives the real workbench window under Xvfb as a user would.
 #include "app/AnnotationWorkspace.h"
+#include "app/EstimatorScores.h"
 #include "app/MainWindow.h"
 #include "app/NodeTable.h"
 #include "app/PoseWorkspace.h"
@@ -7,8 +8,10 @@
 #include "app/VideoPanel.h"
 #include "app/VideoWorkspace.h"
 #include "app/WorkbenchDocument.h"
+#include "core/analysis/SessionOrientationEvaluation.h"
 #include "core/body/MountingSettings.h"
 #include "core/body/NodePlacement.h"
+#include "core/orientation/EstimatorRegistry.h"
 #include "core/video/FrameCounterStamp.h"
 #include "core/video/VideoMotionOnset.h"
 #include "core/video/VideoReader.h"
@@ -537,6 +540,88 @@ private slots:
         QVERIFY(!t->loop().has_value());
         bar->findChild<QToolButton*>("zoomOut")->click();
         QVERIFY(bar->view().duration() > view.duration());
+    }
+
+    void theEstimatorsDockScoresEveryEstimator()
+    {
+        // Issue 21: the estimators looked the same in the workbench while the command line
+        // ranks them. The dock shows each one's inclination error per node against the truth:
+        // the figures of benchmark sessions, from the estimator's own orientations.
+        MainWindow w;
+        w.resize(1600, 1000);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        openAndWaitForPose(w, qEnvironmentVariable("INERTIALAB_DEMO"));
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        EstimatorScores* scores = w.estimatorScores();
+        QSignalSpy settled(scores, &EstimatorScores::settled);
+        w.findChild<QDockWidget*>("estimatorsDock")->raise();
+        QVERIFY(settled.wait(120000));
+        QTableWidget* table = scores->table();
+        std::vector<std::string> ids; // as the menu lists them
+        for (const EstimatorRegistry::Choice& c : EstimatorRegistry::choices()) {
+            const auto principal = EstimatorRegistry::ids();
+            if (std::find(principal.begin(), principal.end(), c.id) != principal.end()) {
+                ids.push_back(c.id);
+            }
+        }
+        QCOMPARE(table->columnCount(), static_cast<int>(ids.size()));
+        QCOMPARE(table->rowCount(), 11); // ten nodes and the mean
+        QVERIFY2(scores->caption()->text().contains("ground truth"),
+                 qPrintable(scores->caption()->text()));
+        const auto data = SessionOrientationEvaluation::prepare(
+            qEnvironmentVariable("INERTIALAB_DEMO").toStdString());
+        std::map<std::string, double> mean;
+        for (std::size_t c = 0; c < ids.size(); ++c) {
+            const auto expected = SessionOrientationEvaluation::score(data, ids[c]);
+            double sum = 0;
+            for (std::size_t r = 0; r < expected.size(); ++r) {
+                const double shown =
+                    table->item(static_cast<int>(r), static_cast<int>(c))->text().toDouble();
+                QVERIFY2(std::abs(shown - expected[r].inclinationRmseDeg) < 0.006,
+                         qPrintable(QString("%1 node %2: %3 shown, %4 computed")
+                                        .arg(QString::fromStdString(ids[c]))
+                                        .arg(r)
+                                        .arg(shown)
+                                        .arg(expected[r].inclinationRmseDeg)));
+                sum += expected[r].inclinationRmseDeg;
+            }
+            mean[ids[c]] = table->item(10, static_cast<int>(c))->text().toDouble();
+            QVERIFY(std::abs(mean[ids[c]] - sum / 10.0) < 0.006);
+        }
+        qInfo("mean inclination RMSE: smoother %.2f, filter %.2f, optimal %.2f, exact %.2f, "
+              "single %.2f deg",
+              mean["smoother"], mean["filter"], mean["optimal"], mean["exact"], mean["single"]);
+        QVERIFY(mean["smoother"] < mean["single"]);
+        // Each header says in words what the estimator is.
+        QVERIFY(!table->horizontalHeaderItem(0)->toolTip().isEmpty());
+        if (!qEnvironmentVariable("INERTIALAB_TEST_SHOTS").isEmpty()) {
+            scores->grab().save(qEnvironmentVariable("INERTIALAB_TEST_SHOTS") +
+                                "/estimator-scores.png");
+        }
+    }
+
+    void withoutTruthTheEstimatorsAreComparedToTheOneShown()
+    {
+        QTemporaryDir dir;
+        test::TestSessionWriter::write(dir.path().toStdString(), 3, 12.0);
+        MainWindow w;
+        w.show();
+        openAndWaitForPose(w, dir.path());
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        EstimatorScores* scores = w.estimatorScores();
+        QSignalSpy settled(scores, &EstimatorScores::settled);
+        w.findChild<QDockWidget*>("estimatorsDock")->raise();
+        QVERIFY(settled.wait(60000));
+        QVERIFY2(scores->caption()->text().contains("Without ground truth"),
+                 qPrintable(scores->caption()->text()));
+        QCOMPARE(scores->table()->horizontalHeaderItem(0)->text(),
+                 QString("Smoother (whole recording)"));
+        QCOMPARE(scores->table()->item(3, 0)->text(), QString("0.00")); // itself
     }
 
     void theTimelineThePlotsAndTheTrackShowOneRange()
