@@ -130,6 +130,17 @@ QStringList jointsOutOfView(VtkSceneWidget* view)
     return out;
 }
 
+void openAndWaitForPose(MainWindow& w, const QString& folder);
+
+/// The window at its default size, shown, with the demo session and its body.
+void showDemo(MainWindow& w)
+{
+    w.resize(1600, 1000);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    openAndWaitForPose(w, qEnvironmentVariable("INERTIALAB_DEMO"));
+}
+
 void openAndWaitForPose(MainWindow& w, const QString& folder)
 {
     QSignalSpy loaded(&w, &MainWindow::sessionLoaded);
@@ -548,10 +559,7 @@ private slots:
         // ranks them. The dock shows each one's inclination error per node against the truth:
         // the figures of benchmark sessions, from the estimator's own orientations.
         MainWindow w;
-        w.resize(1600, 1000);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        openAndWaitForPose(w, qEnvironmentVariable("INERTIALAB_DEMO"));
+        showDemo(w);
         if (QTest::currentTestFailed()) {
             return;
         }
@@ -630,10 +638,7 @@ private slots:
         // plot zoomed with the wheel sets the timeline; playing past the range takes the plots
         // along; a click on the slider seeks there.
         MainWindow w;
-        w.resize(1600, 1000);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        openAndWaitForPose(w, qEnvironmentVariable("INERTIALAB_DEMO"));
+        showDemo(w);
         if (QTest::currentTestFailed()) {
             return;
         }
@@ -698,10 +703,7 @@ private slots:
         // it walked; Reset frames the whole body wherever it is; another hip motion re-frames.
         QSettings().remove("view/follow");
         MainWindow w;
-        w.resize(1600, 1000);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        openAndWaitForPose(w, qEnvironmentVariable("INERTIALAB_DEMO"));
+        showDemo(w);
         if (QTest::currentTestFailed()) {
             return;
         }
@@ -973,10 +975,7 @@ private slots:
     void demoVideosShowTheFrameForTheCursor()
     {
         MainWindow w;
-        w.resize(1600, 1000);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        openAndWaitForPose(w, qEnvironmentVariable("INERTIALAB_DEMO"));
+        showDemo(w);
         if (QTest::currentTestFailed()) {
             return;
         }
