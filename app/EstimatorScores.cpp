@@ -154,6 +154,8 @@ void EstimatorScores::start()
             }
         } catch (const std::exception& e) {
             out.error = QString::fromStdString(e.what());
+        } catch (...) {
+            out.error = tr("cancelled"); // a newer run replaces it
         }
         return out;
     }));

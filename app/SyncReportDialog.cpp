@@ -73,7 +73,7 @@ void SyncReportDialog::show(const SyncReport* report, const QString& error)
     const double rate = report->rateHz;
     summary_->setText(
         tr("Reference node %1. Every node covers samples %2 to %3 of the first-started node "
-           "(%4 s); session time 0 is the first of them. Delays count from the node that "
+           "(%4 s); the timeline's 0:00 is the first of them. Delays count from the node that "
            "started first.")
             .arg(report->referenceId)
             .arg(report->commonBeginSample)

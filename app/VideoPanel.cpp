@@ -110,7 +110,7 @@ void VideoPanel::setSession(const std::vector<Source>& sources, TimeNs timelineO
         v->addWidget(c->view, 1);
 
         auto* row = new QHBoxLayout;
-        row->addWidget(new QLabel(tr("Offset"), c->box));
+        row->addWidget(new QLabel(tr("Starts at"), c->box));
         c->offsetBox = new QDoubleSpinBox(c->box);
         c->offsetBox->setObjectName("videoOffset_" + s.view);
         c->offsetBox->setDecimals(3);
@@ -118,12 +118,15 @@ void VideoPanel::setSession(const std::vector<Source>& sources, TimeNs timelineO
         c->offsetBox->setSingleStep(0.001);
         c->offsetBox->setSuffix(tr(" s"));
         c->offsetBox->setKeyboardTracking(false);
-        c->offsetBox->setToolTip(tr("Session time of the video's first frame: negative when the "
-                                    "camera started before the sensors"));
-        c->offsetBox->setValue(toSeconds(s.offset));
+        c->offsetBox->setToolTip(tr("When the video's first frame was taken, on the timeline "
+                                    "(0:00 is its start): negative when the camera started "
+                                    "before it"));
+        // Shown on the timeline's time; kept as the offset on the session time base
+        // (processing/video-sync.json, docs/video.md), which is the timeline's plus the origin.
+        c->offsetBox->setValue(toSeconds(s.offset - origin_));
         connect(c->offsetBox, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
                 [this, index](double seconds) {
-                    edit(index, static_cast<TimeNs>(std::llround(seconds * 1e9)));
+                    edit(index, static_cast<TimeNs>(std::llround(seconds * 1e9)) + origin_);
                 });
         row->addWidget(c->offsetBox);
         for (int step : {-1, 1}) {
@@ -131,12 +134,14 @@ void VideoPanel::setSession(const std::vector<Source>& sources, TimeNs timelineO
             nudge->setObjectName(
                 QString("videoNudge%1_%2").arg(step < 0 ? "Back" : "Ahead", s.view));
             nudge->setText(step < 0 ? tr("-1 frame") : tr("+1 frame"));
-            nudge->setToolTip(step < 0 ? tr("Move the video one frame earlier against the data")
-                                       : tr("Move the video one frame later against the data"));
+            nudge->setToolTip(step < 0 ? tr("Show the video's previous frame at this moment (the "
+                                            "video starts one frame later against the data)")
+                                       : tr("Show the video's next frame at this moment (the "
+                                            "video starts one frame earlier against the data)"));
             connect(nudge, &QToolButton::clicked, this, [this, index, step] {
                 const TimeNs interval = frameInterval(index);
                 if (interval > 0) {
-                    edit(index, offset(index) + step * interval);
+                    edit(index, offset(index) - step * interval);
                 }
             });
             row->addWidget(nudge);
@@ -289,7 +294,7 @@ void VideoPanel::paint(Camera& c, int camera, const DecodedFrame& d)
     ++c.stats.painted;
     c.shown = d.index;
     c.ahead.reset();
-    QString caption = tr("frame %1  %2")
+    QString caption = tr("frame %1, video %2")
                           .arg(d.index)
                           .arg(QString::fromStdString(formatTime(c.video->frameTimes[d.index])));
     if (!c.video->warnings.isEmpty()) {
@@ -339,7 +344,7 @@ void VideoPanel::setOffset(int camera, TimeNs offset)
     Camera& c = *cameras_.at(static_cast<std::size_t>(camera));
     c.source.offset = offset;
     const QSignalBlocker quiet(c.offsetBox);
-    c.offsetBox->setValue(toSeconds(offset));
+    c.offsetBox->setValue(toSeconds(offset - origin_));
     showTime(cursor_);
 }
 

@@ -74,7 +74,7 @@ void TimeSeriesPlot::rebuild(int rows)
         cursors_.push_back(line);
     }
     if (!rects_.empty()) {
-        rects_.back()->axis(QCPAxis::atBottom)->setLabel(tr("session time (s)"));
+        rects_.back()->axis(QCPAxis::atBottom)->setLabel(tr("time (s)"));
         connect(
             rects_.front()->axis(QCPAxis::atBottom),
             qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this, [this](const QCPRange& r) {

@@ -566,7 +566,8 @@ private slots:
         EstimatorScores* scores = w.estimatorScores();
         QSignalSpy settled(scores, &EstimatorScores::settled);
         w.findChild<QDockWidget*>("estimatorsDock")->raise();
-        QVERIFY(settled.wait(120000));
+        // (Already computed if the dock was up while the session opened.)
+        QVERIFY(scores->isSettled() || settled.wait(120000));
         QTableWidget* table = scores->table();
         std::vector<std::string> ids; // as the menu lists them
         for (const EstimatorRegistry::Choice& c : EstimatorRegistry::choices()) {
@@ -624,7 +625,8 @@ private slots:
         EstimatorScores* scores = w.estimatorScores();
         QSignalSpy settled(scores, &EstimatorScores::settled);
         w.findChild<QDockWidget*>("estimatorsDock")->raise();
-        QVERIFY(settled.wait(60000));
+        // (Already computed if the dock was up while the session opened.)
+        QVERIFY(scores->isSettled() || settled.wait(60000));
         QVERIFY2(scores->caption()->text().contains("Without ground truth"),
                  qPrintable(scores->caption()->text()));
         QCOMPARE(scores->table()->horizontalHeaderItem(0)->text(),
@@ -1043,21 +1045,22 @@ private slots:
         t->setCursor(t->range().begin + 40 * kNanosPerSecond);
         QVERIFY(videosSettle(panel));
         const int shown = counterShown(panel->view(0));
-        // +1 frame: the video moves a frame later against the data, so the cursor shows the
-        // frame before.
+        // +1 frame: the cursor shows the video's next frame (issue 21: it showed the one
+        // before).
         QTest::mouseClick(panel->findChild<QToolButton*>("videoNudgeAhead_front"), Qt::LeftButton);
         QVERIFY(videosSettle(panel));
-        QCOMPARE(counterShown(panel->view(0)), shown - 1);
+        QCOMPARE(counterShown(panel->view(0)), shown + 1);
         QVERIFY(w.windowTitle().endsWith(" *"));
         w.document()->undoStack()->undo();
         QVERIFY(videosSettle(panel));
         QCOMPARE(panel->offset(0), trueOffset);
         QCOMPARE(counterShown(panel->view(0)), shown);
 
-        // A camera whose offset nobody knew: typed as 0.
+        // A camera whose offset nobody knew: typed as starting with the timeline (0:00, the
+        // same origin as the timeline's clock and the plots' axis).
         auto* box = panel->findChild<QDoubleSpinBox*>("videoOffset_front");
         box->setValue(0.0);
-        QCOMPARE(panel->offset(0), TimeNs{0});
+        QCOMPARE(panel->offset(0), w.document()->processed()->sync->commonBeginTime());
         // Scrub until the video shows the first movement (found here by looking at the
         // pictures, as a person would), then align it on the data's first motion start.
         VideoReader reader(dir.filePath("videos/front.mp4").toStdString());
@@ -1074,7 +1077,8 @@ private slots:
         first->trigger();
         const double errorFrames = toSeconds(panel->offset(0) - trueOffset) * 30.0;
         QVERIFY2(std::abs(errorFrames) <= 1.0, qPrintable(QString::number(errorFrames)));
-        QVERIFY(std::abs(box->value() - toSeconds(panel->offset(0))) <= 0.0005); // ms shown
+        // Shown to the ms, on the timeline's time.
+        QVERIFY(std::abs(box->value() - toSeconds(panel->offset(0) - origin)) <= 0.0005);
         // Ctrl+S keeps it in processing/video-sync.json; opening the session again restores it.
         const TimeNs aligned = panel->offset(0);
         QVERIFY(w.saveSettings());
@@ -1085,9 +1089,9 @@ private slots:
         QCOMPARE(again.videoWorkspace()->panel()->offset(0), aligned);
         QCOMPARE(again.videoWorkspace()->panel()->offset(1), panel->offset(1));
 
-        // A camera started 30 s after the sensors: before that it says so (and stays settled,
+        // A camera started 30 s after the timeline: before that it says so (and stays settled,
         // with nothing decoding on its own), then shows its first frames.
-        box->setValue(30.0 + toSeconds(origin));
+        box->setValue(30.0);
         t->setCursor(t->range().begin + 5 * kNanosPerSecond);
         QVERIFY(videosSettle(panel));
         QVERIFY2(panel->view(0)->message().contains("starts 25.000 s later"),
