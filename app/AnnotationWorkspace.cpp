@@ -126,9 +126,9 @@ AnnotationWorkspace::AnnotationWorkspace(QMainWindow* window, WorkbenchDocument*
         }
     });
     connect(review_, &NearFallReviewPanel::acceptRequested, this,
-            [c](const QString& id) { c->accept(id.toStdString()); });
+            [this](const QString& id) { decide(id, true); });
     connect(review_, &NearFallReviewPanel::rejectRequested, this,
-            [c](const QString& id) { c->reject(id.toStdString()); });
+            [this](const QString& id) { decide(id, false); });
     connect(review_, &NearFallReviewPanel::editRequested, this, &AnnotationWorkspace::edit);
     connect(&watcher_, &QFutureWatcher<Proposed>::finished, this,
             &AnnotationWorkspace::onProposals);
@@ -224,6 +224,37 @@ void AnnotationWorkspace::setDocument(std::shared_ptr<const SessionDocument> doc
                                          : tr("Near-fall candidates need the session "
                                               "synchronized: %1")
                                                .arg(QString::fromStdString(document_->syncError)));
+}
+
+void AnnotationWorkspace::decide(const QString& id, bool accept)
+{
+    // The candidate after this one (else the one before) is the next to review.
+    const std::string decided = id.toStdString();
+    std::vector<const Annotation*> candidates;
+    for (const Annotation& a : controller_->set().annotations()) {
+        if (a.tier == AnnotationProposals::kNearFallTier) {
+            candidates.push_back(&a);
+        }
+    }
+    const auto at = std::find_if(candidates.begin(), candidates.end(),
+                                 [&](const Annotation* a) { return a->id == decided; });
+    std::string next;
+    if (at != candidates.end()) {
+        next = at + 1 != candidates.end() ? (*(at + 1))->id
+               : at != candidates.begin() ? (*(at - 1))->id
+                                          : std::string();
+    }
+    if (!(accept ? controller_->accept(decided) : controller_->reject(decided))) {
+        return;
+    }
+    const auto left = static_cast<int>(candidates.size()) - 1;
+    review_->setStatus(left > 1    ? tr("%1 near-fall candidates left to review.").arg(left)
+                       : left == 1 ? tr("1 near-fall candidate left to review.")
+                                   : tr("Every candidate is reviewed."));
+    if (const Annotation* a = controller_->set().find(next)) {
+        controller_->select(next);
+        timeline_->setCursor(a->begin);
+    }
 }
 
 bool AnnotationWorkspace::flush()

@@ -76,6 +76,8 @@ private:
         QString error;
     };
     void refresh();
+    /// Accepts or rejects a near-fall candidate, then selects the next one to review.
+    void decide(const QString& id, bool accept);
     void runProposals(bool nearFalls);
     void onProposals();
     void addAction(const QString& text, const char* name, const QKeySequence& key,

@@ -452,8 +452,7 @@ void PoseWorkspace::showPlot(int index)
         return; // (the separator)
     }
     if (!pose_) {
-        plot_->clear();
-        showMessage(tr("The body is not computed yet; its plots follow when it is."));
+        plot_->clear(tr("The body is not computed yet; its plots follow when it is."));
         return;
     }
     BodyPlots plots;
@@ -461,8 +460,9 @@ void PoseWorkspace::showPlot(int index)
         plots = BodyPlots::joints(*session_, pose_->pose);
     } else if (what == "difference") {
         if (!comparison_) {
-            plot_->clear();
-            showMessage(tr("Choose something to compare with in the toolbar."));
+            plot_->clear(tr("Nothing to compare with: choose the ground truth or a second "
+                            "estimator in the toolbar's Compare, and the angle between the two "
+                            "is drawn here for every segment."));
             return;
         }
         plots = BodyPlots::difference(*session_, pose_->pose, *comparison_);

@@ -1,5 +1,6 @@
 #include "widgets/TimeSeriesPlot.h"
 
+#include <QLabel>
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
@@ -15,11 +16,18 @@ constexpr int kClickSlopPx = 4; ///< a press and release closer than this is a c
 TimeSeriesPlot::TimeSeriesPlot(QWidget* parent)
     : QWidget(parent)
     , plot_(new QCustomPlot(this))
+    , hint_(new QLabel(this))
     , margins_(new QCPMarginGroup(plot_))
 {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(plot_);
+    layout->addWidget(hint_);
+    hint_->setObjectName("plotHint");
+    hint_->setAlignment(Qt::AlignCenter);
+    hint_->setWordWrap(true);
+    hint_->setMinimumHeight(200);
+    hint_->setVisible(false);
     plot_->setMinimumHeight(200);
     plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     // Each row has a legend of its own (setRows); nothing goes into the plot-wide one.
@@ -108,6 +116,8 @@ void TimeSeriesPlot::setRows(const QVector<double>& t, const std::vector<Row>& r
         (plot_->graph(0)->data()->constEnd() - 1)->key == t.back()) {
         zoom = rects_.front()->axis(QCPAxis::atBottom)->range();
     }
+    hint_->setVisible(false);
+    plot_->setVisible(true);
     quiet_ = true; // building the rows moves their axes: not the user's zoom
     rebuild(static_cast<int>(rows.size()));
     for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -152,10 +162,18 @@ void TimeSeriesPlot::setRows(const QVector<double>& t, const std::vector<Row>& r
     plot_->replot();
 }
 
-void TimeSeriesPlot::clear()
+void TimeSeriesPlot::clear(const QString& hint)
 {
     rebuild(0);
+    hint_->setText(hint);
+    hint_->setVisible(!hint.isEmpty());
+    plot_->setVisible(hint.isEmpty());
     plot_->replot();
+}
+
+QString TimeSeriesPlot::hint() const
+{
+    return hint_->isHidden() ? QString() : hint_->text();
 }
 
 void TimeSeriesPlot::setCursor(TimeNs t)

@@ -11,6 +11,7 @@
 #include <vector>
 
 class QCustomPlot;
+class QLabel;
 class QCPAxisRect;
 class QCPMarginGroup;
 class QCPItemStraightLine;
@@ -41,7 +42,10 @@ public:
     /// Replaces every row; `t` (s of session time) is shared by all series. The time axis keeps
     /// the user's zoom when the span is the same as before (a recomputed body).
     void setRows(const QVector<double>& t, const std::vector<Row>& rows);
-    void clear();
+    /// No rows; `hint`, when given, says in the plot's place why (and what to do).
+    void clear(const QString& hint = {});
+    /// The hint shown instead of the plot; empty while rows are shown.
+    QString hint() const;
     void setCursor(TimeNs t);
     /// The time span shown (the workbench's one visible range: the timeline's); kept for
     /// the rows set later. Does not emit visibleRangeChanged().
@@ -64,6 +68,7 @@ private:
     void rebuild(int rows);
 
     QCustomPlot* plot_;
+    QLabel* hint_;
     QCPMarginGroup* margins_; ///< one for the widget's life: rows join and leave it
     std::vector<QCPAxisRect*> rects_;
     std::vector<QCPItemStraightLine*> cursors_;

@@ -540,12 +540,18 @@ private slots:
         QCOMPARE(accepted->tier, std::string(AnnotationController::kReviewTier));
         QCOMPARE(accepted->label, kinds[0].toStdString());
         QCOMPARE(review->table()->rowCount(), 3);
-
-        review->table()->selectRow(0);
+        // Issue 21: the next candidate is selected (the cursor at it) and the count follows.
         QCOMPARE(c->selected(), ids[1]);
+        QCOMPARE(w->timeline()->cursor(), c->set().find(ids[1])->begin);
+        QVERIFY2(review->status()->text().contains("3 near-fall candidates left"),
+                 qPrintable(review->status()->text()));
+
         QTest::mouseClick(review->rejectButton(), Qt::LeftButton);
         QVERIFY(c->set().find(ids[1]) == nullptr);
         QCOMPARE(review->table()->rowCount(), 2);
+        QCOMPARE(c->selected(), ids[2]);
+        QVERIFY2(review->status()->text().contains("2 near-fall candidates left"),
+                 qPrintable(review->status()->text()));
 
         // Finding again keeps the accepted one and does not propose it twice.
         QTest::mouseClick(review->findButton(), Qt::LeftButton);

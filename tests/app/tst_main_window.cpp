@@ -852,6 +852,14 @@ private slots:
         if (QTest::currentTestFailed()) {
             return;
         }
+        // Before there is a comparison, its plot says what to do instead of staying blank.
+        auto* choice = w.findChild<QComboBox*>("nodeChoice");
+        choice->setCurrentIndex(choice->findData("difference"));
+        QVERIFY2(w.poseWorkspace()->signalPlot()->hint().contains("Compare"),
+                 qPrintable(w.poseWorkspace()->signalPlot()->hint()));
+        choice->setCurrentIndex(0);
+        QVERIFY(w.poseWorkspace()->signalPlot()->hint().isEmpty());
+
         QComboBox* compare = w.poseWorkspace()->compareChoice();
         const int truth = compare->findData("truth");
         QVERIFY(truth > 0);
@@ -870,7 +878,6 @@ private slots:
         w.poseWorkspace()->setSideBySide(true);
         QVERIFY((ghost->segmentOrigin(Segment::Pelvis) - hip - Eigen::Vector3d(0, -1, 0)).norm() <
                 1e-9);
-        auto* choice = w.findChild<QComboBox*>("nodeChoice");
         choice->setCurrentIndex(choice->findData("difference"));
         TimeSeriesPlot* plot = w.poseWorkspace()->signalPlot();
         QCOMPARE(plot->rowCount(), 1);
