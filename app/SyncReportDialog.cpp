@@ -37,6 +37,18 @@ SyncReportDialog::SyncReportDialog(QWidget* parent)
         {tr("Node"), tr("Location"), tr("Method"), tr("Delay (samples)"), tr("Delay (ms)"),
          tr("Motion start"), tr("Confidence"), tr("Events"), tr("Bridged"), tr("Warnings")});
     nodes_->horizontalHeader()->setStretchLastSection(true);
+    nodes_->horizontalHeaderItem(6)->setToolTip(
+        tr("How surely the motion starts decide this node's alignment over the next best one: "
+           "1 - 0.5^k, k the starts that match this alignment and not the other (a tie decided "
+           "by closeness, or by the first movement after the still lead-in, counts as one). "
+           "0.50 with every start matched means another alignment, a counter wrap or a period "
+           "of the movement away, matched them as well, and the first movements decided. 1 for "
+           "the reference and for nodes on a shared clock."));
+    nodes_->horizontalHeaderItem(7)->setToolTip(
+        tr("Motion starts matched with the reference's, of those compared"));
+    // Warnings wrap in their column (the last, as wide as the dialog leaves) instead of
+    // being cut off; each row grows to show them.
+    nodes_->setWordWrap(true);
     zero_->setColumnCount(8);
     zero_->setHorizontalHeaderLabels({tr("Node"), tr("Location"), tr("Before x"), tr("Before y"),
                                       tr("Before z"), tr("After x"), tr("After y"), tr("After z")});
@@ -109,7 +121,10 @@ void SyncReportDialog::show(const SyncReport* report, const QString& error)
                 QString::number(a.x(), 'f', 3), QString::number(a.y(), 'f', 3),
                 QString::number(a.z(), 'f', 3)});
     }
-    nodes_->resizeColumnsToContents();
+    for (int c = 0; c + 1 < nodes_->columnCount(); ++c) {
+        nodes_->resizeColumnToContents(c);
+    }
+    nodes_->resizeRowsToContents();
     zero_->resizeColumnsToContents();
     QDialog::show();
 }

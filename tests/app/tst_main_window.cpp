@@ -1181,6 +1181,9 @@ private slots:
             references += table->item(row, 2)->text() == "reference" ? 1 : 0;
         }
         QCOMPARE(references, 1);
+        // What the confidence means is said, and warnings wrap instead of being cut off.
+        QVERIFY(table->horizontalHeaderItem(6)->toolTip().contains("1 - 0.5^k"));
+        QVERIFY(table->wordWrap());
         // For a person to look at: INERTIALAB_TEST_SHOTS=DIR keeps a picture of the report.
         const QImage shot = w.syncReportDialog()->grab().toImage();
         QVERIFY(!shot.isNull());
