@@ -39,6 +39,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
 #include <QUrl>
@@ -137,7 +138,7 @@ void MainWindow::restoreLayout()
 {
     const QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
-    restoreState(settings.value("window/state").toByteArray());
+    layoutSet_ = restoreState(settings.value("window/state").toByteArray());
 }
 
 MainWindow::~MainWindow()
@@ -220,9 +221,35 @@ void MainWindow::buildDocks()
     tabifyDockWidget(annotationsDock, reviewDock);
     tabifyDockWidget(reviewDock, scoresDock);
     nodesDock->raise();
-    resizeDocks({signalsDock}, {620}, Qt::Horizontal);
-    resizeDocks({signalsDock, videoDock}, {520, 340}, Qt::Vertical);
-    resizeDocks({nodesDock}, {230}, Qt::Vertical);
+}
+
+void MainWindow::fitDocks()
+{
+    // Shares of the window, so that the default layout works from 1366x768 up: the 3D view
+    // keeps about 60 % of the height, the Signals and Video column 40 % of the width.
+    auto* signalsDock = findChild<QDockWidget*>("signalsDock");
+    auto* videoDock = findChild<QDockWidget*>("videoDock");
+    auto* nodesDock = findChild<QDockWidget*>("nodesDock");
+    resizeDocks({signalsDock}, {std::max(360, width() * 2 / 5)}, Qt::Horizontal);
+    resizeDocks({nodesDock}, {std::clamp(height() / 6, 110, 260)}, Qt::Vertical);
+    // The videos at least 300 px (two 16:9 panes side by side then fill their width), as far
+    // as 55 % of the column allows; the column is what the docks have now, laid out.
+    const int column = signalsDock->height() + videoDock->height();
+    const int video = std::max(column * 2 / 5, std::min(300, column * 11 / 20));
+    resizeDocks({signalsDock, videoDock}, {column - video, video}, Qt::Vertical);
+}
+
+void MainWindow::showEvent(QShowEvent* event)
+{
+    QMainWindow::showEvent(event);
+    if (!layoutSet_) {
+        layoutSet_ = true;
+        // Once the window is laid out at its size (the docks' heights are known then).
+        QTimer::singleShot(0, this, [this] {
+            fitDocks();
+            QTimer::singleShot(0, this, &MainWindow::fitDocks); // the column after the bottom
+        });
+    }
 }
 
 void MainWindow::buildPlaybackMenu()

@@ -64,6 +64,7 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
@@ -75,6 +76,8 @@ private:
     void buildMenus();
     void buildPlaybackMenu();
     void buildDocks();
+    /// The docks' default sizes as shares of the window (until the user's layout is restored).
+    void fitDocks();
     void buildStatusBar();
     void updateTitle();
     /// export-clip's settings file for the avatar and the videos as the window shows them,
@@ -108,6 +111,7 @@ private:
     QLabel* sessionLabel_ = nullptr;
     QString lastError_;
     SyncReportDialog* syncDialog_ = nullptr;
+    bool layoutSet_ = false; ///< the docks have their default sizes, or the user's
 };
 
 } // namespace inertialab

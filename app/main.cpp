@@ -68,10 +68,27 @@ int main(int argc, char** argv)
                                  "open_warm_ms, first_frame_ms, switch_cached_ms, peak_rss_mb), "
                                  "then exit. Writes the session's processing/cache/.");
     parser.addOption(benchOpen);
+    QCommandLineOption size("size", "The window's size, e.g. 1366x768 (default 1600x1000).", "WxH");
+    parser.addOption(size);
     parser.addPositionalArgument("SESSION", "Session folder to open.", "[SESSION]");
     parser.process(app);
 
     inertialab::MainWindow window;
+    if (parser.isSet(size)) {
+        const QStringList wh = parser.value(size).split('x');
+        bool okW = false;
+        bool okH = false;
+        const int w = wh.size() == 2 ? wh[0].toInt(&okW) : 0;
+        const int h = wh.size() == 2 ? wh[1].toInt(&okH) : 0;
+        if (!okW || !okH || w < 320 || h < 240) {
+            std::fprintf(stderr,
+                         "inertialab: --size wants the width and height in pixels, as "
+                         "1366x768, not \"%s\"\n",
+                         parser.value(size).toLocal8Bit().constData());
+            return 2;
+        }
+        window.resize(w, h);
+    }
     if (parser.isSet(plotChoice)) {
         window.poseWorkspace()->setPlotChoice(parser.value(plotChoice));
     }

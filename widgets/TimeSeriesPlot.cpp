@@ -26,9 +26,9 @@ TimeSeriesPlot::TimeSeriesPlot(QWidget* parent)
     hint_->setObjectName("plotHint");
     hint_->setAlignment(Qt::AlignCenter);
     hint_->setWordWrap(true);
-    hint_->setMinimumHeight(200);
+    hint_->setMinimumHeight(120);
     hint_->setVisible(false);
-    plot_->setMinimumHeight(200);
+    plot_->setMinimumHeight(120); // two rows still readable on a 768-px screen
     plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     // Each row has a legend of its own (setRows); nothing goes into the plot-wide one.
     plot_->setAutoAddPlottableToLegend(false);
@@ -81,6 +81,10 @@ void TimeSeriesPlot::rebuild(int rows)
         rects_.push_back(rect);
         cursors_.push_back(line);
     }
+    // The time axes are one: only the last row labels it (the others keep their ticks).
+    for (QCPAxisRect* rect : rects_) {
+        rect->axis(QCPAxis::atBottom)->setTickLabels(rect == rects_.back());
+    }
     if (!rects_.empty()) {
         rects_.back()->axis(QCPAxis::atBottom)->setLabel(tr("time (s)"));
         connect(
@@ -92,6 +96,26 @@ void TimeSeriesPlot::rebuild(int rows)
                 }
             });
     }
+}
+
+void TimeSeriesPlot::fitTicks()
+{
+    // As many value ticks as the row's height holds without their labels touching.
+    const int line = fontMetrics().height();
+    const int rows = std::max<int>(1, static_cast<int>(rects_.size()));
+    const int perRow = std::max(1, plot_->height() / rows - 2 * line);
+    for (QCPAxisRect* rect : rects_) {
+        rect->axis(QCPAxis::atLeft)
+            ->ticker()
+            ->setTickCount(std::clamp(perRow * 2 / (3 * line), 2, 6));
+    }
+}
+
+void TimeSeriesPlot::resizeEvent(QResizeEvent* event)
+{
+    QWidget::resizeEvent(event);
+    fitTicks();
+    plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void TimeSeriesPlot::setVisibleRange(TimeRange view)
@@ -123,14 +147,14 @@ void TimeSeriesPlot::setRows(const QVector<double>& t, const std::vector<Row>& r
     for (std::size_t r = 0; r < rows.size(); ++r) {
         QCPAxisRect* rect = rects_[r];
         rect->axis(QCPAxis::atLeft)->setLabel(rows[r].label);
-        // A compact legend: two entries a line, in the row's top right corner.
+        // A compact legend beside the row, outside the data: one entry a line.
         auto* legend = new QCPLegend;
-        rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
+        plot_->plotLayout()->addElement(static_cast<int>(r), 1, legend);
         legend->setLayer("legend");
         legend->setFont(QFont(font().family(), 7));
         legend->setBrush(QColor(255, 255, 255, 210));
-        legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
-        legend->setWrap(2);
+        legend->setFillOrder(QCPLayoutGrid::foRowsFirst);
+        legend->setWrap(4);
         legend->setRowSpacing(0);
         legend->setColumnSpacing(6);
         legend->setIconSize(14, 8);
@@ -151,6 +175,10 @@ void TimeSeriesPlot::setRows(const QVector<double>& t, const std::vector<Row>& r
         const double pad = 0.06 * std::max(y->range().size(), 1e-3); // keep peaks off the frame
         y->setRange(y->range().lower - pad, y->range().upper + pad);
     }
+    if (!rows.empty()) {
+        plot_->plotLayout()->setColumnStretchFactor(1, 0.01); // the legends as narrow as they go
+    }
+    fitTicks();
     if (view_ && !rects_.empty()) {
         rects_.front()
             ->axis(QCPAxis::atBottom)

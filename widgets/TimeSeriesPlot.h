@@ -64,8 +64,12 @@ signals:
     /// The user zoomed or panned the time axis (wheel, drag) to this span of session time.
     void visibleRangeChanged(inertialab::TimeRange view);
 
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
 private:
     void rebuild(int rows);
+    void fitTicks();
 
     QCustomPlot* plot_;
     QLabel* hint_;

@@ -634,6 +634,49 @@ private slots:
         QCOMPARE(scores->table()->item(3, 0)->text(), QString("0.00")); // itself
     }
 
+    void theDefaultLayoutWorksOnALaptopScreen()
+    {
+        // Issue 21: at 1366x768 axis labels overlapped, videos were 125 px tall, legends
+        // covered data. The docks take shares of the window; labels and legends fit.
+        MainWindow w;
+        w.resize(1366, 768);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        openAndWaitForPose(w, qEnvironmentVariable("INERTIALAB_DEMO"));
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        QTest::qWait(100); // the docks settle
+        QVERIFY2(w.sceneView()->height() >= w.height() / 2,
+                 qPrintable(QString::number(w.sceneView()->height())));
+        VideoPanel* video = w.videoWorkspace()->panel();
+        qInfo("3D view %d px, video panes %d px, video dock %d px tall", w.sceneView()->height(),
+              video->view(0)->height(), video->height());
+        QVERIFY2(video->view(0)->height() >= 150,
+                 qPrintable(QString::number(video->view(0)->height())));
+        QCustomPlot* qcp = w.poseWorkspace()->signalPlot()->plot();
+        qcp->replot();
+        const int line = qcp->fontMetrics().height();
+        for (int r = 0; r < qcp->axisRectCount(); ++r) {
+            QCPAxisRect* rect = qcp->axisRect(r);
+            // Every value label has its line of the row's height.
+            const int labels = static_cast<int>(rect->axis(QCPAxis::atLeft)->tickVector().size());
+            QVERIFY2(labels * line <= rect->rect().height(),
+                     qPrintable(QString("row %1: %2 labels in %3 px")
+                                    .arg(r)
+                                    .arg(labels)
+                                    .arg(rect->rect().height())));
+            // The legend beside the row, not over its curves.
+            auto* legend = qobject_cast<QCPLegend*>(qcp->plotLayout()->element(r, 1));
+            QVERIFY(legend != nullptr);
+            QVERIFY(!legend->outerRect().intersects(rect->rect()));
+        }
+        if (!qEnvironmentVariable("INERTIALAB_TEST_SHOTS").isEmpty()) {
+            w.screenshot().save(qEnvironmentVariable("INERTIALAB_TEST_SHOTS") +
+                                "/laptop-1366x768.png");
+        }
+    }
+
     void theTimelineThePlotsAndTheTrackShowOneRange()
     {
         // Issue 21: + and - zoom the timeline, the plots and the annotation track together; a
