@@ -16,6 +16,7 @@
 #include "widgets/AnnotationPanel.h"
 #include "widgets/MountingPanel.h"
 #include "widgets/NearFallReviewPanel.h"
+#include "widgets/PlaybackMenu.h"
 #include "widgets/SignalPlotWidget.h"
 #include "widgets/TimelineBar.h"
 #include "widgets/TimelineController.h"
@@ -252,47 +253,6 @@ void MainWindow::showEvent(QShowEvent* event)
     }
 }
 
-void MainWindow::buildPlaybackMenu()
-{
-    QMenu* playback = menuBar()->addMenu(tr("&Playback"));
-    auto add = [this, playback](const QString& text, const QString& name,
-                                const QList<QKeySequence>& keys, auto slot) {
-        QAction* a = playback->addAction(text, this, slot);
-        a->setObjectName(name);
-        a->setShortcuts(keys);
-        a->setShortcutContext(Qt::WindowShortcut);
-        return a;
-    };
-    TimelineController* t = timeline_;
-    add(tr("Play / pause"), "actionPlay", {QKeySequence(Qt::Key_Space)}, [t] { t->togglePlay(); });
-    playback->addSeparator();
-    add(tr("Next frame"), "actionNextFrame", {QKeySequence(Qt::Key_Right)},
-        [t] { t->stepFrames(1); });
-    add(tr("Previous frame"), "actionPreviousFrame", {QKeySequence(Qt::Key_Left)},
-        [t] { t->stepFrames(-1); });
-    add(tr("Forward one second"), "actionNextSecond", {QKeySequence(Qt::SHIFT | Qt::Key_Right)},
-        [t] { t->stepSeconds(1.0); });
-    add(tr("Back one second"), "actionPreviousSecond", {QKeySequence(Qt::SHIFT | Qt::Key_Left)},
-        [t] { t->stepSeconds(-1.0); });
-    add(tr("To the start"), "actionStart", {QKeySequence(Qt::Key_Home)}, [t] { t->toStart(); });
-    add(tr("To the end"), "actionEnd", {QKeySequence(Qt::Key_End)}, [t] { t->toEnd(); });
-    playback->addSeparator();
-    add(tr("Shuttle backwards"), "actionShuttleBack", {QKeySequence(Qt::Key_J)},
-        [t] { t->shuttleBackward(); });
-    add(tr("Shuttle stop"), "actionShuttleStop", {QKeySequence(Qt::Key_K)},
-        [t] { t->shuttleStop(); });
-    add(tr("Shuttle forwards"), "actionShuttleForward", {QKeySequence(Qt::Key_L)},
-        [t] { t->shuttleForward(); });
-    playback->addSeparator();
-    TimelineBar* bar = timelineBar_;
-    add(tr("Zoom in (timeline and plots)"), "actionZoomIn",
-        // "+" as typed: Shift+= on most layouts, its own key on a keypad.
-        {QKeySequence(Qt::Key_Plus), QKeySequence(Qt::SHIFT | Qt::Key_Plus),
-         QKeySequence(Qt::Key_Equal)},
-        [bar] { bar->zoomIn(); });
-    add(tr("Zoom out"), "actionZoomOut", {QKeySequence(Qt::Key_Minus)}, [bar] { bar->zoomOut(); });
-}
-
 void MainWindow::buildMenus()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
@@ -333,7 +293,7 @@ void MainWindow::buildMenus()
     QAction* reset = view->addAction(tr("&Reset 3D camera"), scene_, &VtkSceneWidget::resetCamera);
     reset->setObjectName("actionResetCamera");
     reset->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
-    buildPlaybackMenu();
+    menuBar()->addMenu(new PlaybackMenu(timeline_, timelineBar_, this));
     QMenu* annotate = menuBar()->addMenu(tr("&Annotate"));
     annotate->setObjectName("annotateMenu");
     for (QAction* a : annotations_->actions()) {

@@ -74,7 +74,6 @@ signals:
 
 private:
     void buildMenus();
-    void buildPlaybackMenu();
     void buildDocks();
     /// The docks' default sizes as shares of the window (until the user's layout is restored).
     void fitDocks();

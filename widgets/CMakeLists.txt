@@ -8,6 +8,7 @@ add_library(inertialab_widgets STATIC
   NearFallReviewPanel.cpp
   NodePalette.cpp
   PhaseStrip.cpp
+  PlaybackMenu.cpp
   SceneGlWindow.cpp
   SignalPlotWidget.cpp
   TimeSeriesPlot.cpp
