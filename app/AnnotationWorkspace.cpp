@@ -64,15 +64,24 @@ AnnotationWorkspace::AnnotationWorkspace(QMainWindow* window, WorkbenchDocument*
     connect(track_, &AnnotationTrack::selectRequested, this,
             [c](const QString& id) { c->select(id.toStdString()); });
     connect(track_, &AnnotationTrack::seekRequested, timeline_, &TimelineController::setCursor);
+    // What the mouse draws lands on samples: an annotation begins and ends where data is.
     connect(track_, &AnnotationTrack::createRequested, this,
-            [c](const QString& tier, TimeRange range) { c->create(tier.toStdString(), range); });
+            [this, c](const QString& tier, TimeRange range) {
+                c->create(tier.toStdString(),
+                          {timeline_->onGrid(range.begin), timeline_->onGrid(range.end)});
+            });
     connect(track_, &AnnotationTrack::timesRequested, this,
             [this, c](const QString& id, TimeRange range) {
                 // Moved as a whole, it stays on the timeline with its length.
                 const TimeRange all = timeline_->range();
                 const TimeNs length = std::min(range.duration(), all.duration());
                 const TimeNs begin = std::clamp(range.begin, all.begin, all.end - length);
-                c->setTimes(id.toStdString(), {begin, begin + length});
+                const Annotation* a = c->set().find(id.toStdString());
+                const bool moved = a != nullptr && a->end - a->begin == length;
+                const TimeNs from = timeline_->onGrid(begin);
+                // A move keeps the length to the ns; a resize puts both edges on samples.
+                c->setTimes(id.toStdString(),
+                            {from, moved ? from + length : timeline_->onGrid(begin + length)});
             });
     connect(track_, &AnnotationTrack::editRequested, this, &AnnotationWorkspace::edit);
 

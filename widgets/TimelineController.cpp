@@ -96,6 +96,16 @@ void TimelineController::setSpeed(double speed)
     emit speedChanged(speed_);
 }
 
+TimeNs TimelineController::onGrid(TimeNs t) const
+{
+    if (range_.isEmpty() || frame_ <= 0) {
+        return t;
+    }
+    const TimeNs k = static_cast<TimeNs>(
+        std::llround(static_cast<double>(t - range_.begin) / static_cast<double>(frame_)));
+    return std::clamp(range_.begin + k * frame_, range_.begin, range_.end);
+}
+
 void TimelineController::stepFrames(int frames)
 {
     pause();

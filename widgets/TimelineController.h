@@ -32,6 +32,8 @@ public:
     std::optional<TimeRange> loop() const { return loop_; }
     /// The sample index at the cursor (from the range's start, at the frame rate).
     std::int64_t frameIndex() const;
+    /// The sample nearest to `t` (the frame grid from the range's start), inside the range.
+    TimeNs onGrid(TimeNs t) const;
 
 public slots:
     /// The session's extent; the cursor is clamped into it. Stops playback and clears a loop.

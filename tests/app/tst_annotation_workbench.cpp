@@ -222,14 +222,19 @@ private slots:
         drag(track, QPoint(100, y), QPoint(220, y));
         QCOMPARE(c->set().annotations().size(), std::size_t(1));
         Annotation a = c->set().annotations().front();
-        QCOMPARE(a.begin, track->timeAt(100));
-        QCOMPARE(a.end, track->timeAt(220));
+        // On the samples nearest to where the mouse went (issue 21: they were not snapped).
+        TimelineController* t = w->timeline();
+        QCOMPARE(a.begin, t->onGrid(track->timeAt(100)));
+        QCOMPARE(a.end, t->onGrid(track->timeAt(220)));
+        QCOMPARE((a.begin - t->range().begin) % t->frame(), TimeNs{0});
+        QCOMPARE((a.end - t->range().begin) % t->frame(), TimeNs{0});
+        QVERIFY(std::abs(a.begin - track->timeAt(100)) <= t->frame() / 2);
         QCOMPARE(c->selected(), a.id);
 
-        // Move by the middle: both ends go 50 px later.
+        // Move by the middle: both ends go 50 px later, to the nearest sample.
         drag(track, QPoint(160, y), QPoint(210, y));
         const Annotation moved = *c->set().find(a.id);
-        QCOMPARE(moved.begin - a.begin, track->timeAt(210) - track->timeAt(160));
+        QCOMPARE(moved.begin, t->onGrid(a.begin + track->timeAt(210) - track->timeAt(160)));
         QCOMPARE(moved.end - moved.begin, a.end - a.begin);
 
         // Resize by the end edge.
@@ -238,6 +243,7 @@ private slots:
         const Annotation resized = *c->set().find(a.id);
         QCOMPARE(resized.begin, moved.begin);
         QVERIFY(resized.end > moved.end);
+        QCOMPARE((resized.end - t->range().begin) % t->frame(), TimeNs{0});
 
         // A click on an empty place seeks there and selects nothing.
         QTest::mouseClick(track, Qt::LeftButton, {}, QPoint(30, y));
