@@ -29,10 +29,12 @@ if(INERTIALAB_BUILD_GUI)
     ClipExportDialog.cpp
     ComparisonJob.cpp
     EstimatorScores.cpp
+    ManualDialog.cpp
     MainWindow.cpp
     MountingEditCommand.cpp
     NodeTable.cpp
     ScreenshotTaker.cpp
+    ShortcutListDialog.cpp
     OpenBenchmark.cpp
     ScrubBenchmark.cpp
     SyncReportDialog.cpp
@@ -47,6 +49,9 @@ if(INERTIALAB_BUILD_GUI)
     WorkbenchDocument.cpp
   )
   target_link_libraries(inertialab_app PUBLIC inertialab_widgets Qt6::Concurrent PkgConfig::AVUTIL)
+  # Help > User manual shows docs/workbench.md from inside the program.
+  qt_add_resources(inertialab_app manual PREFIX "/docs" BASE "${PROJECT_SOURCE_DIR}/docs"
+    FILES "${PROJECT_SOURCE_DIR}/docs/workbench.md")
   target_compile_definitions(inertialab_app PUBLIC INERTIALAB_VERSION="${PROJECT_VERSION}")
   inertialab_precompile(inertialab_app <QMainWindow> <QWidget> <QString> <QFutureWatcher>
     <QtConcurrent/QtConcurrentRun> <Eigen/Geometry> <nlohmann/json.hpp> <memory> <vector>)

@@ -3,9 +3,11 @@
 #include "app/AnnotationController.h"
 #include "app/AnnotationWorkspace.h"
 #include "app/EstimatorScores.h"
+#include "app/ManualDialog.h"
 #include "app/NodeTable.h"
 #include "app/PoseWorkspace.h"
 #include "app/SessionLoader.h"
+#include "app/ShortcutListDialog.h"
 #include "app/SyncReportDialog.h"
 #include "app/VideoPanel.h"
 #include "app/VideoWorkspace.h"
@@ -301,6 +303,20 @@ void MainWindow::buildMenus()
     }
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* manual = help->addAction(tr("&User manual"), this, [this] {
+        auto* d = new ManualDialog(this);
+        d->setAttribute(Qt::WA_DeleteOnClose);
+        d->show();
+    });
+    manual->setObjectName("actionManual");
+    manual->setShortcut(QKeySequence::HelpContents);
+    QAction* keys = help->addAction(tr("&Keyboard shortcuts"), this, [this] {
+        auto* d = new ShortcutListDialog(this);
+        d->setAttribute(Qt::WA_DeleteOnClose);
+        d->show();
+    });
+    keys->setObjectName("actionShortcuts");
+    keys->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Slash));
     QAction* about = help->addAction(tr("&About InertiaLab"), this, &MainWindow::showAbout);
     about->setObjectName("actionAbout");
 }

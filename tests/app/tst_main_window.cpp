@@ -2,8 +2,10 @@
 #include "app/AnnotationWorkspace.h"
 #include "app/EstimatorScores.h"
 #include "app/MainWindow.h"
+#include "app/ManualDialog.h"
 #include "app/NodeTable.h"
 #include "app/PoseWorkspace.h"
+#include "app/ShortcutListDialog.h"
 #include "app/SyncReportDialog.h"
 #include "app/VideoPanel.h"
 #include "app/VideoWorkspace.h"
@@ -48,6 +50,7 @@
 #include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTextBrowser>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QUrl>
@@ -632,6 +635,32 @@ private slots:
         QCOMPARE(scores->table()->horizontalHeaderItem(0)->text(),
                  QString("Smoother (whole recording)"));
         QCOMPARE(scores->table()->item(3, 0)->text(), QString("0.00")); // itself
+    }
+
+    void helpListsTheKeysAndShowsTheManual()
+    {
+        // Issue 21: Help has the keyboard shortcuts (read from the actions) and the manual.
+        MainWindow w;
+        w.show();
+        w.findChild<QAction*>("actionShortcuts")->trigger();
+        auto* list = w.findChild<ShortcutListDialog*>();
+        QVERIFY(list != nullptr && list->isVisible());
+        QMap<QString, QString> keys;
+        for (int r = 0; r < list->table()->rowCount(); ++r) {
+            keys[list->table()->item(r, 1)->text()] = list->table()->item(r, 0)->text();
+        }
+        QCOMPARE(keys.value("Play / pause"), QString("Space"));
+        QCOMPARE(keys.value("Mark in"), QString("I"));
+        QVERIFY(keys.value("Zoom in (timeline and plots)").contains("+"));
+        QVERIFY(keys.size() > 20);
+        w.findChild<QAction*>("actionManual")->trigger();
+        auto* manual = w.findChild<ManualDialog*>();
+        QVERIFY(manual != nullptr && manual->isVisible());
+        QVERIFY(manual->browser()->toPlainText().contains("Timeline and keyboard"));
+        if (!qEnvironmentVariable("INERTIALAB_TEST_SHOTS").isEmpty()) {
+            list->grab().save(qEnvironmentVariable("INERTIALAB_TEST_SHOTS") + "/shortcuts.png");
+            manual->grab().save(qEnvironmentVariable("INERTIALAB_TEST_SHOTS") + "/manual.png");
+        }
     }
 
     void theDefaultLayoutWorksOnALaptopScreen()
