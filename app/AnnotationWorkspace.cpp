@@ -5,7 +5,9 @@
 #include "app/WorkbenchDocument.h"
 #include "core/Error.h"
 #include "core/analysis/SessionNearFalls.h"
+#include "core/annotate/AnnotationExport.h"
 #include "core/annotate/AnnotationProposals.h"
+#include "core/video/VideoSyncSettings.h"
 #include "widgets/AnnotationEditDialog.h"
 #include "widgets/AnnotationPanel.h"
 #include "widgets/AnnotationTrack.h"
@@ -30,6 +32,7 @@ AnnotationWorkspace::AnnotationWorkspace(QMainWindow* window, WorkbenchDocument*
                                          TimelineController* timeline, TimelineBar* bar)
     : QObject(window)
     , window_(window)
+    , workbench_(document)
     , timeline_(timeline)
     , bar_(bar)
     , controller_(new AnnotationController(document->undoStack(), this))
@@ -117,6 +120,18 @@ AnnotationWorkspace::AnnotationWorkspace(QMainWindow* window, WorkbenchDocument*
     connect(panel_, &AnnotationPanel::acceptRepetitionsRequested, this,
             [c] { c->moveTier(AnnotationProposals::kRepetitionTier, "ADL"); });
     connect(panel_, &AnnotationPanel::exportRequested, this, [this] { exportClip(); });
+    connect(panel_, &AnnotationPanel::exportFileRequested, this, [this] {
+        if (!document_) {
+            return;
+        }
+        const QString file = QFileDialog::getSaveFileName(
+            window_, tr("Export annotations"),
+            QString::fromStdString((document_->session.folder() / "annotations.eaf").string()),
+            tr("ELAN (*.eaf);;CSV (*.csv);;InertiaLab (*.json)"));
+        if (!file.isEmpty()) {
+            exportTo(file);
+        }
+    });
     connect(panel_, &AnnotationPanel::importRequested, this, [this, c] {
         const QString file = QFileDialog::getOpenFileName(
             window_, tr("Import annotations"), {},
@@ -264,6 +279,26 @@ void AnnotationWorkspace::decide(const QString& id, bool accept)
         controller_->select(next);
         timeline_->setCursor(a->begin);
     }
+}
+
+bool AnnotationWorkspace::exportTo(const QString& file)
+{
+    if (!document_) {
+        return false;
+    }
+    try {
+        // The videos at the offsets the window shows, saved or not.
+        const auto videos = VideoSyncSettings{workbench_->settings().videoOffsets}.appliedTo(
+            document_->session.manifest().videos);
+        AnnotationExport::write(controller_->set(), file.toStdString(), document_->session, videos,
+                                document_->sync ? document_->sync->commonBeginTime() : 0);
+    } catch (const Error& e) {
+        panel_->setStatus(tr("Not exported: %1").arg(e.what()));
+        return false;
+    }
+    panel_->setStatus(
+        tr("Exported %1 annotations to %2").arg(controller_->set().annotations().size()).arg(file));
+    return true;
 }
 
 bool AnnotationWorkspace::flush()

@@ -43,6 +43,9 @@ public:
     void setDocument(std::shared_ptr<const SessionDocument> document);
     /// Saves what is pending (the window closes); false when it could not be.
     bool flush();
+    /// Every annotation to an .eaf (the videos linked at the window's offsets), .csv or .json;
+    /// false (and the sentence in the panel) when it cannot be written.
+    bool exportTo(const QString& file);
 
     AnnotationController* controller() const { return controller_; }
     AnnotationTrack* track() const { return track_; }
@@ -84,6 +87,7 @@ private:
                    const std::function<void()>& slot);
 
     QMainWindow* window_;
+    WorkbenchDocument* workbench_;
     TimelineController* timeline_;
     TimelineBar* bar_;
     std::function<QStringList(const QString& folder)> shownSettings_;

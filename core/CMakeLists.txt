@@ -3,6 +3,7 @@
 add_library(inertialab_core STATIC
   Error.cpp
   annotate/AnnotationCsv.cpp
+  annotate/AnnotationExport.cpp
   annotate/AnnotationFile.cpp
   annotate/AnnotationImport.cpp
   annotate/AnnotationProposals.cpp

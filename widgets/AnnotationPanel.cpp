@@ -88,6 +88,10 @@ AnnotationPanel::AnnotationPanel(QWidget* parent)
                                  "avatar, signals and label (Ctrl+E)"));
     auto* import = button(this, "annotationImport", tr("Import..."),
                           tr("Add annotations from an ELAN .eaf, a .csv or an annotations.json"));
+    auto* exportFile =
+        button(this, "annotationExportFile", tr("Export..."),
+               tr("Every annotation to an ELAN .eaf (with the session's videos linked), a .csv "
+                  "for a spreadsheet, or an annotations.json"));
     tierFilter_->setPopupMode(QToolButton::InstantPopup);
     labelFilter_->setPopupMode(QToolButton::InstantPopup);
     tierFilter_->setMenu(new QMenu(tierFilter_));
@@ -115,6 +119,7 @@ AnnotationPanel::AnnotationPanel(QWidget* parent)
     actions->addWidget(propose);
     actions->addWidget(acceptProposed_);
     actions->addWidget(import);
+    actions->addWidget(exportFile);
     actions->addWidget(exportClip);
 
     table_->setObjectName("annotationTable");
@@ -167,6 +172,7 @@ AnnotationPanel::AnnotationPanel(QWidget* parent)
     connect(acceptProposed_, &QToolButton::clicked, this,
             &AnnotationPanel::acceptRepetitionsRequested);
     connect(import, &QToolButton::clicked, this, &AnnotationPanel::importRequested);
+    connect(exportFile, &QToolButton::clicked, this, &AnnotationPanel::exportFileRequested);
     connect(exportClip, &QToolButton::clicked, this, &AnnotationPanel::exportRequested);
     connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {
         if (!filling_) {

@@ -55,7 +55,10 @@ signals:
     /// The proposed repetitions are right: into the tier "ADL".
     void acceptRepetitionsRequested();
     void importRequested();
+    /// Export a clip.
     void exportRequested();
+    /// Export the annotations to a file (ELAN, CSV, JSON).
+    void exportFileRequested();
 
 private:
     void fillTable();

@@ -1,7 +1,7 @@
 #include "app/cli/Commands.h"
 #include "core/Error.h"
 #include "core/analysis/SessionNearFalls.h"
-#include "core/annotate/AnnotationCsv.h"
+#include "core/annotate/AnnotationExport.h"
 #include "core/annotate/AnnotationFile.h"
 #include "core/annotate/AnnotationImport.h"
 #include "core/annotate/AnnotationProposals.h"
@@ -11,6 +11,8 @@
 #include "core/video/VideoSyncSettings.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cctype>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -18,40 +20,6 @@
 #include <optional>
 
 namespace inertialab::cli {
-namespace {
-
-std::string extensionOf(const std::filesystem::path& file)
-{
-    std::string e = file.extension().string();
-    for (char& c : e) {
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    }
-    return e;
-}
-
-/// The session's videos for ELAN: relative to the .eaf, and where the timeline's zero falls in
-/// each (its offset, from processing/video-sync.json when the user changed it).
-std::vector<ElanFile::Media> mediaFor(const Session& session, const SynchronizedSession& synced,
-                                      const std::filesystem::path& eaf)
-{
-    std::vector<ElanFile::Media> out;
-    const std::filesystem::path eafFolder =
-        std::filesystem::absolute(eaf).lexically_normal().parent_path();
-    for (const ManifestVideo& v :
-         VideoSyncSettings::applied(session.folder(), session.manifest().videos)) {
-        const TimeNs offset = v.offset;
-        const std::filesystem::path file =
-            std::filesystem::absolute(session.resolve(v.file)).lexically_normal();
-        out.push_back({file.lexically_relative(eafFolder).generic_string(),
-                       "file://" + file.generic_string(),
-                       extensionOf(file) == ".mov" ? "video/quicktime" : "video/mp4",
-                       synced.report.commonBeginTime() - offset});
-    }
-    return out;
-}
-
-} // namespace
-
 int runAnnotations(const AnnotationsOptions& options)
 {
     const ProcessedSession processed = ProcessedSession::open(options.session);
@@ -92,17 +60,15 @@ int runAnnotations(const AnnotationsOptions& options)
         AnnotationFile::save(set, file);
     }
     for (const std::filesystem::path& out : options.exports) {
-        const std::string e = extensionOf(out);
-        if (e == ".eaf") {
-            ElanFile::save(set, out, mediaFor(session, sync(), out));
-        } else if (e == ".csv") {
-            AnnotationCsv::save(set, out);
-        } else if (e == ".json") {
-            AnnotationFile::save(set, out);
-        } else {
-            throw Error("--export writes .eaf (ELAN), .csv and .json files, not " + out.string() +
-                        ".");
-        }
+        // ELAN links the videos, with the offsets the user saved, from the timeline's 0.
+        std::string e = out.extension().string();
+        std::transform(e.begin(), e.end(), e.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        const bool elan = e == ".eaf";
+        AnnotationExport::write(
+            set, out, session,
+            VideoSyncSettings::applied(session.folder(), session.manifest().videos),
+            elan ? sync().report.commonBeginTime() : TimeNs{0});
     }
 
     if (options.json) {

@@ -8,6 +8,7 @@
 #include "app/WorkbenchDocument.h"
 #include "core/analysis/SessionNearFalls.h"
 #include "core/annotate/AnnotationFile.h"
+#include "core/annotate/AnnotationImport.h"
 #include "core/annotate/AnnotationProposals.h"
 #include "core/body/MountingSettings.h"
 #include "core/pipeline/ProcessedSession.h"
@@ -315,6 +316,40 @@ private slots:
         QCOMPARE(w->annotations()->track()->rows().front(), std::string("ADL"));
         w->document()->undoStack()->undo();
         QCOMPARE(c->set().find(id)->label, std::string("ADL 1"));
+    }
+
+    void exportsTheAnnotationsFromThePanel()
+    {
+        // Issue 21: annotations leave the window as the CLI writes them (ELAN, CSV, JSON).
+        const QString folder = copy("export");
+        const auto w = openWindow(folder);
+        QVERIFY(w);
+        AnnotationController* c = controller(*w);
+        const TimeRange all = w->timeline()->range();
+        c->create("ADL", {all.begin + seconds(2.0), all.begin + seconds(3.5)});
+        c->create("notes", {all.begin + seconds(5.0), all.begin + seconds(5.0)});
+        QVERIFY(w->annotations()->panel()->findChild<QToolButton*>("annotationExportFile"));
+        for (const QString& name : {QString("out.eaf"), QString("out.csv"), QString("out.json")}) {
+            const QString file = dir_.filePath(name);
+            QVERIFY2(w->annotations()->exportTo(file), qPrintable(name));
+            AnnotationSet back;
+            AnnotationImport::read(file.toStdString(), back);
+            QCOMPARE(back.annotations().size(), std::size_t(2));
+            for (const Annotation& a : c->set().annotations()) {
+                bool found = false;
+                for (const Annotation& b : back.annotations()) {
+                    found = found || (b.tier == a.tier && std::abs(b.begin - a.begin) < 1000000 &&
+                                      std::abs(b.end - a.end) < 1000000); // ELAN keeps ms
+                }
+                QVERIFY2(found, qPrintable(name + ": " + QString::fromStdString(a.id)));
+            }
+        }
+        // Another extension: a sentence in the panel, nothing written.
+        QVERIFY(!w->annotations()->exportTo(dir_.filePath("out.txt")));
+        QVERIFY2(
+            w->annotations()->panel()->status()->text().contains(".eaf (ELAN), .csv and .json"),
+            qPrintable(w->annotations()->panel()->status()->text()));
+        QVERIFY(!QFile::exists(dir_.filePath("out.txt")));
     }
 
     void editDialogNeverChangesOneFieldWhileTheOtherIsTyped()
