@@ -101,7 +101,7 @@ TimeNs TimelineController::onGrid(TimeNs t) const
     if (range_.isEmpty() || frame_ <= 0) {
         return t;
     }
-    const TimeNs k = static_cast<TimeNs>(
+    const auto k = static_cast<TimeNs>(
         std::llround(static_cast<double>(t - range_.begin) / static_cast<double>(frame_)));
     return std::clamp(range_.begin + k * frame_, range_.begin, range_.end);
 }
