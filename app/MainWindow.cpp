@@ -228,13 +228,15 @@ void MainWindow::buildDocks()
 
 void MainWindow::fitDocks()
 {
-    // Shares of the window, so that the default layout works from 1366x768 up: the 3D view
-    // keeps about 60 % of the height, the Signals and Video column 40 % of the width.
+    // Shares of the window, so that the default layout works from 1366x768 up.
     auto* signalsDock = findChild<QDockWidget*>("signalsDock");
     auto* videoDock = findChild<QDockWidget*>("videoDock");
     auto* nodesDock = findChild<QDockWidget*>("nodesDock");
-    resizeDocks({signalsDock}, {std::max(360, width() * 2 / 5)}, Qt::Horizontal);
-    resizeDocks({nodesDock}, {std::clamp(height() / 6, 110, 260)}, Qt::Vertical);
+    // At 1600x1000 the sizes the layout always had (620 px wide, 230 px under the 3D view);
+    // the bottom docks give way first on a smaller screen (128 px at 768).
+    resizeDocks({signalsDock}, {std::max(360, width() * 31 / 80)}, Qt::Horizontal);
+    resizeDocks({nodesDock}, {std::clamp(128 + (height() - 768) * 44 / 100, 110, 260)},
+                Qt::Vertical);
     // The videos at least 300 px (two 16:9 panes side by side then fill their width), as far
     // as 55 % of the column allows; the column is what the docks have now, laid out.
     const int column = signalsDock->height() + videoDock->height();

@@ -128,10 +128,13 @@ void VtkSceneWidget::resetCamera()
         box.max().array() += kBeyondJoints;
     }
     // Far enough that a sphere around the box fits the 40-degree view, from the front right
-    // and a little above.
+    // and a little above; no closer than the three-quarter preset (3.9 m), which a standing
+    // subject fits with room (and which keeps a software-rendered frame as cheap as it was).
     constexpr double kViewAngleDeg = 40.0;
+    constexpr double kNearestM = 3.9;
     const double radius = std::max(0.9, 0.5 * box.diagonal().norm());
-    const double distance = radius / std::sin(0.5 * kViewAngleDeg * std::numbers::pi / 180.0);
+    const double distance =
+        std::max(kNearestM, radius / std::sin(0.5 * kViewAngleDeg * std::numbers::pi / 180.0));
     const Eigen::Vector3d f = box.center();
     const Eigen::Vector3d from = f + distance * Eigen::Vector3d(0.72, -0.62, 0.31).normalized();
     vtkCamera* camera = renderer_->GetActiveCamera();
