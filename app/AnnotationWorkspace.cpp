@@ -81,7 +81,7 @@ AnnotationWorkspace::AnnotationWorkspace(QMainWindow* window, WorkbenchDocument*
                 const TimeNs begin = std::clamp(range.begin, all.begin, all.end - length);
                 const Annotation* a = c->set().find(id.toStdString());
                 const bool moved = a != nullptr && a->end - a->begin == length;
-                const TimeNs from = timeline_->onGrid(begin);
+                const TimeNs from = std::min(timeline_->onGrid(begin), all.end - length);
                 // A move keeps the length to the ns; a resize puts both edges on samples.
                 c->setTimes(id.toStdString(),
                             {from, moved ? from + length : timeline_->onGrid(begin + length)});

@@ -99,6 +99,9 @@ void EstimatorScores::showEvent(QShowEvent* event)
 void EstimatorScores::refresh()
 {
     stale_ = true;
+    if (busy_) {
+        cancel_->store(true); // its result is of what was asked before
+    }
     if (isVisible()) {
         start();
     }
@@ -112,6 +115,7 @@ void EstimatorScores::start()
     }
     if (busy_) {
         cancel_->store(true); // onFinished() starts again with what is asked now
+        stale_ = true;
         return;
     }
     stale_ = false;
@@ -124,9 +128,12 @@ void EstimatorScores::start()
     const std::string shown = shown_.toStdString();
     SessionPoseOptions options = document_->settings().poseOptions();
     options.orientation.cancel = cancel.get();
-    watcher_.setFuture(QtConcurrent::run([document, ids, shown, options, generation]() {
+    watcher_.setFuture(QtConcurrent::run([document, ids, shown, options, generation, cancel]() {
         Outcome out;
         out.generation = generation;
+        if (cancel->load()) {
+            return out; // replaced before it began (or the window closes)
+        }
         try {
             std::vector<std::vector<Eigen::Quaterniond>> reference;
             if (GroundTruth::existsIn(document->session.folder())) {
@@ -134,6 +141,9 @@ void EstimatorScores::start()
                     reference.push_back(std::move(n.truth));
                 }
                 out.againstTruth = true;
+                if (cancel->load()) {
+                    return out;
+                }
             } else {
                 SessionPoseOptions o = options;
                 o.estimator = shown;
@@ -166,7 +176,11 @@ void EstimatorScores::onFinished()
     busy_ = false;
     const Outcome out = watcher_.result();
     if (stale_) {
-        start(); // asked again while this one ran (another session or estimator)
+        // Asked again while this one ran (another session or estimator): now if shown, else
+        // when the dock is shown next.
+        if (isVisible()) {
+            start();
+        }
         return;
     }
     if (out.generation == generation_) {

@@ -198,6 +198,12 @@ void PoseWorkspace::onOpened()
 {
     poseJob_->cancel(); // the previous session's body, if it is still being computed
     session_ = document_->processed();
+    // Nothing of the previous session is drawn again (the plots below are set first).
+    pose_.reset();
+    shownOptions_.reset();
+    scene_->clearBody();
+    compareJob_->stop();
+    comparison_.reset();
     const auto& nodes = session_->session.nodes();
     std::vector<MountingPanel::NodeRow> rows;
     for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -232,11 +238,6 @@ void PoseWorkspace::onOpened()
     } else {
         showPlot(0);
     }
-    pose_.reset();
-    shownOptions_.reset();
-    scene_->clearBody();
-    compareJob_->stop();
-    comparison_.reset();
     fillCompareChoice();
     startPose();
 }

@@ -161,15 +161,14 @@ void TimelineBar::addTrack(QWidget* track)
 void TimelineBar::setView(TimeRange view)
 {
     const TimeRange range = timeline_->range();
-    if (range.isEmpty()) {
-        return;
+    if (range.isEmpty() || (view.begin == view_.begin && view.end == view_.end)) {
+        return; // (what a plot reports back after following this bar)
     }
+    // Clamped into the session: a plot that asked for more is told what is shown (even when
+    // that is the view it had).
     const TimeNs length =
         std::clamp(view.duration(), std::min(kMinViewNs, range.duration()), range.duration());
     TimeNs begin = std::clamp(view.begin, range.begin, range.end - length);
-    if (view_.begin == begin && view_.end == begin + length) {
-        return; // (what a plot reports back after following this bar)
-    }
     view_ = {begin, begin + length};
     strip_->setView(view_);
     emit viewChanged(view_);

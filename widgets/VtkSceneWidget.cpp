@@ -166,8 +166,9 @@ Eigen::Vector3d VtkSceneWidget::lookAt() const
 {
     // The hip centre of the avatar, or a standing subject's at the origin.
     if (avatar_) {
+        // A standing person's middle, or higher up on stairs or a stool.
         const Eigen::Vector3d hip = avatar_->segmentOrigin(Segment::Pelvis);
-        return {hip.x(), hip.y(), 0.85};
+        return {hip.x(), hip.y(), std::max(0.85, hip.z() - 0.05)};
     }
     return {0.0, 0.0, 0.85};
 }

@@ -11,7 +11,7 @@ FloorLevels::FloorLevels(double ground, double tolerance)
 {
 }
 
-double FloorLevels::landing(double height, double travel)
+double FloorLevels::landing(double height, double from, double travel)
 {
     const double* nearest = nullptr;
     for (const double& level : levels_) {
@@ -19,17 +19,12 @@ double FloorLevels::landing(double height, double travel)
             nearest = &level;
         }
     }
-    const double off = std::abs(*nearest - height);
-    if (off <= tolerance_ || off < kMinStairSlope * travel) {
+    if (std::abs(*nearest - height) <= tolerance_ ||
+        std::abs(height - from) < kMinStairSlope * travel) {
         return *nearest;
     }
     levels_.push_back(height);
     return height;
-}
-
-double FloorLevels::lowest() const
-{
-    return *std::min_element(levels_.begin(), levels_.end());
 }
 
 } // namespace inertialab

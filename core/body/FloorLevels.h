@@ -24,12 +24,11 @@ public:
     explicit FloorLevels(double ground, double tolerance = kTolerance);
 
     /// The level a foot that comes down at `height`, `travel` m (horizontally) from where it
-    /// last stood, stands on: the nearest known level within the tolerance; else `height`
-    /// itself as a new level when it is at least kMinStairSlope x travel from that level;
-    /// else the nearest level.
-    double landing(double height, double travel);
-    /// The lowest level stood on: nothing of the body goes under it.
-    double lowest() const;
+    /// last stood on the level `from`, stands on: the nearest known level within the
+    /// tolerance; else `height` itself as a new level when it rose or fell from `from` by at
+    /// least kMinStairSlope x travel (a stair: step over step, each foot goes two treads and
+    /// two risers); else the nearest level.
+    double landing(double height, double from, double travel);
 
     const std::vector<double>& levels() const { return levels_; }
 

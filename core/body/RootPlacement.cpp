@@ -51,8 +51,12 @@ void RootPlacement::apply(const BodyModel& model, RootMotion motion, std::vector
     FloorLevels floor(BodyModel::kAnkleHeight);
     double settling = 0.0; // height correction still to apply, m
     const double settlePerFrame = 1.0 - std::pow(1.0 - kSettlePerFrameAt50Hz, 50.0 / rateHz);
-    // Where each ankle last stood (earth frame): how far a foot went before it comes down.
+    // Where each ankle last stood (earth frame), and on which level: how far a foot went, and
+    // how far it rose, before it comes down.
     std::array<Eigen::Vector3d, 2> stood = {root + ankles[0][0], root + ankles[0][1]};
+    // (A foot above the lower one at the start stands on a stair: a level of its own.)
+    std::array<double, 2> level = {floor.landing(stood[0].z(), stood[0].z(), 0.0),
+                                   floor.landing(stood[1].z(), stood[1].z(), 0.0)};
     poses[0].root = root;
     for (std::size_t t = 1; t < poses.size(); ++t) {
         const std::uint8_t f = stance[t];
@@ -64,7 +68,8 @@ void RootPlacement::apply(const BodyModel& model, RootMotion motion, std::vector
             const Eigen::Vector3d at = root + ankles[t][f];
             const double travel = (at - stood[f]).head<2>().norm();
             const double height = at.z();
-            settling = floor.landing(height + settling, travel) - height;
+            level[f] = floor.landing(height + settling, level[f], travel);
+            settling = level[f] - height;
         }
         stood[f] = root + ankles[t][f];
         const double now = settlePerFrame * settling;

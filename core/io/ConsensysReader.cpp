@@ -152,7 +152,9 @@ NodeRecording ConsensysReader::parse(std::string_view text, const std::filesyste
             continue;
         }
         const std::vector<std::string_view> cells = splitTabs(cursor.line());
-        if (cursor.lineUnterminated() && stream.size() > 0 && cells.size() < names.size()) {
+        // (Consensys ends every row with a tab: one without it was cut, if mid-number.)
+        if (cursor.lineUnterminated() && stream.size() > 0 &&
+            (cells.size() < names.size() || cursor.line().back() != '\t')) {
             // The export ends mid-row (the recording was cut off): the rows before are whole.
             recording.cutOffLine = cursor.lineNumber();
             break;

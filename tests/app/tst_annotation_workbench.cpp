@@ -390,6 +390,9 @@ private slots:
             beginsSeen << d->beginBox()->value();
             beginsSeen << shownBegin;
             d->accept(); // (no check in here: a failed one would leave the dialog up)
+            if (d->isVisible()) {
+                d->reject(); // refused: the comparisons below say why
+            }
         });
         QVERIFY(sawDialog);
         QCOMPARE(beginsSeen.size(), 3);

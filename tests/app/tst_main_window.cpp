@@ -776,6 +776,9 @@ private slots:
         // Issue 21: Follow is on by default and remembered; it centres the avatar however far
         // it walked; Reset frames the whole body wherever it is; another hip motion re-frames.
         QSettings().remove("view/follow");
+        struct FollowBackOn { // whatever happens below, the next tests find the default
+            ~FollowBackOn() { QSettings().remove("view/follow"); }
+        } followBackOn;
         MainWindow w;
         showDemo(w);
         if (QTest::currentTestFailed()) {

@@ -499,20 +499,25 @@ private slots:
         QTest::addColumn<double>("rise");
         QTest::addColumn<double>("noiseDeg");
         QTest::newRow("level") << 10 << 0.6 << 0.0 << 0.0;
-        // Stairs as building codes have them: 17 cm risers over 30 cm treads, a tread a step.
-        QTest::newRow("up stairs") << 10 << 0.3 << 0.17 << 0.0;
-        QTest::newRow("down stairs") << 10 << 0.3 << -0.17 << 0.0;
+        // Stairs as building codes have them: 17 cm risers over 30 cm treads, step over step
+        // (each foot goes two treads, 0.6 m, and two risers).
+        QTest::newRow("up stairs") << 10 << 0.6 << 0.17 << 0.0;
+        QTest::newRow("down stairs") << 10 << 0.6 << -0.17 << 0.0;
+        // Steep ones (a ladder-like stair, 17 cm over 15 cm) and shallow ones (12 cm over 35 cm).
+        QTest::newRow("steep stairs") << 10 << 0.3 << 0.17 << 0.0;
+        QTest::newRow("shallow stairs") << 10 << 0.7 << 0.12 << 0.0;
         QTest::newRow("backwards") << 6 << -0.6 << 0.0 << 0.0;
         QTest::newRow("level, leg errors") << 60 << 0.6 << 0.0 << 1.0;
         QTest::newRow("short steps, leg errors") << 60 << 0.3 << 0.0 << 1.0;
-        QTest::newRow("up stairs, leg errors") << 10 << 0.3 << 0.17 << 1.0;
+        QTest::newRow("up stairs, leg errors") << 10 << 0.6 << 0.17 << 1.0;
+        QTest::newRow("down stairs, leg errors") << 10 << 0.6 << -0.17 << 1.0;
     }
     void footContactFollowsAPlantedGaitAndClimbs()
     {
         // Gaits built by inverse kinematics with the feet planted and the hip at a steady pace
         // (docs/body.md, "Root motion"): foot contact recovers the hip's path from the leg
-        // angles alone, on the level, up and down stairs (17 cm risers, 30 cm treads) and
-        // backwards. With leg
+        // angles alone, on the level, up and down stairs (17 cm risers, 30 cm treads; steep and
+        // shallow ones too) and backwards. With leg
         // errors like the estimators' (each thigh and calf off by up to `noiseDeg` about every
         // axis, steadily and varying over seconds, plus 0.1 deg of white noise) the floor
         // stays level over 60 steps and the stairs still go up.
