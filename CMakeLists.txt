@@ -10,6 +10,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(INERTIALAB_BUILD_GUI "Build the Qt/VTK workbench and its widgets" ON)
 option(INERTIALAB_BUILD_TESTS "Build the test suite" ON)
 option(INERTIALAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(INERTIALAB_FUZZ "Build only core and its libFuzzer harnesses (the fuzz preset, clang)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -54,6 +55,17 @@ pkg_check_modules(AVUTIL REQUIRED IMPORTED_TARGET libavutil)
 # Video decoding and encoding in core (core/video): FFmpeg's own libraries.
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
+
+if(INERTIALAB_FUZZ)
+  # Everything is instrumented for coverage (fuzzer-no-link in the preset's flags); only the
+  # harnesses link libFuzzer's main (docs/fuzzing.md).
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "The fuzz preset needs clang (Debian's clang-14 and libclang-rt-14-dev).")
+  endif()
+  add_subdirectory(core)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 if(INERTIALAB_BUILD_GUI OR INERTIALAB_BUILD_TESTS)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets PrintSupport Svg Concurrent Test)

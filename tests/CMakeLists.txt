@@ -24,6 +24,8 @@ add_test(NAME core_includes_no_qt_or_vtk
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core
           -P ${CMAKE_CURRENT_SOURCE_DIR}/core/check_core_includes.cmake)
 
+add_subdirectory(fuzz)
+
 inertialab_add_test(tst_time core/tst_time.cpp LABELS core)
 inertialab_add_test(tst_shimmer_csv_reader core/io/tst_shimmer_csv_reader.cpp LABELS core)
 inertialab_add_test(tst_consensys_reader core/io/tst_consensys_reader.cpp LABELS core)
@@ -39,6 +41,14 @@ inertialab_add_test(tst_cli app/tst_cli.cpp LABELS cli)
 add_dependencies(tst_cli inertialab-cli demo_session)
 target_compile_definitions(tst_cli PRIVATE INERTIALAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 set_property(TEST tst_cli APPEND PROPERTY ENVIRONMENT "INERTIALAB_DEMO=${INERTIALAB_DEMO_DIR}")
+
+# Faults (issue 22): killed saves, a read-only session, a full disk, files changed while open.
+add_executable(fault_saver app/fault_saver.cpp)
+target_link_libraries(fault_saver PRIVATE inertialab_core)
+inertialab_add_test(tst_faults app/tst_faults.cpp LABELS cli)
+add_dependencies(tst_faults inertialab-cli fault_saver)
+set_property(TEST tst_faults APPEND PROPERTY ENVIRONMENT
+  "INERTIALAB_FAULT_SAVER=$<TARGET_FILE:fault_saver>")
 
 if(INERTIALAB_BUILD_GUI)
   # render-video needs the X server xvfb-run provides.

@@ -1,4 +1,5 @@
 #include "app/cli/Commands.h"
+#include "app/cli/SaveOrHint.h"
 #include "core/Error.h"
 #include "core/analysis/SessionNearFalls.h"
 #include "core/annotate/AnnotationExport.h"
@@ -53,8 +54,18 @@ int runAnnotations(const AnnotationsOptions& options)
     }
     for (const std::string& what : options.propose) {
         if (what == "repetitions") {
-            set.replaceTier(AnnotationProposals::kRepetitionTier,
-                            AnnotationProposals::repetitions(session, sync()));
+            std::vector<Annotation> proposals = AnnotationProposals::repetitions(session, sync());
+            for (const Annotation& a : proposals) {
+                // Issue 22: the set's own error named neither the file nor what to do.
+                if (!set.vocabulary().contains(a.label)) {
+                    throw Error("the vocabulary has no label \"" + a.label +
+                                    "\", which repetition proposals use: add {\"value\": \"" +
+                                    a.label +
+                                    "\"} to its \"vocabulary\" list (docs/annotations.md).",
+                                file);
+                }
+            }
+            set.replaceTier(AnnotationProposals::kRepetitionTier, std::move(proposals));
         } else if (what == "near-falls") {
             set.replaceTier(
                 AnnotationProposals::kNearFallTier,
@@ -65,7 +76,7 @@ int runAnnotations(const AnnotationsOptions& options)
         changed = true;
     }
     if (changed && !options.noSave) {
-        AnnotationFile::save(set, file);
+        saveOrHint([&] { AnnotationFile::save(set, file); });
     }
     for (const std::filesystem::path& out : options.exports) {
         // ELAN links the videos, with the offsets the user saved, from the timeline's 0.

@@ -1,4 +1,5 @@
 #include "app/cli/Commands.h"
+#include "app/cli/PositiveNumber.h"
 #include "app/cli/TextTable.h"
 #include "core/analysis/BroadEvaluation.h"
 #include "core/analysis/SessionOrientationEvaluation.h"
@@ -169,7 +170,7 @@ void addBenchmarkCommand(CLI::App& app, Runner& selected)
     broadCmd->add_option("FILES", broad->files, "BROAD trial files (.hdf5)")->required();
     broadCmd->add_option("--rate", broad->rateHz, "Resample to about this rate, Hz")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     broadCmd
         ->add_option("--estimator", broad->estimators,
                      "Estimator ids, comma-separated (default: all)")

@@ -1,4 +1,5 @@
 #include "app/cli/Commands.h"
+#include "app/cli/PositiveNumber.h"
 #include "app/cli/TextTable.h"
 #include "core/Error.h"
 #include "core/calibration/CalibrationEstimator.h"
@@ -82,10 +83,10 @@ void addCalibrateCommand(CLI::App& app, Runner& selected)
         ->required();
     calibrateCmd->add_option("--rate", calibrate->rateHz, "Sampling rate, Hz")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     calibrateCmd->add_option("--min-still", calibrate->minStillS, "Shortest still pose, s")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     calibrateCmd->add_flag("--json", calibrate->json, "Print a JSON object (docs/cli.md)");
     calibrateCmd->callback(
         [calibrate, &selected] { selected = [calibrate] { return runCalibrate(*calibrate); }; });

@@ -1,4 +1,5 @@
 #include "app/cli/Commands.h"
+#include "app/cli/PositiveNumber.h"
 #include "app/cli/TextTable.h"
 #include "core/Error.h"
 #include "core/analysis/DriftAnalysis.h"
@@ -83,10 +84,10 @@ void addDriftCommand(CLI::App& app, Runner& selected)
                          "Node calibration file (default: factory sensitivities)");
     driftCmd->add_option("--rate", drift->rateHz, "Sampling rate, Hz")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     driftCmd->add_option("--window", drift->windowS, "First/last window compared, s")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     driftCmd->add_flag("--json", drift->json, "Print a JSON object (docs/cli.md)");
     driftCmd->callback([drift, &selected] { selected = [drift] { return runDrift(*drift); }; });
 }

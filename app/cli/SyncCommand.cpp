@@ -1,4 +1,5 @@
 #include "app/cli/Commands.h"
+#include "app/cli/SaveOrHint.h"
 #include "app/cli/TextTable.h"
 #include "core/Error.h"
 #include "core/pipeline/ProcessedSession.h"
@@ -31,7 +32,7 @@ int runSync(const SyncOptions& options)
     std::string savedTo;
     if (!options.noSave) {
         const auto file = SyncReport::pathIn(session.folder());
-        report.save(file);
+        saveOrHint([&] { report.save(file); });
         savedTo = file.generic_string();
     }
 

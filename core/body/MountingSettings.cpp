@@ -1,6 +1,7 @@
 #include "core/body/MountingSettings.h"
 
 #include "core/Error.h"
+#include "core/io/JsonInteger.h"
 #include "core/io/VersionedJsonFile.h"
 #include "core/session/ProcessingFolder.h"
 
@@ -54,7 +55,7 @@ MountingSettings MountingSettings::fromJson(const nlohmann::json& nodes,
         c.rollDeg = n.value("roll_deg", 0.0);
         c.pitchDeg = n.value("pitch_deg", 0.0);
         c.yawDeg = n.value("yaw_deg", 0.0);
-        const int id = n.at("id").get<int>();
+        const int id = jsonInteger<int>(n.at("id"), "a node's id", file);
         if (!std::isfinite(c.rollDeg) || !std::isfinite(c.pitchDeg) || !std::isfinite(c.yawDeg) ||
             std::abs(c.rollDeg) > 180.0 || std::abs(c.pitchDeg) > 180.0 ||
             std::abs(c.yawDeg) > 180.0) {

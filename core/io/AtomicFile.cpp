@@ -3,6 +3,7 @@
 #include "core/Error.h"
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <fcntl.h>
 #include <random>
@@ -30,6 +31,29 @@ void replace(const std::filesystem::path& temporary, const std::filesystem::path
     if (dirFd >= 0) {
         ::fsync(dirFd); // makes the rename durable; failure here leaves a complete file anyway
         ::close(dirFd);
+    }
+}
+
+/// Removes temporaries of earlier saves of `target` that a killed process left behind. Only
+/// those unwritten for 10 minutes: a save in progress elsewhere (a long video export among
+/// them) keeps writing to its own, and a save takes well under that.
+void removeStaleTemporaries(const std::filesystem::path& target)
+{
+    constexpr auto kStaleAfter = std::chrono::minutes(10);
+    std::string prefix("."); // piece by piece, as in temporaryFor (GCC 12's -Wrestrict)
+    prefix.append(target.filename().string()).append(".tmp-");
+    const std::filesystem::path folder =
+        target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+    std::error_code ec;
+    const auto now = std::filesystem::file_time_type::clock::now();
+    for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end;
+         it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        std::error_code entryEc;
+        if (name.rfind(prefix, 0) == 0 && it->is_regular_file(entryEc) &&
+            now - it->last_write_time(entryEc) > kStaleAfter && !entryEc) {
+            std::filesystem::remove(it->path(), entryEc); // best effort: the save itself is done
+        }
     }
 }
 
@@ -71,7 +95,7 @@ void AtomicFile::write(const std::filesystem::path& target, std::string_view con
             continue;
         }
         if (n <= 0) {
-            const int err = errno;
+            const int err = n == 0 ? EIO : errno; // write() returning 0 sets no errno
             ::close(fd);
             ::unlink(temp.c_str());
             fail("cannot write the file", target, err);
@@ -85,6 +109,7 @@ void AtomicFile::write(const std::filesystem::path& target, std::string_view con
         fail("cannot flush the file to disk", target, err);
     }
     replace(temp, target);
+    removeStaleTemporaries(target);
 }
 
 void AtomicFile::commit(const std::filesystem::path& temporary, const std::filesystem::path& target)
@@ -100,6 +125,7 @@ void AtomicFile::commit(const std::filesystem::path& temporary, const std::files
     }
     ::close(fd);
     replace(temporary, target);
+    removeStaleTemporaries(target);
 }
 
 } // namespace inertialab

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <hdf5.h>
 #include <string>
+#include <string_view>
+#include <type_traits>
 
 namespace inertialab {
 namespace {
@@ -92,10 +94,34 @@ BroadTrial BroadTrial::load(const std::filesystem::path& file)
     if (!h5.ok()) {
         throw FormatError("is not an HDF5 file.", file);
     }
+    return read(h5.get(), file);
+}
+
+BroadTrial BroadTrial::fromImage(std::string_view bytes, const std::filesystem::path& file)
+{
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    // HDF5's core driver opens a copy of the image (H5Pset_file_image copies it); the cast
+    // only satisfies its non-const parameter.
+    const Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    if (!access.ok() || H5Pset_fapl_core(access.get(), 64 * 1024, 0) < 0 ||
+        H5Pset_file_image(access.get(), const_cast<char*>(bytes.data()), bytes.size()) < 0) {
+        throw FormatError("could not be opened in memory.", file);
+    }
+    const Handle h5(H5Fopen(file.c_str(), H5F_ACC_RDONLY, access.get()), H5Fclose);
+    if (!h5.ok()) {
+        throw FormatError("is not an HDF5 file.", file);
+    }
+    return read(h5.get(), file);
+}
+
+static_assert(std::is_same_v<hid_t, std::int64_t>, "BroadTrial.h passes hid_t as int64_t");
+
+BroadTrial BroadTrial::read(std::int64_t h5File, const std::filesystem::path& file)
+{
     BroadTrial t;
     t.file = file;
     {
-        const Handle attr(H5Aopen_by_name(h5.get(), "/", "sampling_rate", H5P_DEFAULT, H5P_DEFAULT),
+        const Handle attr(H5Aopen_by_name(h5File, "/", "sampling_rate", H5P_DEFAULT, H5P_DEFAULT),
                           H5Aclose);
         if (!attr.ok()) {
             throw FormatError("has no attribute \"sampling_rate\".", file);
@@ -114,7 +140,7 @@ BroadTrial BroadTrial::load(const std::filesystem::path& file)
         }
     }
     hsize_t n = 0;
-    t.gyr = vectors(readRows<double>(h5.get(), "imu_gyr", 3, H5T_NATIVE_DOUBLE, file, n));
+    t.gyr = vectors(readRows<double>(h5File, "imu_gyr", 3, H5T_NATIVE_DOUBLE, file, n));
     const hsize_t samples = n;
     auto sameLength = [&](const char* name) {
         if (n != samples) {
@@ -123,13 +149,13 @@ BroadTrial BroadTrial::load(const std::filesystem::path& file)
                               file);
         }
     };
-    t.acc = vectors(readRows<double>(h5.get(), "imu_acc", 3, H5T_NATIVE_DOUBLE, file, n));
+    t.acc = vectors(readRows<double>(h5File, "imu_acc", 3, H5T_NATIVE_DOUBLE, file, n));
     sameLength("imu_acc");
     const std::vector<double> quat =
-        readRows<double>(h5.get(), "opt_quat", 4, H5T_NATIVE_DOUBLE, file, n);
+        readRows<double>(h5File, "opt_quat", 4, H5T_NATIVE_DOUBLE, file, n);
     sameLength("opt_quat");
     const std::vector<std::int8_t> movement =
-        readRows<std::int8_t>(h5.get(), "movement", 1, H5T_NATIVE_INT8, file, n);
+        readRows<std::int8_t>(h5File, "movement", 1, H5T_NATIVE_INT8, file, n);
     sameLength("movement");
 
     t.reference.resize(t.gyr.size(), Eigen::Quaterniond::Identity());

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <filesystem>
+#include <string_view>
 #include <vector>
 
 namespace inertialab {
@@ -30,6 +31,13 @@ struct BroadTrial {
     /// Throws FormatError naming the file and the dataset or attribute that is missing, of the
     /// wrong shape, outside the limits above, or whose length differs from `imu_gyr`'s.
     static BroadTrial load(const std::filesystem::path& file);
+    /// The same from a file's bytes in memory (the fuzzing harness's way in); `file` only
+    /// names it in errors.
+    static BroadTrial fromImage(std::string_view bytes, const std::filesystem::path& file);
+
+private:
+    /// Reads an open HDF5 file (an hid_t, kept out of this header).
+    static BroadTrial read(std::int64_t h5File, const std::filesystem::path& file);
 };
 
 } // namespace inertialab

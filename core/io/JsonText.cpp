@@ -30,6 +30,14 @@ nlohmann::json JsonText::parse(std::string_view text, const std::filesystem::pat
         }
         throw FormatError("the file is not valid JSON (" + detail + ").", file, line,
                           Error::Where::Line);
+    } catch (const nlohmann::json::exception& e) {
+        // A number beyond a double (1e400) throws out_of_range with no position.
+        std::string detail = e.what();
+        const std::size_t bracket = detail.find("] ");
+        if (bracket != std::string::npos) {
+            detail = detail.substr(bracket + 2);
+        }
+        throw FormatError("the file cannot be read as JSON (" + detail + ").", file);
     }
 }
 

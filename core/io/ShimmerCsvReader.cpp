@@ -26,6 +26,23 @@ std::string lowerTrimmed(std::string_view s)
     return out;
 }
 
+/// The line's comma-separated names, each without case or surrounding spaces, joined by
+/// commas: " Timestamp , accel_x" is "timestamp,accel_x".
+std::string normalizedNames(std::string_view line)
+{
+    std::string out;
+    for (std::size_t begin = 0;;) {
+        const std::size_t comma = line.find(',', begin);
+        out += lowerTrimmed(
+            line.substr(begin, comma == std::string_view::npos ? comma : comma - begin));
+        if (comma == std::string_view::npos) {
+            return out;
+        }
+        out += ',';
+        begin = comma + 1;
+    }
+}
+
 std::size_t countFields(std::string_view line)
 {
     return static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
@@ -67,7 +84,7 @@ std::string ShimmerCsvReader::header()
 
 int ShimmerCsvReader::score(const std::filesystem::path& file, std::string_view head) const
 {
-    const std::string firstLine = lowerTrimmed(head.substr(0, head.find('\n')));
+    const std::string firstLine = normalizedNames(head.substr(0, head.find('\n')));
     if (firstLine.rfind("timestamp,accel_x", 0) == 0) {
         return 100;
     }
@@ -97,7 +114,7 @@ RawStream ShimmerCsvReader::parse(std::string_view text, const std::filesystem::
                               "' followed by one line per sample.",
                           file, 1, Error::Where::Line);
     }
-    if (lowerTrimmed(cursor.line()) != header()) {
+    if (normalizedNames(cursor.line()) != header()) {
         // Compare column by column so the message names what is wrong.
         std::string headerText(cursor.line());
         throw FormatError("expected the header '" + header() + "' but found " +

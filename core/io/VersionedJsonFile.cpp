@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/io/AtomicFile.h"
+#include "core/io/JsonInteger.h"
 #include "core/io/JsonText.h"
 #include "core/session/ProcessingFolder.h"
 
@@ -17,7 +18,8 @@ void VersionedJsonFile::save(const std::filesystem::path& file, int schemaVersio
     std::filesystem::create_directories(file.parent_path(), ec);
     if (ec) {
         throw Error("cannot create the folder " + file.parent_path().string() + ": " +
-                    ec.message() + ".");
+                        ec.message() + ".",
+                    file);
     }
     nlohmann::json out = fields;
     out["schema_version"] = schemaVersion;
@@ -33,7 +35,7 @@ bool VersionedJsonFile::load(const std::filesystem::path& file, int schemaVersio
     }
     const nlohmann::json j = JsonText::load(file);
     try {
-        if (j.at("schema_version").get<int>() != schemaVersion) {
+        if (jsonInteger<int>(j.at("schema_version"), "schema_version", file) != schemaVersion) {
             throw FormatError("schema_version " + j.at("schema_version").dump() +
                                   " is not one this version reads (expected " +
                                   std::to_string(schemaVersion) + ").",

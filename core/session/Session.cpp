@@ -47,6 +47,13 @@ std::filesystem::path Session::resolve(const std::filesystem::path& relative) co
     std::filesystem::path joined = folder_ / relative;
     std::error_code ec;
     const std::filesystem::path real = std::filesystem::weakly_canonical(joined, ec);
+    if (ec) {
+        // A link to itself, or a loop of links, cannot be resolved at all (ELOOP): say so
+        // rather than that it leads outside.
+        throw SessionError("'" + relative.generic_string() + "' cannot be followed (" +
+                               ec.message() + "); if it is a link, it may lead to itself.",
+                           manifestFile);
+    }
     const std::filesystem::path root = std::filesystem::weakly_canonical(folder_, ec);
     const auto mismatch = std::mismatch(root.begin(), root.end(), real.begin(), real.end());
     if (mismatch.first != root.end()) {

@@ -1,6 +1,7 @@
 #include "core/simulate/GroundTruth.h"
 
 #include "core/Error.h"
+#include "core/io/JsonInteger.h"
 #include "core/io/JsonText.h"
 #include "core/io/TextFile.h"
 
@@ -94,7 +95,7 @@ GroundTruth GroundTruth::load(const std::filesystem::path& sessionFolder)
     const nlohmann::json j = JsonText::load(jsonFile);
     std::size_t expectedFrames = 0;
     try {
-        expectedFrames = j.at("frames").get<std::size_t>();
+        expectedFrames = jsonInteger<std::size_t>(j.at("frames"), "frames", jsonFile);
         truth.rateHz_ = j.at("rate_hz").get<double>();
         if (!(truth.rateHz_ > 0.0) || !std::isfinite(truth.rateHz_)) {
             throw FormatError("rate_hz should be a positive number of frames per second.",
@@ -102,7 +103,7 @@ GroundTruth GroundTruth::load(const std::filesystem::path& sessionFolder)
         }
         for (const nlohmann::json& n : j.at("nodes")) {
             GroundTruthNode node;
-            node.id = n.at("id").get<int>();
+            node.id = jsonInteger<int>(n.at("id"), "a node's id", jsonFile);
             const auto location = bodyLocationFromKey(n.at("location").get<std::string>());
             const auto segment = segmentFromKey(n.at("segment").get<std::string>());
             if (!location || !segment) {

@@ -291,6 +291,49 @@ void alignBySharedClock(const NodeWork& ref, NodeWork& node, std::int64_t refSta
     }
 }
 
+/// A node whose aligned first motion start is over half a counter wrap from the reference's.
+struct FarFirstStart {
+    std::size_t node;
+    double apartS;       ///< the reference's first start minus the node's, after alignment
+    std::size_t warning; ///< index of the node's warning about it
+};
+
+/// When most other nodes' first motion starts lie alike far from the reference's (within
+/// 0.5 s of one another), the reference is the odd one out: it most likely lost whole counter
+/// wraps of samples, which its 16-bit time stamps cannot show. Then one warning on the
+/// reference says so, instead of one on each other node blaming that node.
+void blameTheReferenceForAlikeFarStarts(const std::vector<FarFirstStart>& far,
+                                        const std::vector<SyncInput>& inputs, std::size_t refIndex,
+                                        SyncReport& report)
+{
+    const std::size_t others = inputs.size() - 1;
+    if (far.size() < 2 || 2 * far.size() <= others) {
+        return;
+    }
+    std::vector<double> apart;
+    for (const FarFirstStart& f : far) {
+        apart.push_back(f.apartS);
+    }
+    std::sort(apart.begin(), apart.end());
+    const double median = apart[apart.size() / 2];
+    constexpr double kAlikeS = 0.5;
+    if (apart.back() - apart.front() > 2 * kAlikeS || std::abs(apart.back() - median) > kAlikeS ||
+        std::abs(apart.front() - median) > kAlikeS) {
+        return;
+    }
+    for (const FarFirstStart& f : far) {
+        auto& warnings = report.nodes[f.node].warnings;
+        warnings.erase(warnings.begin() + static_cast<std::ptrdiff_t>(f.warning));
+    }
+    report.nodes[refIndex].warnings.push_back(
+        "the first motion starts of " + std::to_string(far.size()) + " of the other " +
+        std::to_string(others) + " nodes all lie about " + seconds(std::abs(median)) +
+        " from its own, more than half the 2 s counter wrap: this node most likely lost about " +
+        seconds(std::abs(median)) +
+        " of samples, whole counter wraps that its time stamps cannot show. Each node is aligned "
+        "by its motion starts instead; check it in the plots.");
+}
+
 } // namespace
 
 std::vector<SyncInput> SessionSynchronizer::inputsOf(const Session& session)
@@ -442,6 +485,8 @@ SynchronizedSession SessionSynchronizer::run(std::vector<SyncInput> inputs,
     out.report.nodes[refIndex].eventsMatched = ref.events.size();
     out.report.nodes[refIndex].eventsCompared = ref.events.size();
 
+    std::vector<FarFirstStart> farFirstStarts;
+
     for (std::size_t i = 0; i < inputs.size(); ++i) {
         if (i == refIndex) {
             continue;
@@ -586,6 +631,7 @@ SynchronizedSession SessionSynchronizer::run(std::vector<SyncInput> inputs,
                     (static_cast<double>(ref.events[0].sample) -
                      static_cast<double>(node.events[0].sample) - static_cast<double>(best.delay)) /
                     rateHz_;
+                farFirstStarts.push_back({i, apart, r.warnings.size()});
                 r.warnings.push_back(
                     "the first motion starts are " + seconds(std::abs(apart)) +
                     " apart, more than half the 2 s counter wrap: the wrap nearest them would be " +
@@ -718,6 +764,8 @@ SynchronizedSession SessionSynchronizer::run(std::vector<SyncInput> inputs,
             }
         }
     }
+
+    blameTheReferenceForAlikeFarStarts(farFirstStarts, inputs, refIndex, out.report);
 
     // Delays after the node that started first; the range every node covers.
     std::int64_t first = 0;

@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/io/AtomicFile.h"
+#include "core/io/JsonInteger.h"
 #include "core/io/JsonText.h"
 #include "core/session/ProcessingFolder.h"
 
@@ -97,21 +98,32 @@ nlohmann::json SyncReport::toJson() const
             {"nodes", nodesJson}};
 }
 
+namespace {
+
+/// fromJson knows no file: load() names it.
+template <typename T> T whole(const nlohmann::json& value, const std::string& what)
+{
+    return jsonInteger<T>(value, what, {});
+}
+
+} // namespace
+
 SyncReport SyncReport::fromJson(const nlohmann::json& json)
 {
     try {
         SyncReport r;
-        if (json.at("schema").get<int>() != 1) {
-            throw Error("the synchronization report has schema " +
-                        std::to_string(json.at("schema").get<int>()) + ", expected 1.");
+        if (whole<int>(json.at("schema"), "schema") != 1) {
+            throw Error("the synchronization report has schema " + json.at("schema").dump() +
+                        ", expected 1.");
         }
-        r.referenceId = json.at("reference_id").get<int>();
+        r.referenceId = whole<int>(json.at("reference_id"), "reference_id");
         r.rateHz = json.at("rate_hz").get<double>();
-        r.commonBeginSample = json.at("common_begin_sample").get<std::int64_t>();
-        r.commonEndSample = json.at("common_end_sample").get<std::int64_t>();
+        r.commonBeginSample =
+            whole<std::int64_t>(json.at("common_begin_sample"), "common_begin_sample");
+        r.commonEndSample = whole<std::int64_t>(json.at("common_end_sample"), "common_end_sample");
         for (const nlohmann::json& j : json.at("nodes")) {
             NodeSyncReport n;
-            n.id = j.at("id").get<int>();
+            n.id = whole<int>(j.at("id"), "a node's id");
             const auto location = bodyLocationFromKey(j.at("location").get<std::string>());
             if (!location) {
                 throw Error("unknown location \"" + j.at("location").get<std::string>() + "\".");
@@ -124,27 +136,30 @@ SyncReport SyncReport::fromJson(const nlohmann::json& json)
                        : method == "shared_clock" ? SyncMethod::SharedClock
                        : method == "unverified"   ? SyncMethod::Unverified
                                                   : SyncMethod::Timestamps;
-            n.delaySamples = j.at("delay_samples").get<std::int64_t>();
+            n.delaySamples = whole<std::int64_t>(j.at("delay_samples"), "delay_samples");
             n.delayMs = j.at("delay_ms").get<double>();
             n.moves = !j.at("motion_start_sample").is_null();
-            n.motionStartSample = n.moves ? j.at("motion_start_sample").get<std::size_t>() : 0;
+            n.motionStartSample =
+                n.moves ? whole<std::size_t>(j.at("motion_start_sample"), "motion_start_sample")
+                        : 0;
             n.confidence = j.at("confidence").get<double>();
-            n.eventsMatched = j.at("events_matched").get<std::size_t>();
-            n.eventsCompared = j.at("events_compared").get<std::size_t>();
+            n.eventsMatched = whole<std::size_t>(j.at("events_matched"), "events_matched");
+            n.eventsCompared = whole<std::size_t>(j.at("events_compared"), "events_compared");
             for (const nlohmann::json& g : j.at("gaps")) {
-                n.gaps.push_back({g.at("after_sample").get<std::size_t>(),
-                                  g.at("missing_samples").get<std::int64_t>(), 0});
+                n.gaps.push_back(
+                    {whole<std::size_t>(g.at("after_sample"), "a gap's after_sample"),
+                     whole<std::int64_t>(g.at("missing_samples"), "a gap's missing_samples"), 0});
             }
-            n.bridgedSamples = j.at("bridged_samples").get<std::size_t>();
+            n.bridgedSamples = whole<std::size_t>(j.at("bridged_samples"), "bridged_samples");
             if (!j.at("clock_ppm").is_null()) {
                 n.clockPpm = j.at("clock_ppm").get<double>();
             }
             n.resampled = j.at("resampled").get<bool>();
             const nlohmann::json& z = j.at("zero_error");
-            n.zeroError.windowBegin = z.at("window").at(0).get<std::size_t>();
-            n.zeroError.windowEnd = z.at("window").at(1).get<std::size_t>();
-            n.zeroError.checkBegin = z.at("check").at(0).get<std::size_t>();
-            n.zeroError.checkEnd = z.at("check").at(1).get<std::size_t>();
+            n.zeroError.windowBegin = whole<std::size_t>(z.at("window").at(0), "window");
+            n.zeroError.windowEnd = whole<std::size_t>(z.at("window").at(1), "window");
+            n.zeroError.checkBegin = whole<std::size_t>(z.at("check").at(0), "check");
+            n.zeroError.checkEnd = whole<std::size_t>(z.at("check").at(1), "check");
             n.zeroError.offset = radS(z.at("offset_deg_s"));
             n.zeroError.before = radS(z.at("before_deg_s"));
             n.zeroError.after = radS(z.at("after_deg_s"));

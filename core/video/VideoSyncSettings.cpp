@@ -1,6 +1,7 @@
 #include "core/video/VideoSyncSettings.h"
 
 #include "core/Error.h"
+#include "core/io/JsonInteger.h"
 #include "core/io/VersionedJsonFile.h"
 #include "core/session/ProcessingFolder.h"
 
@@ -45,7 +46,8 @@ VideoSyncSettings VideoSyncSettings::fromJson(const nlohmann::json& videos,
     VideoSyncSettings s;
     for (const nlohmann::json& v : videos) {
         const std::string name = v.at("file").get<std::string>();
-        if (!s.offsets.emplace(name, v.at("offset_ns").get<TimeNs>()).second) {
+        const auto offset = jsonInteger<TimeNs>(v.at("offset_ns"), name + "'s offset_ns", file);
+        if (!s.offsets.emplace(name, offset).second) {
             throw FormatError("the video " + name + " is listed twice.", file);
         }
     }

@@ -218,6 +218,9 @@ private slots:
         QTest::newRow("unknown command") << QStringList{"inspekt"} << "inspekt";
         QTest::newRow("out of range")
             << QStringList{"near-falls", "x", "--alpha-factor", "500"} << "500";
+        // It printed the largest double as the limit, all 309 digits.
+        QTest::newRow("not positive") << QStringList{"drift", "x", "--window", "-1"}
+                                      << "--window: expected a number greater than 0, not -1";
     }
     void usageErrorsExitTwoWithTheErrorFormat()
     {
@@ -229,6 +232,7 @@ private slots:
         const QString err = QString::fromUtf8(r.err);
         QVERIFY2(err.startsWith("error: ") && err.contains(phrase), r.err.constData());
         QVERIFY(err.contains("--help"));
+        QVERIFY2(err.size() < 300, r.err.constData());
         const Run help = cli({"inspect", "--help"});
         QCOMPARE(help.exitCode, 0);
         QVERIFY(help.out.contains("SESSION"));
@@ -400,6 +404,35 @@ private slots:
         const Run bad = cli({"annotations", other, "--export", dir.filePath("x.txt")});
         QVERIFY(bad.exitCode != 0);
         QVERIFY2(bad.err.contains(".eaf (ELAN), .csv and .json"), bad.err.constData());
+
+        // Issue 22: a vocabulary without the ADL labels said neither which file nor what to do.
+        QFile saved(session + "/processing/annotations.json");
+        QVERIFY(saved.open(QIODevice::ReadOnly));
+        QJsonObject file = QJsonDocument::fromJson(saved.readAll()).object();
+        saved.close();
+        QJsonArray kept;
+        for (const auto& v : file["vocabulary"].toArray()) {
+            if (!v.toObject()["value"].toString().startsWith("ADL")) {
+                kept.append(v);
+            }
+        }
+        QJsonArray unlabelled;
+        for (const auto& a : file["annotations"].toArray()) {
+            if (!a.toObject()["label"].toString().startsWith("ADL")) {
+                unlabelled.append(a);
+            }
+        }
+        file["vocabulary"] = kept;
+        file["annotations"] = unlabelled;
+        QVERIFY(saved.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        saved.write(QJsonDocument(file).toJson());
+        saved.close();
+        const Run noAdl = cli({"annotations", session, "--propose", "repetitions"});
+        QVERIFY(noAdl.exitCode != 0);
+        QVERIFY2(noAdl.err.contains("processing/annotations.json: the vocabulary has no label "
+                                    "\"ADL 5\"") &&
+                     noAdl.err.contains("to its \"vocabulary\" list"),
+                 noAdl.err.constData());
     }
 
     void syncNamesANodeThatNeverMoves()

@@ -6,6 +6,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <chrono>
 #include <fstream>
 #include <sys/stat.h>
 
@@ -28,6 +29,27 @@ private slots:
         }
         QCOMPARE(entries, 1);
     }
+    void staleTemporariesOfAKilledSaveAreRemoved()
+    {
+        // Issue 22: a save killed between write and rename left .annotations.json.tmp-* for
+        // good. The next save removes those unwritten for 10 minutes, and no others: a fresh
+        // one may be another process's save in progress.
+        QTemporaryDir dir;
+        const std::filesystem::path folder = dir.path().toStdString();
+        const auto old = std::filesystem::file_time_type::clock::now() - std::chrono::hours(1);
+        for (const char* name :
+             {".annotations.json.tmp-1", ".annotations.json.tmp-2", ".mounting.json.tmp-3"}) {
+            std::ofstream(folder / name) << "{\"half\": ";
+        }
+        std::filesystem::last_write_time(folder / ".annotations.json.tmp-1", old);
+        std::filesystem::last_write_time(folder / ".mounting.json.tmp-3", old);
+        AtomicFile::write(folder / "annotations.json", "{}\n");
+        QVERIFY(!std::filesystem::exists(folder / ".annotations.json.tmp-1"));
+        QVERIFY(std::filesystem::exists(folder / ".annotations.json.tmp-2"));
+        QVERIFY(std::filesystem::exists(folder / ".mounting.json.tmp-3"));
+        QCOMPARE(TextFile::readAll(folder / "annotations.json"), std::string("{}\n"));
+    }
+
     void failsWithFileName()
     {
         try {

@@ -53,6 +53,12 @@ private slots:
         const RawStream s = ShimmerCsvReader::parse(
             "Timestamp,Accel_X,Accel_Y,Accel_Z,Gyro_X,Gyro_Y,Gyro_Z \n 1, 2,3,4,5,6,7\n", "n.csv");
         QCOMPARE(s.adc[0][0], std::uint16_t(2));
+        // Issue 22: spaces around each name were refused, though the docs say they are ignored.
+        const RawStream spaced = ShimmerCsvReader::parse(
+            " timestamp , accel_x ,accel_y, accel_z\t, gyro_x , gyro_y , gyro_z\n1,2,3,4,5,6,7\n",
+            "n.csv");
+        QCOMPARE(spaced.adc[0][0], std::uint16_t(2));
+        QCOMPARE(ShimmerCsvReader().score("n.txt", " timestamp , accel_x ,accel_y\n"), 100);
     }
 
     void aLastLineCutOffMidWriteIsLeftOut_data()

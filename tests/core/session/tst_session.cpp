@@ -196,6 +196,24 @@ private slots:
         }
     }
 
+    void aLinkToItselfIsNamedAsOne()
+    {
+        // Issue 22: it was said to lead outside the session folder.
+        QTemporaryDir dir;
+        test::TestSessionWriter::write(path(dir), 1, 2.0);
+        std::filesystem::remove(path(dir) / "nodes" / "node1.csv");
+        std::filesystem::create_symlink("node1.csv", path(dir) / "nodes" / "node1.csv");
+        try {
+            Session::open(path(dir));
+            QFAIL("expected a SessionError");
+        } catch (const SessionError& e) {
+            const QString what = QString::fromStdString(e.what());
+            QVERIFY2(what.contains("nodes/node1.csv' cannot be followed") &&
+                         what.contains("lead to itself") && !what.contains("outside"),
+                     qPrintable(what));
+        }
+    }
+
     void rejectsFolderWithoutManifest()
     {
         QTemporaryDir dir;

@@ -369,6 +369,55 @@ private slots:
         QVERIFY(warned);
     }
 
+    void tenSecondsTheReferenceLostAreBlamedOnIt()
+    {
+        // Issue 22: 10 s lost from the waist (the reference) are five whole counter wraps, so
+        // its time stamps cannot show them. Every other node then looked 10 s off, and each
+        // was warned about; the one warning belongs to the waist.
+        Simulated s = simulate(optionsFor(10, 3));
+        const auto waist = static_cast<std::size_t>(
+            std::find_if(s.inputs.begin(), s.inputs.end(),
+                         [](const SyncInput& in) { return in.location == BodyLocation::Waist; }) -
+            s.inputs.begin());
+        QVERIFY(waist < s.inputs.size());
+        CalibratedStream& w = s.inputs[waist].stream;
+        // Lost after its first motion start, as the demo session's node 6 did.
+        const auto onset = MotionOnsetDetector().find(w);
+        QVERIFY(onset.has_value());
+        const std::size_t kFrom = onset->sample + 1000;
+        constexpr std::size_t kLost = 500;
+        QVERIFY(w.size() > kFrom + 2 * kLost);
+        const TimeNs shift = w.time[kFrom + kLost] - w.time[kFrom];
+        for (std::size_t k = kFrom + kLost; k < w.size(); ++k) {
+            w.time[k] -= shift;
+        }
+        auto cut = [&](auto& v) {
+            v.erase(v.begin() + static_cast<std::ptrdiff_t>(kFrom),
+                    v.begin() + static_cast<std::ptrdiff_t>(kFrom + kLost));
+        };
+        cut(w.time);
+        cut(w.acc);
+        cut(w.gyr);
+        const SynchronizedSession out = SessionSynchronizer().run(std::move(s.inputs));
+        auto says = [](const NodeSyncReport& r, const char* text) {
+            return std::any_of(r.warnings.begin(), r.warnings.end(), [&](const std::string& w) {
+                return w.find(text) != std::string::npos;
+            });
+        };
+        QString all;
+        for (const std::string& line : out.report.warningLines()) {
+            all += QString::fromStdString(line) + "\n";
+        }
+        QVERIFY2(says(out.report.nodes[waist], "this node most likely lost about 10."),
+                 qPrintable(all));
+        for (std::size_t i = 0; i < out.report.nodes.size(); ++i) {
+            if (i != waist) {
+                QVERIFY2(!says(out.report.nodes[i], "more than half the 2 s counter wrap"),
+                         qPrintable(QString("node %1 is blamed").arg(out.report.nodes[i].id)));
+            }
+        }
+    }
+
     void aFirstStartTheWaistLacksDoesNotPickTheWrongWrap()
     {
         // CMU 115_06 (picking up a box): moving from standing into the clip's first pose turns
