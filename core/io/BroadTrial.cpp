@@ -35,6 +35,35 @@ private:
     herr_t (*close_)(hid_t);
 };
 
+/// Refuses a dataset whose stored bytes cannot hold the `values` it declares: libhdf5 1.10
+/// reads such a dataset past its buffers and crashes (found by tests/fuzz, docs/fuzzing.md).
+void requireStorage(hid_t file, hid_t set, const char* name, hsize_t values,
+                    const std::filesystem::path& path)
+{
+    const Handle type(H5Dget_type(set), H5Tclose);
+    const Handle creation(H5Dget_create_plist(set), H5Pclose);
+    if (!type.ok() || !creation.ok()) {
+        throw FormatError(std::string("dataset \"") + name + "\" cannot be read.", path);
+    }
+    const hsize_t needed = values * H5Tget_size(type.get());
+    const H5D_layout_t layout = H5Pget_layout(creation.get());
+    hsize_t fileSize = 0;
+    bool fits = H5Fget_filesize(file, &fileSize) >= 0;
+    if (fits && layout == H5D_CONTIGUOUS) {
+        const haddr_t offset = H5Dget_offset(set);
+        // Never written (HADDR_UNDEF) reads as the fill value, which is safe.
+        fits = offset == HADDR_UNDEF || (offset <= fileSize && needed <= fileSize - offset);
+    } else if (fits && layout == H5D_COMPACT) {
+        fits = H5Dget_storage_size(set) >= needed;
+    }
+    if (!fits) {
+        throw FormatError(std::string("dataset \"") + name + "\" declares " +
+                              std::to_string(values) +
+                              " values, more than the file stores: it is damaged.",
+                          path);
+    }
+}
+
 /// A dataset of `columns` values per row (1 for a vector), converted to T on reading.
 template <typename T>
 std::vector<T> readRows(hid_t file, const char* name, hsize_t columns, hid_t memType,
@@ -65,6 +94,7 @@ std::vector<T> readRows(hid_t file, const char* name, hsize_t columns, hid_t mem
                               " a trial can have (a day at 500 Hz).",
                           path);
     }
+    requireStorage(file, set.get(), name, rows * cols, path);
     std::vector<T> out(static_cast<std::size_t>(rows * cols));
     if (rows > 0 && H5Dread(set.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0) {
         throw FormatError(std::string("dataset \"") + name + "\" could not be read.", path);

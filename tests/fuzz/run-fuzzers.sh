@@ -22,21 +22,28 @@ run_one() {
   mkdir -p "$corpus" "$findings" "$(dirname "$log")"
   # -timeout: an input that takes over 10 s is a hang; -malloc_limit_mb: no input of a few KB
   # may ask for 512 MB at once; -rss_limit_mb: nor grow the process past 2 GB.
-  local malloc_limit=512 asan=${ASAN_OPTIONS:-}
+  local malloc_limit=512 asan=${ASAN_OPTIONS:-} more=()
   if [[ $h == broad_hdf5 ]]; then
     # libhdf5 sizes its buffers from the file's header and handles a failed malloc (a
     # petabyte asked for is an error, not a crash): let such a malloc fail as it does
-    # outside ASan, and watch the memory actually used instead.
+    # outside ASan, and watch the memory actually used instead. libhdf5 itself reads past
+    # its buffers on some broken headers (tests/fuzz/upstream/): in fork mode a crash is
+    # saved and the run goes on, so that the harness still covers BroadTrial.
     malloc_limit=2048
     asan=allocator_may_return_null=1${asan:+:$asan}
+    more=(-fork=1 -ignore_crashes=1 -ignore_ooms=0)
   fi
   ASAN_OPTIONS=$asan LSAN_OPTIONS=suppressions=$here/../lsan.supp "$build/tests/fuzz/fuzz_$h" "$corpus" "$here/corpus/$h" \
     -max_total_time="$seconds" -timeout=10 -malloc_limit_mb="$malloc_limit" -rss_limit_mb=2048 \
-    -print_final_stats=1 \
+    -print_final_stats=1 "${more[@]}" \
     -artifact_prefix="$findings/" >"$log" 2>&1 || true
   local runs rate found
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
+  if [[ -z $runs ]]; then # fork mode prints no final stats: its last status line
+    runs=$(sed -n 's/^#\([0-9]*\):.*/\1/p' "$log" | tail -1)
+    rate=$(sed -n 's/^#[0-9]*:.* exec\/s:* \([0-9]*\).*/\1/p' "$log" | tail -1)
+  fi
   found=$(find "$findings" -type f | wc -l)
   printf '%-20s %12s runs %8s/s  %s findings  (%s)\n' "$h" "${runs:-?}" "${rate:-?}" "$found" "$log"
 }
