@@ -8,12 +8,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <iomanip>
 #include <numbers>
 #include <set>
 #include <sstream>
 
 namespace inertialab {
 namespace {
+
+/// The longest run of missing samples bridged by interpolation (docs/session-format.md): a
+/// node off for a battery change; longer is not a dropout but two recordings or a reset clock.
+constexpr TimeNs kMaxBridgedGapNs = 3'600'000'000'000;
 
 constexpr double kWrapTicks = 65536.0;       ///< the 16-bit counter's period, ticks
 constexpr std::size_t kCandidateEvents = 10; ///< early motion starts that propose alignments
@@ -396,9 +401,22 @@ SynchronizedSession SessionSynchronizer::run(std::vector<SyncInput> inputs,
             throw SyncError("the node file has no samples.", in.file);
         }
         for (std::size_t k = 1; k < in.stream.size(); ++k) {
-            if (in.stream.time[k] < in.stream.time[k - 1]) {
+            const TimeNs step = in.stream.time[k] - in.stream.time[k - 1];
+            if (step < 0) {
                 throw SyncError("the time stamps go backwards at this sample.", in.file,
                                 static_cast<std::int64_t>(k), Error::Where::Sample);
+            }
+            // Checked before the gap is bridged: a 3-day jump took 974 MB of interpolated
+            // samples, 9.5 years more than there is.
+            if (step > kMaxBridgedGapNs) {
+                std::ostringstream o;
+                o << "the time stamps jump " << std::fixed << std::setprecision(1)
+                  << static_cast<double>(step) / 3.6e12
+                  << " hours ahead at this sample; gaps of up to an hour are bridged, so this "
+                     "looks like two recordings in one file or a clock that was reset. Split "
+                     "the file at this sample.";
+                throw SyncError(o.str(), in.file, static_cast<std::int64_t>(k),
+                                Error::Where::Sample);
             }
         }
         const double step = medianStepNs(in.stream);

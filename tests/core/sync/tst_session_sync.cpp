@@ -369,6 +369,31 @@ private slots:
         QVERIFY(warned);
     }
 
+    void aJumpOfDaysIsRefusedBeforeItIsBridged()
+    {
+        // Issue 22: a Consensys file whose time stamps jumped 3 days took 974 MB of bridged
+        // samples; 9.5 years was std::bad_alloc. Half an hour is still a gap to bridge.
+        for (const double hours : {72.0, 0.5}) {
+            Simulated s = simulate(optionsFor(2, 11));
+            CalibratedStream& thigh = s.inputs[0].stream;
+            for (std::size_t k = 400; k < thigh.size(); ++k) {
+                thigh.time[k] += static_cast<TimeNs>(hours * 3.6e12);
+            }
+            try {
+                const SynchronizedSession out = SessionSynchronizer().run(std::move(s.inputs));
+                QCOMPARE(hours, 0.5);
+                QCOMPARE(out.report.nodes[0].gaps.size(), std::size_t(1));
+                QVERIFY(out.report.nodes[0].bridgedSamples >= 89'999);
+            } catch (const SyncError& e) {
+                QCOMPARE(hours, 72.0);
+                QCOMPARE(e.file(), std::filesystem::path("nodes/node1.csv"));
+                QCOMPARE(e.position(), std::int64_t(400));
+                QVERIFY2(QString::fromStdString(e.sentence()).contains("jump 72.0 hours"),
+                         e.what());
+            }
+        }
+    }
+
     void tenSecondsTheReferenceLostAreBlamedOnIt()
     {
         // Issue 22: 10 s lost from the waist (the reference) are five whole counter wraps, so
