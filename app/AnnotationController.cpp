@@ -73,16 +73,10 @@ void AnnotationController::close()
 {
     if (dirty_ && !saveNow() && !file_.empty()) {
         // Not lost: a copy where it can be written, named in the message.
-        recovery_ = std::filesystem::temp_directory_path() /
-                    ("inertialab-annotations-" +
-                     std::to_string(QDateTime::currentSecsSinceEpoch()) + ".json");
-        try {
-            AnnotationFile::save(set_, recovery_);
+        if (!keepRecoveryCopy().empty()) {
             emit message(tr("The annotations could not be saved in the session; they were "
                             "written to %1.")
                              .arg(QString::fromStdString(recovery_.string())));
-        } catch (const std::exception& e) {
-            emit message(tr("The annotations could not be saved: %1").arg(e.what()));
         }
     }
     autosave_.stop();
@@ -92,6 +86,22 @@ void AnnotationController::close()
     selected_.clear();
     markIn_.reset();
     emit changed();
+}
+
+std::filesystem::path AnnotationController::keepRecoveryCopy()
+{
+    if (recovery_.empty()) {
+        recovery_ = std::filesystem::temp_directory_path() /
+                    ("inertialab-annotations-" +
+                     std::to_string(QDateTime::currentSecsSinceEpoch()) + ".json");
+    }
+    try {
+        AnnotationFile::save(set_, recovery_);
+    } catch (const std::exception& e) {
+        emit message(tr("The annotations could not be saved: %1").arg(e.what()));
+        recovery_.clear();
+    }
+    return recovery_;
 }
 
 bool AnnotationController::saveNow()
@@ -115,10 +125,12 @@ bool AnnotationController::saveNow()
         }
         AnnotationFile::save(set_, file_);
     } catch (const std::exception& e) {
-        emit message(tr("The annotations were not saved: %1").arg(e.what()));
+        lastSaveError_ = QString::fromUtf8(e.what());
+        emit message(tr("The annotations were not saved: %1").arg(lastSaveError_));
         autosave_.start(5 * kAutosaveMs); // dirty_ stays: tried again
         return false;
     }
+    lastSaveError_.clear();
     dirty_ = false;
     emit saved(QString::fromStdString(file_.string()));
     return true;

@@ -51,6 +51,12 @@ public:
     /// Where the unsaved edits went when a save failed as the session closed (a copy in the
     /// temporary folder); empty otherwise.
     const std::filesystem::path& recoveryFile() const { return recovery_; }
+    /// Why the last save failed ("...: Read-only file system."); empty after a save worked.
+    const QString& lastSaveError() const { return lastSaveError_; }
+    /// Writes the set as it is to a copy in the temporary folder, where a session that cannot
+    /// be written to (read-only, a full disk) keeps the edits; the copy's path, or empty when
+    /// that failed too (message() says why).
+    std::filesystem::path keepRecoveryCopy();
 
     QString author() const { return author_; }
     void setAuthor(const QString& author);
@@ -113,6 +119,7 @@ private:
     bool dirty_ = false;
     bool unreadable_ = false; ///< the file on disk could not be read: keep it before saving
     std::filesystem::path recovery_;
+    QString lastSaveError_;
     QTimer autosave_;
     QString author_;
     std::string currentTier_ = "ADL";

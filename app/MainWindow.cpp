@@ -643,12 +643,22 @@ void MainWindow::updateTitle()
 void MainWindow::closeEvent(QCloseEvent* event)
 {
     while (!annotations_->flush()) {
-        const auto answer = QMessageBox::question(
-            this, tr("Annotations not saved"),
-            tr("The annotations could not be saved (%1). Try again, close without them, or "
-               "keep the window open?")
-                .arg(QString::fromStdString(annotations_->controller()->file().string())),
-            QMessageBox::Retry | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Retry);
+        // Nothing lost: a copy goes where it can be written before the user chooses, and the
+        // question says where (a read-only session or a full disk cannot take them).
+        AnnotationController* c = annotations_->controller();
+        const std::filesystem::path copy = c->keepRecoveryCopy();
+        QString text = tr("The annotations could not be saved: %1").arg(c->lastSaveError());
+        text += copy.empty()
+                    ? tr("\n\nNo copy could be written elsewhere either.")
+                    : tr("\n\nA copy of them is in %1.").arg(QString::fromStdString(copy.string()));
+        text += tr("\n\nTry again, close the window, or keep it open?");
+        QMessageBox box(QMessageBox::Warning, tr("Annotations not saved"), text,
+                        QMessageBox::Retry | QMessageBox::Discard | QMessageBox::Cancel, this);
+        box.setObjectName("annotationsNotSavedBox");
+        box.button(QMessageBox::Discard)
+            ->setText(copy.empty() ? tr("Close without them") : tr("Close, keeping the copy"));
+        box.setDefaultButton(QMessageBox::Retry);
+        const auto answer = static_cast<QMessageBox::StandardButton>(box.exec());
         if (answer == QMessageBox::Cancel) {
             event->ignore();
             return;

@@ -19,6 +19,7 @@
 #include "core/video/ClipMargins.h"
 #include "core/video/VideoReader.h"
 #include "tests/support/GuiTestMain.h"
+#include "tests/support/TestMount.h"
 #include "widgets/AnnotationEditDialog.h"
 #include "widgets/AnnotationPanel.h"
 #include "widgets/AnnotationTrack.h"
@@ -35,6 +36,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
+#include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
@@ -54,6 +56,7 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 using namespace inertialab;
 
@@ -327,6 +330,67 @@ private slots:
         showAndOpen(again, folder);
         QCOMPARE(controller(again)->set(), made);
         QCOMPARE(controller(again)->set().annotations().front().end, seconds(3.000000007));
+    }
+
+    void aReadOnlySessionOpensAndSaysItCannotSave()
+    {
+        // Issue 22: a session on a read-only disk (a DVD, a share mounted read-only) is
+        // reviewed as any other; an edit that cannot be saved says so where one looks, and
+        // closing puts the annotations where they can be written, named in the message.
+        const QString folder = copy("read-only");
+        const std::filesystem::path view = dir_.filePath("read-only-view").toStdString();
+        std::filesystem::create_directory(view);
+        QString why;
+        std::unique_ptr<test::TestMount> mount;
+        if (::geteuid() == 0) {
+            mount = test::TestMount::readOnlyView(folder.toStdString(), view, why);
+            if (!mount) {
+                QSKIP(qPrintable("root, but " + why));
+            }
+        } else {
+            QSKIP("needs root for a read-only bind mount (tst_faults covers permission bits)");
+        }
+        std::filesystem::path recovery;
+        {
+            const auto w = openWindow(QString::fromStdString(view.string()));
+            QVERIFY(w);
+            AnnotationController* c = controller(*w);
+            QVERIFY(c->create("reviewer C", {seconds(2.0), seconds(3.0)}).has_value());
+            AnnotationPanel* panel = w->findChild<AnnotationPanel*>();
+            QVERIFY(panel);
+            QTRY_VERIFY_WITH_TIMEOUT(panel->status()->text().contains("not saved"), 5000);
+            QVERIFY2(panel->status()->text().contains("Read-only file system"),
+                     qPrintable(panel->status()->text()));
+            if (const QByteArray shots = qgetenv("INERTIALAB_TEST_SHOTS"); !shots.isEmpty()) {
+                w->grab().save(QString::fromLocal8Bit(shots) + "/read-only-session.png");
+            }
+            // Closing asks, saying why and where the copy is; "close, keeping the copy".
+            QString asked;
+            QObject guard;
+            std::function<void(int)> answer = [&](int tries) {
+                auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+                if (box == nullptr || box->objectName() != "annotationsNotSavedBox") {
+                    if (tries < 100) {
+                        QTimer::singleShot(100, &guard, [&answer, tries] { answer(tries + 1); });
+                    }
+                    return;
+                }
+                asked = box->text();
+                box->button(QMessageBox::Discard)->click();
+            };
+            QTimer::singleShot(100, &guard, [&answer] { answer(0); });
+            w->close();
+            QVERIFY2(asked.contains("Read-only file system") &&
+                         asked.contains("A copy of them is in"),
+                     qPrintable(asked));
+            recovery = c->recoveryFile();
+            QVERIFY2(asked.contains(QString::fromStdString(recovery.string())), qPrintable(asked));
+        }
+        QVERIFY(!recovery.empty());
+        QVERIFY(std::filesystem::exists(recovery));
+        QCOMPARE(AnnotationFile::load(recovery).annotations().size(), std::size_t(1));
+        std::filesystem::remove(recovery);
+        QVERIFY(!std::filesystem::exists(AnnotationFile::pathIn(folder.toStdString())));
     }
 
     void editDialogChangesTierLabelAndText()

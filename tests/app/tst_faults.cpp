@@ -12,6 +12,7 @@
 #include "core/video/VideoSyncSettings.h"
 #include "tests/support/CountedVideo.h"
 #include "tests/support/ProcessRun.h"
+#include "tests/support/TestMount.h"
 
 #include <QCryptographicHash>
 #include <QTemporaryDir>
@@ -23,7 +24,6 @@
 #include <map>
 #include <memory>
 #include <random>
-#include <sys/mount.h>
 #include <unistd.h>
 
 using namespace inertialab;
@@ -68,47 +68,6 @@ std::vector<std::string> temporariesIn(const std::filesystem::path& folder)
     }
     return out;
 }
-
-/// A mount made for one test and detached when it ends.
-class TestMount {
-public:
-    /// A tmpfs of `bytes` at `at`; nullptr with the reason in `why` when this user cannot.
-    static std::unique_ptr<TestMount> smallDisk(const std::filesystem::path& at, std::size_t bytes,
-                                                QString& why)
-    {
-        const std::string options = "size=" + std::to_string(bytes);
-        if (::mount("tmpfs", at.c_str(), "tmpfs", 0, options.c_str()) != 0) {
-            why = QString("cannot mount a small tmpfs (%1)").arg(std::strerror(errno));
-            return nullptr;
-        }
-        return std::unique_ptr<TestMount>(new TestMount(at));
-    }
-    /// `source` seen read-only at `at`.
-    static std::unique_ptr<TestMount> readOnlyView(const std::filesystem::path& source,
-                                                   const std::filesystem::path& at, QString& why)
-    {
-        if (::mount(source.c_str(), at.c_str(), nullptr, MS_BIND, nullptr) != 0) {
-            why = QString("cannot bind-mount (%1)").arg(std::strerror(errno));
-            return nullptr;
-        }
-        auto view = std::unique_ptr<TestMount>(new TestMount(at));
-        if (::mount(nullptr, at.c_str(), nullptr, MS_BIND | MS_REMOUNT | MS_RDONLY, nullptr) != 0) {
-            why = QString("cannot make the bind mount read-only (%1)").arg(std::strerror(errno));
-            return nullptr;
-        }
-        return view;
-    }
-    ~TestMount() { ::umount2(at_.c_str(), MNT_DETACH); }
-    TestMount(const TestMount&) = delete;
-    TestMount& operator=(const TestMount&) = delete;
-
-private:
-    explicit TestMount(std::filesystem::path at)
-        : at_(std::move(at))
-    {
-    }
-    std::filesystem::path at_;
-};
 
 QString simulateTrial(const std::filesystem::path& folder)
 {
@@ -212,13 +171,13 @@ private slots:
         const auto before = digests(session);
 
         std::filesystem::path view = session;
-        std::unique_ptr<TestMount> mount;
+        std::unique_ptr<test::TestMount> mount;
         if (::geteuid() == 0) {
             // Root ignores permission bits: a read-only bind mount it cannot write through.
             view = path(dir, "read-only");
             std::filesystem::create_directory(view);
             QString why;
-            mount = TestMount::readOnlyView(session, view, why);
+            mount = test::TestMount::readOnlyView(session, view, why);
             if (!mount) {
                 QSKIP(qPrintable("root, but " + why));
             }
@@ -264,7 +223,7 @@ private slots:
         const std::filesystem::path disk = path(dir, "disk");
         std::filesystem::create_directory(disk);
         QString why;
-        const auto mount = TestMount::smallDisk(disk, 8u << 20, why);
+        const auto mount = test::TestMount::smallDisk(disk, 8u << 20, why);
         if (!mount) {
             QSKIP(qPrintable(why + "; run the suite as root for this test"));
         }
