@@ -27,6 +27,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <sys/stat.h>
 
 using namespace inertialab;
 
@@ -368,6 +369,37 @@ private slots:
         QCOMPARE(p.exitStatus(), QProcess::NormalExit);
         QCOMPARE(p.exitCode(), 130);
         QVERIFY(QDir(folder).entryList(QDir::Files | QDir::Hidden | QDir::System).isEmpty());
+    }
+
+    void aClipNeverLandsOnALabVideoAndAFifoVideoIsRefused()
+    {
+        // Issue 22: -o SESSION/videos/side.mp4 replaced the lab video; a FIFO as a video made
+        // export-clip wait for ever, deaf to SIGTERM, leaving a .tmp.
+        const std::filesystem::path side =
+            std::filesystem::path(session_.toStdString()) / "videos" / "side.mp4";
+        const auto sizeBefore = std::filesystem::file_size(side);
+        Run r = cli({"export-clip", session_, "--range", "5:6", "-o",
+                     QString::fromStdString(side.string())});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("side.mp4: is one of this command's inputs"), r.err.constData());
+        QCOMPARE(std::filesystem::file_size(side), sizeBefore);
+
+        QTemporaryDir copy;
+        const std::filesystem::path fifoSession = copy.filePath("s").toStdString();
+        std::filesystem::copy(session_.toStdString(), fifoSession,
+                              std::filesystem::copy_options::recursive);
+        const std::filesystem::path front = fifoSession / "videos" / "front.mp4";
+        std::filesystem::remove(front);
+        QCOMPARE(::mkfifo(front.c_str(), 0644), 0);
+        const QString out = copy.filePath("clip.mp4");
+        r = cli({"export-clip", QString::fromStdString(fifoSession.string()), "--range", "5:6",
+                 "-o", out});
+        QVERIFY(r.exitCode > 0); // -1 would be a timeout: it waited on the FIFO
+        QVERIFY2(r.err.contains("front.mp4") && r.err.contains("not a file"), r.err.constData());
+        QVERIFY(!QFile::exists(out));
+        QCOMPARE(
+            QDir(copy.path()).entryList({"*.tmp*", ".*tmp*"}, QDir::Files | QDir::Hidden).size(),
+            0);
     }
 
     void badRequestsAreSentences()
