@@ -132,8 +132,9 @@ BroadTrial BroadTrial::fromImage(std::string_view bytes, const std::filesystem::
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     // HDF5's core driver opens a copy of the image (H5Pset_file_image copies it); the cast
     // only satisfies its non-const parameter.
+    constexpr std::size_t kGrowBytes = std::size_t{64} * 1024; // unused: the image is only read
     const Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-    if (!access.ok() || H5Pset_fapl_core(access.get(), 64 * 1024, 0) < 0 ||
+    if (!access.ok() || H5Pset_fapl_core(access.get(), kGrowBytes, false) < 0 ||
         H5Pset_file_image(access.get(), const_cast<char*>(bytes.data()), bytes.size()) < 0) {
         throw FormatError("could not be opened in memory.", file);
     }

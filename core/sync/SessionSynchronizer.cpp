@@ -315,10 +315,9 @@ void blameTheReferenceForAlikeFarStarts(const std::vector<FarFirstStart>& far,
     if (far.size() < 2 || 2 * far.size() <= others) {
         return;
     }
-    std::vector<double> apart;
-    for (const FarFirstStart& f : far) {
-        apart.push_back(f.apartS);
-    }
+    std::vector<double> apart(far.size());
+    std::transform(far.begin(), far.end(), apart.begin(),
+                   [](const FarFirstStart& f) { return f.apartS; });
     std::sort(apart.begin(), apart.end());
     const double median = apart[apart.size() / 2];
     constexpr double kAlikeS = 0.5;

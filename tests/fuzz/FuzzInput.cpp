@@ -49,7 +49,7 @@ const std::filesystem::path& folder()
 std::filesystem::path writeInput(const std::uint8_t* data, std::size_t size,
                                  const std::string& name)
 {
-    const std::filesystem::path file = folder() / name;
+    std::filesystem::path file = folder() / name;
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
     out.close();
