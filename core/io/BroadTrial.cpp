@@ -127,24 +127,6 @@ BroadTrial BroadTrial::load(const std::filesystem::path& file)
     return read(h5.get(), file);
 }
 
-BroadTrial BroadTrial::fromImage(std::string_view bytes, const std::filesystem::path& file)
-{
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-    // HDF5's core driver opens a copy of the image (H5Pset_file_image copies it); the cast
-    // only satisfies its non-const parameter.
-    constexpr std::size_t kGrowBytes = std::size_t{64} * 1024; // unused: the image is only read
-    const Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-    if (!access.ok() || H5Pset_fapl_core(access.get(), kGrowBytes, false) < 0 ||
-        H5Pset_file_image(access.get(), const_cast<char*>(bytes.data()), bytes.size()) < 0) {
-        throw FormatError("could not be opened in memory.", file);
-    }
-    const Handle h5(H5Fopen(file.c_str(), H5F_ACC_RDONLY, access.get()), H5Fclose);
-    if (!h5.ok()) {
-        throw FormatError("is not an HDF5 file.", file);
-    }
-    return read(h5.get(), file);
-}
-
 static_assert(std::is_same_v<hid_t, std::int64_t>, "BroadTrial.h passes hid_t as int64_t");
 
 BroadTrial BroadTrial::read(std::int64_t h5File, const std::filesystem::path& file)

@@ -4,7 +4,6 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <filesystem>
-#include <string_view>
 #include <vector>
 
 namespace inertialab {
@@ -31,9 +30,6 @@ struct BroadTrial {
     /// Throws FormatError naming the file and the dataset or attribute that is missing, of the
     /// wrong shape, outside the limits above, or whose length differs from `imu_gyr`'s.
     static BroadTrial load(const std::filesystem::path& file);
-    /// The same from a file's bytes in memory (the fuzzing harness's way in); `file` only
-    /// names it in errors.
-    static BroadTrial fromImage(std::string_view bytes, const std::filesystem::path& file);
 
 private:
     /// Reads an open HDF5 file (an hid_t, kept out of this header).

@@ -25,5 +25,5 @@ endforeach()
 # libhdf5 handles a failed malloc of the sizes a broken header gives (run-fuzzers.sh).
 if(NOT INERTIALAB_FUZZ)
   set_tests_properties(fuzz_broad_hdf5 PROPERTIES ENVIRONMENT
-    "ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=1:abort_on_error=1")
+    "ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=2048:detect_leaks=1:abort_on_error=1")
 endif()

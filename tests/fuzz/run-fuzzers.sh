@@ -25,12 +25,13 @@ run_one() {
   local malloc_limit=512 asan=${ASAN_OPTIONS:-} more=()
   if [[ $h == broad_hdf5 ]]; then
     # libhdf5 sizes its buffers from the file's header and handles a failed malloc (a
-    # petabyte asked for is an error, not a crash): let such a malloc fail as it does
-    # outside ASan, and watch the memory actually used instead. libhdf5 itself reads past
+    # petabyte asked for is an error, not a crash): let a malloc over 2 GB fail, as it does
+    # without overcommit. With overcommit it succeeds and is never touched (51 MB peak in the
+    # release CLI); under ASan its shadow would be, and a 3 GB malloc became 2 GB of RSS. libhdf5 itself reads past
     # its buffers on some broken headers (tests/fuzz/upstream/): in fork mode a crash is
     # saved and the run goes on, so that the harness still covers BroadTrial.
     malloc_limit=2048
-    asan=allocator_may_return_null=1${asan:+:$asan}
+    asan=allocator_may_return_null=1:max_allocation_size_mb=2048${asan:+:$asan}
     more=(-fork=1 -ignore_crashes=1 -ignore_ooms=0)
   fi
   ASAN_OPTIONS=$asan LSAN_OPTIONS=suppressions=$here/../lsan.supp "$build/tests/fuzz/fuzz_$h" "$corpus" "$here/corpus/$h" \
