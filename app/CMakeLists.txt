@@ -8,6 +8,7 @@ add_executable(inertialab-cli
   cli/EvaluateCommand.cpp
   cli/InspectCommand.cpp
   cli/NearFallsCommand.cpp
+  cli/NewSessionCommand.cpp
   cli/SimulateCommand.cpp
   cli/SyncCommand.cpp
   cli/TextTable.cpp

@@ -34,7 +34,11 @@ add_library(inertialab_core STATIC
   io/ConsensysReader.cpp
   io/CounterClock.cpp
   io/JsonText.cpp
+  io/CsvLayout.cpp
+  io/GenericCsvReader.cpp
+  io/IsolatedCall.cpp
   io/ReaderRegistry.cpp
+  io/SegmentLengths.cpp
   io/ShimmerCsvReader.cpp
   io/ConsensysWriter.cpp
   io/ShimmerCsvWriter.cpp
@@ -44,6 +48,7 @@ add_library(inertialab_core STATIC
   session/AdlProtocol.cpp
   session/Session.cpp
   session/SessionManifest.cpp
+  session/SessionCreator.cpp
   calibration/CalibrationEstimator.cpp
   calibration/NodeCalibration.cpp
   calibration/StaticWindowFinder.cpp

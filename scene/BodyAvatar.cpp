@@ -71,7 +71,7 @@ void addCapsule(vtkAppendPolyData* append, const V& a, const V& b, double radius
 /// node boxes show on the surface.
 double limbRadius(Segment s)
 {
-    for (BodyLocation l : kAllBodyLocations) {
+    for (BodyLocation l : kThesisBodyLocations) {
         if (NodePlacement::segmentOf(l) == s) {
             return 0.85 * NodePlacement::surfaceDepth(l);
         }

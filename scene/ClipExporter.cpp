@@ -1,6 +1,7 @@
 #include "scene/ClipExporter.h"
 
 #include "core/Error.h"
+#include "core/body/NodePlacement.h"
 #include "core/video/VideoClock.h"
 #include "core/video/VideoReader.h"
 #include "core/video/VideoWriter.h"
@@ -38,13 +39,14 @@ void blit(YuvFrame& frame, const PixelRect& pane, const YuvFrame& picture)
                 pane.y + (pane.height - picture.height) / 2);
 }
 
-/// The node the plot strip shows: the trunk's (back), else the waist's, else the first.
+/// The node the plot strip shows: the trunk's (back or sternum), else the pelvis's, else the
+/// first.
 std::size_t plottedNode(const Session& session)
 {
     const auto& nodes = session.nodes();
-    for (BodyLocation wanted : {BodyLocation::Back, BodyLocation::Waist}) {
+    for (Segment wanted : {Segment::Trunk, Segment::Pelvis}) {
         for (std::size_t i = 0; i < nodes.size(); ++i) {
-            if (nodes[i].entry.location == wanted) {
+            if (NodePlacement::segmentOf(nodes[i].entry.location) == wanted) {
                 return i;
             }
         }

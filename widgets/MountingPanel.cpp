@@ -1,5 +1,7 @@
 #include "widgets/MountingPanel.h"
 
+#include "core/body/NodePlacement.h"
+
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QKeyEvent>
@@ -53,9 +55,11 @@ void MountingPanel::setNodes(const std::vector<NodeRow>& nodes)
     }
     byNode_.clear();
     std::vector<NodeRow> ordered = nodes;
-    // The back node first: its pitch against the spine is the correction the thesis needed.
-    std::stable_partition(ordered.begin(), ordered.end(),
-                          [](const NodeRow& n) { return n.location == BodyLocation::Back; });
+    // The trunk's node first: the back node's pitch against the spine is the correction the
+    // thesis needed.
+    std::stable_partition(ordered.begin(), ordered.end(), [](const NodeRow& n) {
+        return NodePlacement::segmentOf(n.location) == Segment::Trunk;
+    });
     const std::array<QString, 3> axes = {tr("roll"), tr("pitch"), tr("yaw")};
     int line = 0;
     for (const NodeRow& n : ordered) {

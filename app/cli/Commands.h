@@ -103,7 +103,25 @@ struct SimulateOptions {
     std::string trial;      ///< "", near-fall, fall, adl, standing
     std::string kind;       ///< "", trip, slip, misstep, lateral
     std::string format = "shimmer";
+    std::string locations = "thesis"; ///< thesis, lower-body or keys separated by commas
     double rateHz = 50.0;
+    bool json = false;
+};
+
+struct NewSessionOptions {
+    std::filesystem::path output;
+    std::vector<std::string> nodes;        ///< LOCATION=FILE
+    std::vector<std::string> calibrations; ///< LOCATION=FILE
+    std::vector<std::string> videos;       ///< VIEW=FILE
+    std::vector<std::string> lengths;      ///< KEY=CM, as session.json names them
+    std::filesystem::path csvLayout;       ///< a CsvLayout (JSON) for every generic CSV node
+    std::string subject;
+    double heightCm = 0.0; ///< 0: no height given
+    double rateHz = 0.0;   ///< 0: no rate given
+    int adl = 0;           ///< 0: not one of the thesis's ADLs
+    std::string description;
+    bool link = false;
+    bool copy = false;
     bool json = false;
 };
 
@@ -167,6 +185,7 @@ int runBenchmarkBroad(const BenchmarkBroadOptions& options);
 int runBenchmarkSessions(const BenchmarkSessionsOptions& options);
 int runEvaluate(const EvaluateOptions& options);
 int runSimulateDrift(const SimulateDriftOptions& options);
+int runNewSession(const NewSessionOptions& options);
 /// Only in builds with the GUI (it renders with VTK).
 int runRenderVideo(const RenderVideoOptions& options);
 int runExportClip(const ExportClipOptions& options);
@@ -178,6 +197,7 @@ void addCalibrateCommand(CLI::App& app, Runner& selected);
 void addDriftCommand(CLI::App& app, Runner& selected);
 void addSimulateCommand(CLI::App& app, Runner& selected);
 void addSimulateDriftCommand(CLI::App& app, Runner& selected);
+void addNewSessionCommand(CLI::App& app, Runner& selected);
 void addAnnotationsCommand(CLI::App& app, Runner& selected);
 void addNearFallsCommand(CLI::App& app, Runner& selected);
 void addSyncCommand(CLI::App& app, Runner& selected);

@@ -1,6 +1,7 @@
 #include "app/cli/Commands.h"
 #include "app/cli/TextTable.h"
 #include "core/Error.h"
+#include "core/body/NodePlacement.h"
 #include "core/io/NewFolder.h"
 #include "core/simulate/SessionSimulator.h"
 
@@ -8,6 +9,7 @@
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -31,6 +33,41 @@ std::vector<int> adlList(const std::string& text)
                     "'.");
     }
     return {adl};
+}
+
+/// "thesis", "lower-body" or location keys separated by commas; one node a segment.
+std::vector<BodyLocation> locationList(const std::string& text)
+{
+    if (text == "thesis") {
+        return {kThesisBodyLocations.begin(), kThesisBodyLocations.end()};
+    }
+    if (text == "lower-body") {
+        // The common clinical set-up of seven: sacrum, thighs, shanks and feet.
+        return {BodyLocation::Pelvis,    BodyLocation::RightThigh, BodyLocation::LeftThigh,
+                BodyLocation::RightCalf, BodyLocation::LeftCalf,   BodyLocation::RightFoot,
+                BodyLocation::LeftFoot};
+    }
+    std::vector<BodyLocation> out;
+    std::map<Segment, BodyLocation> driven;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t comma = std::min(text.find(',', start), text.size());
+        const std::string key = text.substr(start, comma - start);
+        const auto location = bodyLocationFromKey(key);
+        if (!location) {
+            throw Error("--locations names '" + key + "'; give thesis, lower-body or locations " +
+                        "separated by commas: " + allBodyLocationKeys() + ".");
+        }
+        const Segment segment = NodePlacement::segmentOf(*location);
+        if (const auto [at, isNew] = driven.emplace(segment, *location); !isNew) {
+            throw Error("--locations puts " + std::string(toKey(at->second)) + " and " + key +
+                        " on one segment (the " + std::string(toKey(segment)) +
+                        "); each segment takes one node.");
+        }
+        out.push_back(*location);
+        start = comma + 1;
+    }
+    return out;
 }
 
 } // namespace
@@ -68,6 +105,7 @@ int runSimulate(const SimulateOptions& options)
         o.nearFalls = options.nearFalls;
         o.falls = options.falls;
         o.rateHz = options.rateHz;
+        o.locations = locationList(options.locations);
         if (options.realistic) {
             o.makeRealistic();
         }
@@ -215,6 +253,11 @@ void addSimulateCommand(CLI::App& app, Runner& selected)
                      "consensys (Consensys exports, physical units, one shared clock)")
         ->capture_default_str()
         ->check(CLI::IsMember({"shimmer", "consensys"}));
+    simulateCmd
+        ->add_option("--locations", simulate->locations,
+                     "Where the nodes are: thesis (its ten), lower-body (sacrum, thighs, shanks, "
+                     "feet) or keys separated by commas")
+        ->capture_default_str();
     simulateCmd->add_option("--rate", simulate->rateHz, "Sampling rate, Hz")
         ->capture_default_str()
         ->check(CLI::Range(10.0, 1000.0));

@@ -16,6 +16,7 @@ int run(int argc, char** argv)
         "InertiaLab command line: inspect sessions, calibrate nodes, analyse drift, synchronize."};
     app.require_subcommand(1);
     Runner selected;
+    addNewSessionCommand(app, selected);
     addInspectCommand(app, selected);
     addCalibrateCommand(app, selected);
     addDriftCommand(app, selected);

@@ -1,6 +1,7 @@
 #include "core/analysis/SessionNearFalls.h"
 
 #include "core/Error.h"
+#include "core/body/NodePlacement.h"
 #include "core/session/AdlProtocol.h"
 #include "core/session/Session.h"
 #include "core/simulate/GroundTruth.h"
@@ -11,11 +12,12 @@
 namespace inertialab {
 namespace {
 
-const SynchronizedNode* nodeAt(const Session& session, const SynchronizedSession& synced,
-                               BodyLocation location)
+/// The node that drives `segment` (the trunk's is the back's or the sternum's).
+const SynchronizedNode* nodeOn(const Session& session, const SynchronizedSession& synced,
+                               Segment segment)
 {
     for (const ManifestNode& m : session.manifest().nodes) {
-        if (m.location != location) {
+        if (NodePlacement::segmentOf(m.location) != segment) {
             continue;
         }
         for (const SynchronizedNode& n : synced.nodes) {
@@ -38,23 +40,23 @@ SessionNearFalls::Result SessionNearFalls::find(const Session& session,
                                                 const SynchronizedSession& synced,
                                                 const NearFallDetector::Params& params)
 {
-    const SynchronizedNode* trunk = nodeAt(session, synced, BodyLocation::Back);
+    const SynchronizedNode* trunk = nodeOn(session, synced, Segment::Trunk);
     if (trunk == nullptr) {
-        throw Error("near-falls are found from the trunk: the back node (and the waist, thighs "
-                    "and calves where there are); this session has no back node.");
+        throw Error("near-falls are found from the trunk: the back or sternum node (and the "
+                    "waist, thighs and calves where there are); this session has neither.");
     }
     NearFallDetector::Inputs in;
     in.trunk = &trunk->stream;
-    if (const SynchronizedNode* waist = nodeAt(session, synced, BodyLocation::Waist)) {
+    if (const SynchronizedNode* waist = nodeOn(session, synced, Segment::Pelvis)) {
         in.waist = &waist->stream;
     }
-    for (BodyLocation l : {BodyLocation::RightThigh, BodyLocation::LeftThigh}) {
-        if (const SynchronizedNode* node = nodeAt(session, synced, l)) {
+    for (Segment s : {Segment::RightThigh, Segment::LeftThigh}) {
+        if (const SynchronizedNode* node = nodeOn(session, synced, s)) {
             in.thighs.push_back(&node->stream);
         }
     }
-    for (BodyLocation l : {BodyLocation::RightCalf, BodyLocation::LeftCalf}) {
-        if (const SynchronizedNode* node = nodeAt(session, synced, l)) {
+    for (Segment s : {Segment::RightCalf, Segment::LeftCalf}) {
+        if (const SynchronizedNode* node = nodeOn(session, synced, s)) {
             in.calves.push_back(&node->stream);
         }
     }

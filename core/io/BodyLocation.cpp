@@ -17,6 +17,13 @@ std::string_view toKey(BodyLocation location)
     case BodyLocation::RightCalf: return "right_calf";
     case BodyLocation::Back: return "back";
     case BodyLocation::LeftCalf: return "left_calf";
+    case BodyLocation::Head: return "head";
+    case BodyLocation::Sternum: return "sternum";
+    case BodyLocation::Pelvis: return "pelvis";
+    case BodyLocation::RightFoot: return "right_foot";
+    case BodyLocation::LeftFoot: return "left_foot";
+    case BodyLocation::RightWrist: return "right_wrist";
+    case BodyLocation::LeftWrist: return "left_wrist";
     }
     return "unknown";
 }

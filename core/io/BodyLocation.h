@@ -7,8 +7,9 @@
 
 namespace inertialab {
 
-/// Where a node is strapped, per the thesis's Table 5.2. The enumerator order follows the thesis's
-/// sensor numbers #1..#10.
+/// Where a node is strapped. The first ten are the thesis's Table 5.2, in the order of its sensor
+/// numbers #1..#10; the others are where today's clinical and commercial sets put theirs (APDM's
+/// sternum, lumbar and feet, Xsens's head, wrists and feet).
 enum class BodyLocation {
     RightThigh = 1,
     RightUpperArm,
@@ -20,23 +21,40 @@ enum class BodyLocation {
     RightCalf,
     Back,
     LeftCalf,
+    Head,
+    Sternum,
+    Pelvis, ///< over the sacrum
+    RightFoot,
+    LeftFoot,
+    RightWrist,
+    LeftWrist,
 };
 
-constexpr std::array<BodyLocation, 10> kAllBodyLocations = {
+/// The thesis's ten (Table 5.2), which the simulator straps by default.
+constexpr std::array<BodyLocation, 10> kThesisBodyLocations = {
     BodyLocation::RightThigh,   BodyLocation::RightUpperArm, BodyLocation::LeftLowerArm,
     BodyLocation::LeftThigh,    BodyLocation::RightLowerArm, BodyLocation::Waist,
     BodyLocation::LeftUpperArm, BodyLocation::RightCalf,     BodyLocation::Back,
     BodyLocation::LeftCalf};
+
+constexpr std::array<BodyLocation, 17> kAllBodyLocations = {
+    BodyLocation::RightThigh,   BodyLocation::RightUpperArm, BodyLocation::LeftLowerArm,
+    BodyLocation::LeftThigh,    BodyLocation::RightLowerArm, BodyLocation::Waist,
+    BodyLocation::LeftUpperArm, BodyLocation::RightCalf,     BodyLocation::Back,
+    BodyLocation::LeftCalf,     BodyLocation::Head,          BodyLocation::Sternum,
+    BodyLocation::Pelvis,       BodyLocation::RightFoot,     BodyLocation::LeftFoot,
+    BodyLocation::RightWrist,   BodyLocation::LeftWrist};
 
 /// The manifest's spelling, e.g. "right_thigh".
 std::string_view toKey(BodyLocation location);
 /// For people, e.g. "right thigh".
 std::string toLabel(BodyLocation location);
 std::optional<BodyLocation> bodyLocationFromKey(std::string_view key);
-/// The thesis's sensor number (Table 5.2) for the location.
+/// The thesis's sensor number (Table 5.2) for one of its ten locations; 0 for the others.
 constexpr int thesisSensorNumber(BodyLocation location)
 {
-    return static_cast<int>(location);
+    const int n = static_cast<int>(location);
+    return n <= 10 ? n : 0;
 }
 /// "right_thigh, right_upper_arm, ..." for error messages.
 std::string allBodyLocationKeys();

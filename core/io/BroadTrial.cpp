@@ -1,12 +1,15 @@
 #include "core/io/BroadTrial.h"
 
 #include "core/Error.h"
+#include "core/io/IsolatedCall.h"
 
 #include <cmath>
+#include <cstring>
 #include <hdf5.h>
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 
 namespace inertialab {
 namespace {
@@ -113,13 +116,133 @@ std::vector<Eigen::Vector3d> vectors(const std::vector<double>& flat)
 
 } // namespace
 
+namespace {
+
+/// The child's answer to the parent (IsolatedCall): 'T' and the trial, or 'E' and the error.
+class Message {
+public:
+    template <typename T> void put(const T& value)
+    {
+        bytes_.append(reinterpret_cast<const char*>(&value), sizeof value);
+    }
+    template <typename T> void putAll(const std::vector<T>& values)
+    {
+        put<std::uint64_t>(values.size());
+        bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+    }
+    std::string take() { return std::move(bytes_); }
+
+private:
+    std::string bytes_;
+};
+
+class Reply {
+public:
+    explicit Reply(std::string_view bytes)
+        : bytes_(bytes)
+    {
+    }
+    template <typename T> T get()
+    {
+        T value{};
+        take(&value, sizeof value);
+        return value;
+    }
+    template <typename T> std::vector<T> getAll()
+    {
+        std::vector<T> values(get<std::uint64_t>());
+        take(values.data(), values.size() * sizeof(T));
+        return values;
+    }
+    std::string rest() { return std::string(bytes_.substr(std::exchange(at_, bytes_.size()))); }
+
+private:
+    void take(void* out, std::size_t size)
+    {
+        if (bytes_.size() - at_ < size) {
+            throw std::length_error("short reply");
+        }
+        std::memcpy(out, bytes_.data() + at_, size);
+        at_ += size;
+    }
+    std::string_view bytes_;
+    std::size_t at_ = 0;
+};
+
+std::string encode(const BroadTrial& t)
+{
+    Message m;
+    m.put('T');
+    m.put(t.rateHz);
+    m.putAll(t.acc);
+    m.putAll(t.gyr);
+    m.putAll(t.reference);
+    m.putAll(t.referenceValid);
+    m.putAll(t.movement);
+    return m.take();
+}
+
+std::string encode(const Error& e)
+{
+    Message m;
+    m.put('E');
+    m.put(e.position());
+    m.put(e.where());
+    return m.take() + e.sentence();
+}
+
+BroadTrial decode(std::string_view bytes, const std::filesystem::path& file)
+{
+    Reply r(bytes);
+    if (r.get<char>() == 'E') {
+        const auto position = r.get<std::int64_t>();
+        const auto where = r.get<Error::Where>();
+        throw FormatError(r.rest(), file, position, where);
+    }
+    BroadTrial t;
+    t.file = file;
+    t.rateHz = r.get<double>();
+    t.acc = r.getAll<Eigen::Vector3d>();
+    t.gyr = r.getAll<Eigen::Vector3d>();
+    t.reference = r.getAll<Eigen::Quaterniond>();
+    t.referenceValid = r.getAll<std::uint8_t>();
+    t.movement = r.getAll<std::uint8_t>();
+    return t;
+}
+
+} // namespace
+
 BroadTrial BroadTrial::load(const std::filesystem::path& file)
 {
-    // Errors are ours to report, in a sentence; HDF5 would print its stack to stderr.
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     if (!std::filesystem::is_regular_file(file)) {
         throw FormatError("does not exist or is not a file.", file);
     }
+    // libhdf5 1.10.8 crashes on some damaged files (tests/fuzz/upstream/broad_hdf5), inside
+    // H5Aopen_by_name and H5Dopen2, where nothing can be checked first: read in a child.
+    const IsolatedCall::Outcome outcome = IsolatedCall::run([&]() -> std::string {
+        try {
+            return encode(readInProcess(file));
+        } catch (const Error& e) {
+            return encode(e);
+        } catch (const std::exception& e) {
+            return encode(FormatError(std::string("cannot be read (") + e.what() + ").", file));
+        }
+    });
+    if (!outcome.completed) {
+        throw FormatError(
+            "crashed the HDF5 library while it was read" +
+                (outcome.signal != 0 ? " (signal " + std::to_string(outcome.signal) + ")"
+                                     : std::string()) +
+                ": it is damaged in a way libhdf5 does not check for. Nothing else was affected.",
+            file);
+    }
+    return decode(outcome.bytes, file);
+}
+
+BroadTrial BroadTrial::readInProcess(const std::filesystem::path& file)
+{
+    // Errors are ours to report, in a sentence; HDF5 would print its stack to stderr.
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     const Handle h5(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (!h5.ok()) {
         throw FormatError("is not an HDF5 file.", file);
@@ -184,9 +307,8 @@ BroadTrial BroadTrial::read(std::int64_t h5File, const std::filesystem::path& fi
         t.referenceValid[i] = valid ? 1 : 0;
         t.movement[i] = movement[i] != 0 ? 1 : 0;
         if (!t.gyr[i].allFinite() || !t.acc[i].allFinite()) {
-            throw FormatError("sample " + std::to_string(i) +
-                                  ": the IMU data is not a finite number (NaN or Inf).",
-                              file, static_cast<std::int64_t>(i), Error::Where::Sample);
+            throw FormatError("the IMU data is not a finite number (NaN or Inf).", file,
+                              static_cast<std::int64_t>(i), Error::Where::Sample);
         }
     }
     return t;

@@ -28,8 +28,12 @@ struct BroadTrial {
     static constexpr std::uint64_t kMaxRows = 43'200'000;
 
     /// Throws FormatError naming the file and the dataset or attribute that is missing, of the
-    /// wrong shape, outside the limits above, or whose length differs from `imu_gyr`'s.
+    /// wrong shape, outside the limits above, or whose length differs from `imu_gyr`'s. The file
+    /// is read in a child process (IsolatedCall): a file that crashes libhdf5 is an error too.
     static BroadTrial load(const std::filesystem::path& file);
+    /// load() without the child process, for the fuzzing harness (whose coverage a child
+    /// would hide); a damaged file may crash it.
+    static BroadTrial readInProcess(const std::filesystem::path& file);
 
 private:
     /// Reads an open HDF5 file (an hid_t, kept out of this header).

@@ -1,6 +1,7 @@
 #include "core/io/ConsensysReader.h"
 
 #include "core/Error.h"
+#include "core/io/CsvCells.h"
 #include "core/io/TextFile.h"
 
 #include <algorithm>
@@ -12,30 +13,6 @@
 
 namespace inertialab {
 namespace {
-
-std::vector<std::string_view> splitTabs(std::string_view line)
-{
-    std::vector<std::string_view> cells;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t tab = line.find('\t', start);
-        std::string_view cell =
-            line.substr(start, tab == std::string_view::npos ? tab : tab - start);
-        if (cell.size() >= 2 && cell.front() == '"' && cell.back() == '"') {
-            cell = cell.substr(1, cell.size() - 2);
-        }
-        cells.push_back(cell);
-        if (tab == std::string_view::npos) {
-            break;
-        }
-        start = tab + 1;
-    }
-    // Consensys ends rows with a tab; the empty cell after it is not a column.
-    if (cells.size() > 1 && cells.back().empty()) {
-        cells.pop_back();
-    }
-    return cells;
-}
 
 bool endsWith(std::string_view s, std::string_view suffix)
 {
@@ -114,7 +91,7 @@ NodeRecording ConsensysReader::parse(std::string_view text, const std::filesyste
                                       {"_Gyro_X_CAL", "deg/s"},
                                       {"_Gyro_Y_CAL", "deg/s"},
                                       {"_Gyro_Z_CAL", "deg/s"}}};
-    const std::vector<std::string_view> names = splitTabs(cursor.line());
+    const std::vector<std::string_view> names = csv::cells(cursor.line(), '\t');
     for (Column& column : columns) {
         auto it = std::find_if(names.begin(), names.end(),
                                [&](std::string_view n) { return endsWith(n, column.suffix); });
@@ -129,7 +106,7 @@ NodeRecording ConsensysReader::parse(std::string_view text, const std::filesyste
     if (!cursor.next()) {
         throw FormatError("the export ends before its row of units.", file, 3, Error::Where::Line);
     }
-    const std::vector<std::string_view> units = splitTabs(cursor.line());
+    const std::vector<std::string_view> units = csv::cells(cursor.line(), '\t');
     for (const Column& column : columns) {
         const std::string_view unit = column.index < units.size() ? units[column.index] : "";
         if (unit != column.unit) {
@@ -151,7 +128,7 @@ NodeRecording ConsensysReader::parse(std::string_view text, const std::filesyste
         if (cursor.line().empty()) {
             continue;
         }
-        const std::vector<std::string_view> cells = splitTabs(cursor.line());
+        const std::vector<std::string_view> cells = csv::cells(cursor.line(), '\t');
         // (Consensys ends every row with a tab: one without it was cut, if mid-number.)
         if (cursor.lineUnterminated() && stream.size() > 0 &&
             (cells.size() < names.size() || cursor.line().back() != '\t')) {

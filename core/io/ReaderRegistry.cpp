@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/io/ConsensysReader.h"
+#include "core/io/GenericCsvReader.h"
 #include "core/io/ShimmerCsvReader.h"
 #include "core/io/TextFile.h"
 
@@ -13,6 +14,7 @@ const ReaderRegistry& ReaderRegistry::instance()
         ReaderRegistry r;
         r.add(std::make_unique<ShimmerCsvReader>());
         r.add(std::make_unique<ConsensysReader>());
+        r.add(std::make_unique<GenericCsvReader>());
         return r;
     }();
     return registry;

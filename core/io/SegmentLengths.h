@@ -1,5 +1,7 @@
 #pragma once
 
+#include <span>
+
 namespace inertialab {
 
 /// A subject's body segment lengths in metres. Defaults are subject #1 of the thesis (Table 5.3).
@@ -16,6 +18,17 @@ struct SegmentLengths {
     double leftCalf = 0.43;
     double trunk = 0.53;     ///< upper chest to waist (points 6-13)
     double hipHeight = 0.06; ///< waist to hip (points 13-14)
+
+    /// Lengths from standing height by Drillis and Contini's ratios, as Winter tabulates them
+    /// (docs/body.md); for a subject nobody measured. `heightM` in metres.
+    static SegmentLengths fromHeight(double heightM);
+
+    /// One length's name in session.json (`subject.segment_lengths_cm`) and its member.
+    struct Field {
+        const char* key; ///< e.g. "right_upper_arm"
+        double SegmentLengths::*member;
+    };
+    static std::span<const Field> fields();
 };
 
 } // namespace inertialab

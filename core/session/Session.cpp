@@ -1,7 +1,9 @@
 #include "core/session/Session.h"
 
 #include "core/Error.h"
+#include "core/io/GenericCsvReader.h"
 #include "core/io/ReaderRegistry.h"
+#include "core/io/TextFile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +14,16 @@ namespace {
 std::string nodeName(const ManifestNode& n)
 {
     return "node " + std::to_string(n.id) + " (" + toLabel(n.location) + ")";
+}
+
+/// By the manifest's CSV layout when it has one, else by the reader registry's choice.
+NodeRecording readRecording(const ManifestNode& entry, const std::filesystem::path& file)
+{
+    if (!entry.csvLayout) {
+        return ReaderRegistry::instance().read(file);
+    }
+    TextFile::requireFile(file);
+    return GenericCsvReader::parse(TextFile::readAll(file), file, *entry.csvLayout);
 }
 
 } // namespace
@@ -98,8 +110,7 @@ Session Session::open(const std::filesystem::path& folderOrManifest, const Progr
                                    entry.dataFile.generic_string() + "') does not exist.",
                                dataFile);
         }
-        SessionNode node{entry, ReaderRegistry::instance().read(dataFile),
-                         NodeCalibration::factory()};
+        SessionNode node{entry, readRecording(entry, dataFile), NodeCalibration::factory()};
         if (node.recording.raw) {
             node.recording.nominalRateHz = s.manifest_.samplingRateHz;
         }

@@ -1,6 +1,7 @@
 #include "core/session/SessionManifest.h"
 
 #include "core/Error.h"
+#include "core/body/NodePlacement.h"
 #include "core/io/JsonText.h"
 #include "core/io/TextFile.h"
 
@@ -137,26 +138,6 @@ private:
 
 constexpr double kMaxSegmentCm = 250.0;
 
-struct LengthKey {
-    const char* key;
-    double SegmentLengths::*member;
-};
-
-constexpr LengthKey kLengthKeys[] = {
-    {"shoulder_width", &SegmentLengths::shoulderWidth},
-    {"hip_width", &SegmentLengths::hipWidth},
-    {"right_upper_arm", &SegmentLengths::rightUpperArm},
-    {"left_upper_arm", &SegmentLengths::leftUpperArm},
-    {"right_lower_arm", &SegmentLengths::rightLowerArm},
-    {"left_lower_arm", &SegmentLengths::leftLowerArm},
-    {"right_thigh", &SegmentLengths::rightThigh},
-    {"left_thigh", &SegmentLengths::leftThigh},
-    {"right_calf", &SegmentLengths::rightCalf},
-    {"left_calf", &SegmentLengths::leftCalf},
-    {"trunk", &SegmentLengths::trunk},
-    {"hip_height", &SegmentLengths::hipHeight},
-};
-
 } // namespace
 
 SessionManifest SessionManifest::load(const std::filesystem::path& file)
@@ -187,7 +168,7 @@ SessionManifest SessionManifest::parse(std::string_view text, const std::filesys
     if (subject.has("segment_lengths_cm")) {
         const FieldReader lengths(root["subject"]["segment_lengths_cm"],
                                   "subject.segment_lengths_cm", file);
-        for (const LengthKey& k : kLengthKeys) {
+        for (const SegmentLengths::Field& k : SegmentLengths::fields()) {
             const double defaultCm = m.segmentLengths.*k.member * 100.0;
             m.segmentLengths.*k.member =
                 lengths.number(k.key, defaultCm, 0.1, kMaxSegmentCm) / 100.0;
@@ -212,7 +193,7 @@ SessionManifest SessionManifest::parse(std::string_view text, const std::filesys
     }
     std::set<int> ids;
     std::set<std::filesystem::path> dataFiles;
-    std::map<BodyLocation, int> places; // where each node is, for the one-node-a-place rule
+    std::map<Segment, ManifestNode> places; // the node on each segment: one a segment
     for (std::size_t i = 0; i < nodes.size(); ++i) {
         const FieldReader n(nodes[i], "nodes[" + std::to_string(i) + "]", file);
         ManifestNode node;
@@ -229,11 +210,20 @@ SessionManifest SessionManifest::parse(std::string_view text, const std::filesys
                    allBodyLocationKeys() + ".");
         }
         node.location = *parsed;
-        // The body step follows one node per segment: a second node at a place would be
+        // The body step follows one node per segment: a second node on a segment would be
         // silently left out or fought over.
-        if (const auto [at, isNew] = places.emplace(node.location, node.id); !isNew) {
-            n.fail("nodes " + std::to_string(at->second) + " and " + std::to_string(node.id) +
-                   " are both at the '" + location + "'; each place on the body takes one node.");
+        const Segment segment = NodePlacement::segmentOf(node.location);
+        if (const auto [at, isNew] = places.emplace(segment, node); !isNew) {
+            const ManifestNode& first = at->second;
+            if (first.location == node.location) {
+                n.fail("nodes " + std::to_string(first.id) + " and " + std::to_string(node.id) +
+                       " are both at the '" + location + "'; each place on the body takes one " +
+                       "node.");
+            }
+            n.fail("nodes " + std::to_string(first.id) + " ('" +
+                   std::string(toKey(first.location)) + "') and " + std::to_string(node.id) +
+                   " ('" + location + "') are both on the " + std::string(toKey(segment)) +
+                   "; each body segment takes one node, which drives it.");
         }
         node.dataFile = n.relativePath("data");
         if (!dataFiles.insert(node.dataFile).second) {
@@ -241,6 +231,9 @@ SessionManifest SessionManifest::parse(std::string_view text, const std::filesys
         }
         if (n.has("calibration")) {
             node.calibrationFile = n.relativePath("calibration");
+        }
+        if (n.has("csv")) {
+            node.csvLayout = CsvLayout::fromJson(nodes[i]["csv"], file, n.keyPath("csv"));
         }
         m.nodes.push_back(std::move(node));
     }
@@ -269,7 +262,7 @@ SessionManifest SessionManifest::parse(std::string_view text, const std::filesys
 nlohmann::json SessionManifest::toJson() const
 {
     json lengths = json::object();
-    for (const LengthKey& k : kLengthKeys) {
+    for (const SegmentLengths::Field& k : SegmentLengths::fields()) {
         lengths[k.key] = segmentLengths.*k.member * 100.0;
     }
     json nodeArray = json::array();
@@ -280,6 +273,9 @@ nlohmann::json SessionManifest::toJson() const
                      {"data", n.dataFile.generic_string()}};
         if (n.calibrationFile) {
             node["calibration"] = n.calibrationFile->generic_string();
+        }
+        if (n.csvLayout) {
+            node["csv"] = n.csvLayout->toJson();
         }
         nodeArray.push_back(node);
     }

@@ -2,6 +2,7 @@
 
 #include "core/Time.h"
 #include "core/io/BodyLocation.h"
+#include "core/io/CsvLayout.h"
 #include "core/io/SegmentLengths.h"
 
 #include <filesystem>
@@ -20,6 +21,8 @@ struct ManifestNode {
     BodyLocation location = BodyLocation::Waist;
     std::filesystem::path dataFile;
     std::optional<std::filesystem::path> calibrationFile;
+    /// How to read a generic CSV recording (`"csv"`); empty: the reader registry decides.
+    std::optional<CsvLayout> csvLayout;
 };
 
 /// The recording protocol of thesis 5.4: still while the nodes start, still for zero-error

@@ -75,9 +75,9 @@ std::vector<SimulatedNode> SessionSimulator::plan() const
     std::mt19937_64 rng(streamSeed(options_.seed, 0));
     const BodyModel model(options_.lengths);
     std::vector<SimulatedNode> nodes;
-    for (BodyLocation location : kAllBodyLocations) {
+    for (BodyLocation location : options_.locations) {
         SimulatedNode n;
-        n.id = thesisSensorNumber(location);
+        n.id = static_cast<int>(location);
         n.location = location;
         n.mount = NodeMount::strap(location, model, rng, options_.backPitchDeg);
         n.errors = options_.noiseless ? NodeErrorModel::ideal()

@@ -30,6 +30,9 @@ struct SimulationOptions {
     std::uint64_t seed = 1;
     std::string subjectId = "S01";
     SegmentLengths lengths; ///< Table 5.3 by default
+    /// Where nodes are strapped, one a segment: the thesis's ten by default. Each node's id is
+    /// its location's number (the thesis's sensor number for its ten).
+    std::vector<BodyLocation> locations{kThesisBodyLocations.begin(), kThesisBodyLocations.end()};
     double rateHz = 50.0;
     NodeErrorParams errors;
     bool noiseless = false;            ///< ideal nodes: factory levels, no noise or bias

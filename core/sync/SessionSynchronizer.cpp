@@ -1,6 +1,7 @@
 #include "core/sync/SessionSynchronizer.h"
 
 #include "core/Error.h"
+#include "core/body/NodePlacement.h"
 #include "core/calibration/StreamCalibrator.h"
 #include "core/session/Session.h"
 #include "core/sync/SlotGrid.h"
@@ -463,14 +464,15 @@ SynchronizedSession SessionSynchronizer::run(std::vector<SyncInput> inputs,
         tick();
     }
 
-    // The reference: the chosen location, else the first node.
-    std::size_t refIndex = 0;
-    for (std::size_t i = 0; i < inputs.size(); ++i) {
-        if (inputs[i].location == params_.reference) {
-            refIndex = i;
-            break;
-        }
-    }
+    // The reference: the chosen location, else a node on the same segment (a sacrum node for
+    // the waist's), else the first node.
+    const auto onReference = [&](const SyncInput& in) {
+        return NodePlacement::segmentOf(in.location) == NodePlacement::segmentOf(params_.reference);
+    };
+    const auto found = std::find_if(inputs.begin(), inputs.end(), onReference);
+    const bool onTheSegment = found != inputs.end();
+    const std::size_t refIndex =
+        onTheSegment ? static_cast<std::size_t>(found - inputs.begin()) : 0;
     const NodeWork& ref = work[refIndex];
     out.report.referenceId = inputs[refIndex].id;
     const bool anyMoves =
@@ -492,7 +494,7 @@ SynchronizedSession SessionSynchronizer::run(std::vector<SyncInput> inputs,
     if (!sharedClock && anyMoves && ref.events.empty()) {
         throw neverMoves(refIndex);
     }
-    if (inputs[refIndex].location != params_.reference) {
+    if (!onTheSegment) {
         out.report.nodes[refIndex].warnings.push_back(
             "the session has no " + toLabel(params_.reference) +
             " node, so this node (the first) is the reference.");

@@ -14,6 +14,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 using namespace inertialab;
 
@@ -34,6 +35,59 @@ private slots:
     void initTestCase()
     {
         QVERIFY2(!qEnvironmentVariable("INERTIALAB_CLI").isEmpty(), "set INERTIALAB_CLI");
+    }
+
+    void newSessionFromRecordingsAnywhere()
+    {
+        // Issue 23: a session made from files outside any session, read back by inspect.
+        QTemporaryDir dir;
+        const std::filesystem::path source = dir.filePath("recordings").toStdString();
+        test::TestSessionWriter::write(source, 2, 10.0);
+        const QString s = QString::fromStdString(source.string());
+        const QString out = dir.filePath("P07");
+        Run r = cli({"new-session", "-o", out, "--node", "right_thigh=" + s + "/nodes/node1.csv",
+                     "--node", "right_upper_arm=" + s + "/nodes/node2.csv", "--calibration",
+                     "right_thigh=" + s + "/calibration/node1.json", "--height", "175", "--length",
+                     "trunk=50", "--rate", "50", "--json"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject made = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(made["placement"].toString(), QString("copied"));
+        const QJsonArray nodes = made["nodes"].toArray();
+        QCOMPARE(nodes.size(), 2);
+        QCOMPARE(nodes[0].toObject()["data"].toString(), QString("nodes/right_thigh.csv"));
+        QCOMPARE(nodes[1].toObject()["samples"].toInt(), 500);
+        // The second node has no calibration: opening says so.
+        QCOMPARE(made["warnings"].toArray().size(), 1);
+        r = cli({"inspect", out, "--json"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject inspected = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(inspected["subject"].toString(), QString("P07"));
+        QCOMPARE(inspected["nodes"].toArray().size(), 2);
+        std::ifstream manifest(dir.filePath("P07/session.json").toStdString());
+        const auto json = nlohmann::json::parse(manifest);
+        QCOMPARE(json["subject"]["segment_lengths_cm"]["trunk"].get<double>(), 50.0);
+        QVERIFY(std::abs(json["subject"]["segment_lengths_cm"]["right_thigh"].get<double>() -
+                         0.245 * 175) < 1e-9);
+
+        // Usage and refusals: a sentence, status 1 or 2, and no folder.
+        r = cli(
+            {"new-session", "-o", dir.filePath("bad"), "--node", "knee=" + s + "/nodes/node1.csv"});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("names the location 'knee'; the locations are right_thigh"), r.err);
+        r = cli(
+            {"new-session", "-o", dir.filePath("bad"), "--node", "waist=" + s + "/nodes/none.csv"});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("none.csv"), r.err);
+        r = cli({"new-session", "-o", dir.filePath("bad"), "--node",
+                 "waist=" + s + "/nodes/node1.csv", "--copy", "--link"});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("--copy and --link exclude each other"), r.err);
+        r = cli({"new-session", "-o", dir.filePath("bad")});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(!QFileInfo::exists(dir.filePath("bad")));
+        r = cli({"new-session", "-o", out, "--node", "waist=" + s + "/nodes/node1.csv"});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("is there already and is not empty"), r.err);
     }
 
     void inspectJson()

@@ -27,7 +27,8 @@ ClipLayout gridLayout()
 
 std::vector<BodyAvatar::NodeBox> tenNodes(const BodyModel& model)
 {
-    const std::vector<BodyLocation> locations(kAllBodyLocations.begin(), kAllBodyLocations.end());
+    const std::vector<BodyLocation> locations(kThesisBodyLocations.begin(),
+                                              kThesisBodyLocations.end());
     return BodyAvatar::boxesFor(
         locations, model,
         std::vector<Eigen::Quaterniond>(locations.size(), Eigen::Quaterniond::Identity()));

@@ -29,7 +29,7 @@ std::vector<SyncInput> dayOfNodes(double hours, std::uint64_t seed)
     for (int id = 1; id <= 10; ++id) {
         SyncInput in;
         in.id = id;
-        in.location = kAllBodyLocations[static_cast<std::size_t>(id - 1)];
+        in.location = kThesisBodyLocations[static_cast<std::size_t>(id - 1)];
         in.file = "nodes/node" + std::to_string(id) + ".csv";
         const std::int64_t first = 100 + startSlot(rng);
         const Eigen::Vector3d axis = Eigen::Vector3d::Random().normalized();

@@ -4,7 +4,8 @@
 # (INERTIALAB_FUZZ, clang) it is linked with libFuzzer instead, for `./run-tests fuzz SECONDS`.
 set(INERTIALAB_FUZZ_HARNESSES
   annotations_csv annotations_eaf annotations_json broad_hdf5 bvh cache_file calibration
-  consensys manifest mounting processing_settings shimmer_csv sync_report video_sync
+  consensys generic_csv manifest mounting processing_settings shimmer_csv sync_report
+  video_sync
   CACHE INTERNAL "")
 
 add_library(inertialab_fuzz_input STATIC FuzzInput.cpp)

@@ -1,6 +1,5 @@
 // BROAD trials (core/io/BroadTrial), read from a file as `benchmark broad` reads them (libhdf5's
-// default sec2 driver); the in-memory core driver it used before sized its buffers from the
-// file's claims and ran out of memory where the file on disk did not.
+// default sec2 driver), but in this process: load()'s child process would hide the coverage.
 #include "core/io/BroadTrial.h"
 #include "tests/fuzz/FuzzInput.h"
 
@@ -9,6 +8,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     using namespace inertialab;
     const std::filesystem::path file =
         fuzz::writeInput(data, size, "01_undisturbed_slow_rotation_A.hdf5");
-    fuzz::expectSentence([&] { BroadTrial::load(file); }, file);
+    fuzz::expectSentence([&] { BroadTrial::readInProcess(file); }, file);
     return 0;
 }

@@ -14,7 +14,7 @@ nlohmann::json TestSessionWriter::write(const std::filesystem::path& folder, int
     std::filesystem::create_directories(folder / "calibration");
     nlohmann::json nodeArray = nlohmann::json::array();
     for (int i = 0; i < nodes; ++i) {
-        const BodyLocation location = kAllBodyLocations[static_cast<std::size_t>(i % 10)];
+        const BodyLocation location = kThesisBodyLocations[static_cast<std::size_t>(i % 10)];
         const int id = thesisSensorNumber(location);
         const auto start = static_cast<std::uint16_t>(i * 13107); // 0.4 s of 32768 Hz ticks
         SyntheticRecording rec(50.0, static_cast<std::uint32_t>(100 + i), start);

@@ -188,16 +188,17 @@ private slots:
 
     void standingRecoversTheTiltOfEveryStrap()
     {
-        // 200 random straps (the simulator's: +-12 deg about the skin normal, +-5 deg tilts,
-        // the back node pitched 15 deg more): gravity fixes all but the turn about the
-        // vertical, the one thing standing cannot show. What is left is that turn, within the
-        // strap's +-5 deg roll about the segment axis.
+        // 200 random straps at all 17 locations (the simulator's: +-12 deg about the skin
+        // normal, +-5 deg tilts, the back node pitched 15 deg more): gravity fixes all but the
+        // turn about the vertical, the one thing standing cannot show. What is left is that
+        // turn, within the strap's +-5 deg roll about the segment axis (feet: below).
         const BodyModel model;
         std::mt19937_64 rng(3);
         double worstTilt = 0;
         double worstTurn = 0;
+        double worstFootTurn = 0;
         for (int k = 0; k < 200; ++k) {
-            const BodyLocation location = kAllBodyLocations[k % 10];
+            const BodyLocation location = kAllBodyLocations[static_cast<std::size_t>(k) % 17];
             const NodeMount truth = NodeMount::strap(location, model, rng);
             const Eigen::Vector3d gravity =
                 truth.rotation.conjugate() * Eigen::Vector3d(0, 0, 9.81);
@@ -210,13 +211,19 @@ private slots:
             // ... and differ by a turn about the segment's vertical only.
             const Eigen::Quaterniond diff = estimate * truth.rotation.conjugate();
             QVERIFY((diff * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm() < 1e-9);
-            worstTurn =
-                std::max(worstTurn, 2 * std::acos(std::min(1.0, std::abs(diff.w()))) / kRad);
+            const double turn = 2 * std::acos(std::min(1.0, std::abs(diff.w()))) / kRad;
+            // A foot's segment axis runs forward, so its strap's +-12 deg yaw about the skin
+            // normal (the instep, 22 deg from vertical) is a turn about the vertical itself.
+            const bool foot = NodePlacement::segmentOf(location) == Segment::RightFoot ||
+                              NodePlacement::segmentOf(location) == Segment::LeftFoot;
+            (foot ? worstFootTurn : worstTurn) = std::max(foot ? worstFootTurn : worstTurn, turn);
         }
-        qInfo("standing: worst tilt residual %.2e, worst turn about the vertical %.2f deg",
-              worstTilt, worstTurn);
+        qInfo("standing: worst tilt residual %.2e, worst turn about the vertical %.2f deg "
+              "(feet %.2f deg)",
+              worstTilt, worstTurn, worstFootTurn);
         QVERIFY(worstTilt < 1e-9);
         QVERIFY(worstTurn < 5.5);
+        QVERIFY(worstFootTurn > 5.5 && worstFootTurn < 12.5);
     }
 
     void headingAlignmentFacesForward()
@@ -283,7 +290,7 @@ private slots:
         std::uniform_real_distribution<double> headingDeg(-180, 180);
         std::vector<NodeMount> straps;
         std::vector<Eigen::Quaterniond> headings;
-        for (BodyLocation l : kAllBodyLocations) {
+        for (BodyLocation l : kThesisBodyLocations) {
             NodeMount m = NodeMount::strap(l, model, rng);
             // Standing cannot see a turn about the segment's long axis; keep the strap free of
             // one here so that the comparison is exact.

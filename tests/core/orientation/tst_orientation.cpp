@@ -596,6 +596,25 @@ private slots:
         }
     }
 
+    void aFileThatCrashesLibhdf5IsASentence()
+    {
+        // Found by fuzzing: libhdf5 1.10.8 segfaults opening a dataset of this file (a shared
+        // message past the file's end), in the release build. load() reads in a child.
+        const std::filesystem::path file =
+            std::filesystem::path(INERTIALAB_TEST_DATA) /
+            "../fuzz/upstream/broad_hdf5/libhdf5-segfaults-in-H5Dopen2-shared-message.hdf5";
+        QVERIFY(std::filesystem::exists(file));
+        try {
+            BroadTrial::load(file);
+            QFAIL("a damaged file was read");
+        } catch (const FormatError& e) {
+            QCOMPARE(e.file(), file);
+            QVERIFY2(!e.sentence().empty(), e.what());
+        }
+        // And the process goes on reading good files.
+        QVERIFY(BroadTrial::load(broadFile("07_undisturbed_fast_rotation_B.hdf5")).size() > 1000);
+    }
+
     void estimatorsOnBroadMatchTheirMeasuredFigures_data()
     {
         QTest::addColumn<QString>("file");
