@@ -75,7 +75,11 @@ NewSessionPlan planOf(const NewSessionOptions& options)
             field = key == f.key ? &f : field;
         }
         if (field == nullptr) {
-            throw Error("--length names '" + key + "'; the lengths are " + keys + ".");
+            throw Error(std::string("--length names '")
+                            .append(key)
+                            .append("'; the lengths are ")
+                            .append(keys)
+                            .append("."));
         }
         std::size_t used = 0;
         double cm = 0.0;
@@ -85,7 +89,11 @@ NewSessionPlan planOf(const NewSessionOptions& options)
             used = 0;
         }
         if (used != value.size() || !(cm >= 0.1 && cm <= 250.0)) {
-            throw Error("--length " + key + " is '" + value + "'; a length is 0.1 to 250 cm.");
+            throw Error(std::string("--length ")
+                            .append(key)
+                            .append(" is '")
+                            .append(value)
+                            .append("'; a length is 0.1 to 250 cm."));
         }
         plan.lengths.*field->member = cm / 100.0;
     }

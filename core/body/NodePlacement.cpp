@@ -41,9 +41,9 @@ Eigen::Vector3d NodePlacement::skinNormal(BodyLocation location)
     case BodyLocation::RightThigh:
     case BodyLocation::LeftThigh:
     case BodyLocation::RightCalf:
-    case BodyLocation::LeftCalf: return {1, 0, 0}; // front of the thigh, on the shin
+    case BodyLocation::LeftCalf:
     case BodyLocation::Head:
-    case BodyLocation::Sternum: return {1, 0, 0}; // forehead, breastbone
+    case BodyLocation::Sternum: return {1, 0, 0}; // thigh, shin, forehead, breastbone
     case BodyLocation::RightFoot:
     case BodyLocation::LeftFoot:
         // The instep, square to the ankle-to-toe axis (BodyModel: 0.20 m forward, 0.08 down).
@@ -56,7 +56,7 @@ double NodePlacement::surfaceDepth(BodyLocation location)
 {
     switch (location) {
     case BodyLocation::Waist: return 0.13;
-    case BodyLocation::Pelvis: return 0.11;
+    case BodyLocation::Pelvis:
     case BodyLocation::Back: return 0.11;
     case BodyLocation::Sternum: return 0.10;
     case BodyLocation::Head: return 0.09;

@@ -269,8 +269,7 @@ CsvLayout CsvLayout::fromJson(const json& j, const std::filesystem::path& file,
     if (const auto it = j.find("delimiter"); it != j.end()) {
         const std::string d = it->is_string() ? it->get<std::string>() : "";
         if (d != "," && d != ";" && d != "\t" && d != "|") {
-            throw FormatError("'" + where + ".delimiter' must be \",\", \";\", \"|\" or a tab.",
-                              file);
+            throw FormatError("'" + where + R"(.delimiter' must be ",", ";", "|" or a tab.)", file);
         }
         l.delimiter = d[0];
     }

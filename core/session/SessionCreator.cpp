@@ -210,8 +210,8 @@ CreatedSession SessionCreator::create(const NewSessionPlan& plan,
         rateHz = stated != recordings.end() ? std::round(stated->nominalRateHz * 100.0) / 100.0
                                             : kThesisRateHz;
         if (stated == recordings.end()) {
-            warnings.push_back("raw-count recordings do not carry their rate; the thesis's "
-                               "50 Hz was assumed (give the rate if it was another).");
+            warnings.emplace_back("raw-count recordings do not carry their rate; the thesis's "
+                                  "50 Hz was assumed (give the rate if it was another).");
         }
     }
 
