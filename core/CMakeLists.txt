@@ -28,9 +28,14 @@ add_library(inertialab_core STATIC
   body/StandingWindowFinder.cpp
   io/AtomicFile.cpp
   io/NewFolder.cpp
+  io/ApdmReader.cpp
+  io/ApdmWriter.cpp
   io/BroadTrial.cpp
+  io/Hdf5Table.cpp
+  io/IsolatedRead.cpp
   io/BvhFile.cpp
   io/BodyLocation.cpp
+  io/BodyLocationLabel.cpp
   io/ConsensysReader.cpp
   io/CounterClock.cpp
   io/JsonText.cpp

@@ -110,11 +110,12 @@ struct SimulateOptions {
 
 struct NewSessionOptions {
     std::filesystem::path output;
-    std::vector<std::string> nodes;        ///< LOCATION=FILE
-    std::vector<std::string> calibrations; ///< LOCATION=FILE
-    std::vector<std::string> videos;       ///< VIEW=FILE
-    std::vector<std::string> lengths;      ///< KEY=CM, as session.json names them
-    std::filesystem::path csvLayout;       ///< a CsvLayout (JSON) for every generic CSV node
+    std::vector<std::string> nodes;                 ///< LOCATION=FILE[:SENSOR]
+    std::vector<std::filesystem::path> sensorFiles; ///< every sensor at its label's location
+    std::vector<std::string> calibrations;          ///< LOCATION=FILE
+    std::vector<std::string> videos;                ///< VIEW=FILE
+    std::vector<std::string> lengths;               ///< KEY=CM, as session.json names them
+    std::filesystem::path csvLayout; ///< a CsvLayout (JSON) for every generic CSV node
     std::string subject;
     double heightCm = 0.0; ///< 0: no height given
     double rateHz = 0.0;   ///< 0: no rate given

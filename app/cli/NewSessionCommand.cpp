@@ -2,6 +2,7 @@
 #include "app/cli/PositiveNumber.h"
 #include "app/cli/TextTable.h"
 #include "core/Error.h"
+#include "core/io/BodyLocationLabel.h"
 #include "core/io/GenericCsvReader.h"
 #include "core/io/JsonText.h"
 #include "core/io/ReaderRegistry.h"
@@ -13,6 +14,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 namespace inertialab::cli {
 namespace {
@@ -36,6 +38,43 @@ BodyLocation location(const std::string& key, const std::string& option)
                     allBodyLocationKeys() + ".");
     }
     return *parsed;
+}
+
+/// FILE or FILE:SENSOR: a name that is a file as it stands is one (a file name may hold ':').
+std::pair<std::filesystem::path, std::string> fileAndSensor(const std::string& text)
+{
+    std::error_code ec;
+    const std::size_t colon = text.rfind(':');
+    if (colon == std::string::npos || colon == 0 || std::filesystem::exists(text, ec)) {
+        return {text, {}};
+    }
+    return {text.substr(0, colon), text.substr(colon + 1)};
+}
+
+/// Every sensor of a multi-sensor file, each at the location its label names.
+std::vector<NewSessionNode> nodesOfSensors(const std::filesystem::path& file)
+{
+    std::vector<NewSessionNode> out;
+    for (const NodeRecording& r : ReaderRegistry::instance().readAll(file)) {
+        const auto at = bodyLocationFromLabel(r.label);
+        const std::string name =
+            r.sensor.empty() ? std::string("its recording")
+                             : "sensor '" + r.sensor + "'" +
+                                   (r.label.empty() ? std::string() : " ('" + r.label + "')");
+        if (!at) {
+            throw Error(file.string() + ": " + name +
+                        (r.label.empty() ? " has no label" : " names no body location") +
+                        " InertiaLab knows; place it with --node LOCATION=" + file.string() +
+                        (r.sensor.empty() ? std::string() : ":" + r.sensor) +
+                        " (the locations are " + allBodyLocationKeys() + ").");
+        }
+        NewSessionNode node;
+        node.location = *at;
+        node.file = file;
+        node.sensor = r.sensor;
+        out.push_back(node);
+    }
+    return out;
 }
 
 /// A SHIMMER log or a Consensys export: their readers know them by their first line, and
@@ -109,12 +148,21 @@ NewSessionPlan planOf(const NewSessionOptions& options)
         layout =
             CsvLayout::fromJson(JsonText::load(options.csvLayout), options.csvLayout, "the layout");
     }
+    if (options.nodes.empty() && options.sensorFiles.empty()) {
+        throw Error("new-session needs the recordings: --node LOCATION=FILE once a node, or "
+                    "--sensors FILE for a file of several sensors.");
+    }
+    for (const std::filesystem::path& file : options.sensorFiles) {
+        for (NewSessionNode& node : nodesOfSensors(file)) {
+            plan.nodes.push_back(std::move(node));
+        }
+    }
     for (const std::string& text : options.nodes) {
-        const auto [key, file] = assignment(text, "--node", "LOCATION=FILE");
+        const auto [key, value] = assignment(text, "--node", "LOCATION=FILE[:SENSOR]");
         NewSessionNode node;
         node.location = location(key, "--node");
-        node.file = file;
-        if (layout && !knownByItsHeader(node.file)) {
+        std::tie(node.file, node.sensor) = fileAndSensor(value);
+        if (layout && node.sensor.empty() && !knownByItsHeader(node.file)) {
             node.csvLayout = layout;
         }
         plan.nodes.push_back(node);
@@ -154,6 +202,7 @@ int runNewSession(const NewSessionOptions& options)
             nodes.push_back({{"id", n.id},
                              {"location", std::string(toKey(n.location))},
                              {"source", s.file.generic_string()},
+                             {"sensor", n.sensor},
                              {"data", n.dataFile.generic_string()},
                              {"format", s.format},
                              {"raw_counts", s.rawCounts},
@@ -177,9 +226,10 @@ int runNewSession(const NewSessionOptions& options)
         const RecordingSummary& s = made.nodes[i];
         const ManifestNode& n = made.manifest.nodes[i];
         table.addRow({std::to_string(n.id), std::string(toKey(n.location)),
-                      s.file.filename().string(), s.format,
-                      s.rawCounts ? "ADC counts" : "m/s^2, rad/s", TextTable::number(s.rateHz, 2),
-                      std::to_string(s.samples), TextTable::number(s.durationS, 2)});
+                      s.file.filename().string() + (n.sensor.empty() ? "" : ":" + n.sensor),
+                      s.format, s.rawCounts ? "ADC counts" : "m/s^2, rad/s",
+                      TextTable::number(s.rateHz, 2), std::to_string(s.samples),
+                      TextTable::number(s.durationS, 2)});
     }
     table.print(std::cout);
     for (const std::string& w : made.warnings) {
@@ -200,8 +250,12 @@ void addNewSessionCommand(CLI::App& app, Runner& selected)
         "new-session", "Make a session folder from node recordings (docs/session-format.md)");
     cmd->add_option("-o,--output", o->output, "New session folder (must not exist, or be empty)")
         ->required();
-    cmd->add_option("--node", o->nodes, "LOCATION=FILE, once a node (e.g. waist=n6.csv)")
-        ->required();
+    cmd->add_option("--node", o->nodes,
+                    "LOCATION=FILE[:SENSOR], once a node (e.g. waist=n6.csv, "
+                    "left_foot=opals.h5:XI-001234)");
+    cmd->add_option("--sensors", o->sensorFiles,
+                    "FILE: every sensor of a multi-sensor file (APDM), at the location its "
+                    "label names");
     cmd->add_option("--calibration", o->calibrations,
                     "LOCATION=FILE: a raw-count node's calibration file");
     cmd->add_option("--video", o->videos, "VIEW=FILE: a lab video (e.g. front=front.mp4)");

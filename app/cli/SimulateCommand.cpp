@@ -115,6 +115,8 @@ int runSimulate(const SimulateOptions& options)
         }
         if (options.format == "consensys") {
             o.format = SimulationOptions::Format::Consensys;
+        } else if (options.format == "apdm") {
+            o.format = SimulationOptions::Format::Apdm;
         }
         if (!options.trial.empty()) {
             TrialPlan plan;
@@ -250,9 +252,10 @@ void addSimulateCommand(CLI::App& app, Runner& selected)
     simulateCmd
         ->add_option("--format", simulate->format,
                      "Node files: shimmer (SD-card logs, raw counts, free-running counters) or "
-                     "consensys (Consensys exports, physical units, one shared clock)")
+                     "consensys (Consensys exports, physical units, one shared clock) or apdm "
+                     "(one APDM Opal HDF5 file for the set, physical units, one shared clock)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"shimmer", "consensys"}));
+        ->check(CLI::IsMember({"shimmer", "consensys", "apdm"}));
     simulateCmd
         ->add_option("--locations", simulate->locations,
                      "Where the nodes are: thesis (its ten), lower-body (sacrum, thighs, shanks, "

@@ -22,6 +22,11 @@ struct NodeRecording {
     /// The file's last line, cut off mid-write (no line ending and too few values: a battery
     /// that died while logging), which was left out; 0 when the file ends cleanly.
     std::int64_t cutOffLine = 0;
+    /// In a file of several sensors (APDM), which one this is: its id in the file, and the
+    /// label the file gives it ("Left Foot"), from which a body location can be proposed.
+    /// Empty for a file of one node.
+    std::string sensor;
+    std::string label;
 
     std::size_t size() const { return raw ? raw->size() : (physical ? physical->size() : 0); }
 };

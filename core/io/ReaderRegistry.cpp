@@ -1,10 +1,14 @@
 #include "core/io/ReaderRegistry.h"
 
 #include "core/Error.h"
+#include "core/io/ApdmReader.h"
 #include "core/io/ConsensysReader.h"
 #include "core/io/GenericCsvReader.h"
 #include "core/io/ShimmerCsvReader.h"
 #include "core/io/TextFile.h"
+
+#include <algorithm>
+#include <cctype>
 
 namespace inertialab {
 
@@ -15,6 +19,7 @@ const ReaderRegistry& ReaderRegistry::instance()
         r.add(std::make_unique<ShimmerCsvReader>());
         r.add(std::make_unique<ConsensysReader>());
         r.add(std::make_unique<GenericCsvReader>());
+        r.add(std::make_unique<ApdmReader>());
         return r;
     }();
     return registry;
@@ -40,7 +45,7 @@ const RecordingReader* ReaderRegistry::find(const std::filesystem::path& file) c
     return best;
 }
 
-NodeRecording ReaderRegistry::read(const std::filesystem::path& file) const
+const RecordingReader& ReaderRegistry::require(const std::filesystem::path& file) const
 {
     TextFile::requireFile(file);
     const RecordingReader* reader = find(file);
@@ -52,7 +57,60 @@ NodeRecording ReaderRegistry::read(const std::filesystem::path& file) const
         throw FormatError(
             "the file is not in a format InertiaLab reads (known formats: " + known + ").", file);
     }
-    return reader->read(file);
+    return *reader;
+}
+
+NodeRecording ReaderRegistry::read(const std::filesystem::path& file) const
+{
+    return require(file).read(file);
+}
+
+std::vector<NodeRecording> ReaderRegistry::readAll(const std::filesystem::path& file) const
+{
+    return require(file).readAll(file);
+}
+
+NodeRecording ReaderRegistry::read(const std::filesystem::path& file,
+                                   const std::string& sensor) const
+{
+    if (sensor.empty()) {
+        return read(file);
+    }
+    return pick(readAll(file), sensor, file);
+}
+
+const NodeRecording& ReaderRegistry::pick(const std::vector<NodeRecording>& all,
+                                          const std::string& sensor,
+                                          const std::filesystem::path& file)
+{
+    auto lower = [](std::string text) {
+        std::transform(text.begin(), text.end(), text.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        return text;
+    };
+    for (const NodeRecording& r : all) {
+        if (r.sensor == sensor) {
+            return r;
+        }
+    }
+    for (const NodeRecording& r : all) {
+        if (!r.label.empty() && lower(r.label) == lower(sensor)) {
+            return r;
+        }
+    }
+    std::string names;
+    for (const NodeRecording& r : all) {
+        if (!r.sensor.empty()) {
+            names += (names.empty() ? "" : ", ") + r.sensor +
+                     (r.label.empty() ? std::string() : " (" + r.label + ")");
+        }
+    }
+    throw FormatError(names.empty()
+                          ? "holds one recording, not sensors to choose from; name "
+                            "the file without ':" +
+                                sensor + "'."
+                          : "has no sensor '" + sensor + "'; its sensors are " + names + ".",
+                      file);
 }
 
 } // namespace inertialab

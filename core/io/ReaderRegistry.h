@@ -22,8 +22,18 @@ public:
     const RecordingReader* find(const std::filesystem::path& file) const;
     /// Reads a file with the best reader; throws FormatError when none fits.
     NodeRecording read(const std::filesystem::path& file) const;
+    /// One sensor of a multi-sensor file (APDM), named by its id or its label (any case);
+    /// empty `sensor`: read(file). Throws FormatError listing the file's sensors when none is
+    /// called that.
+    NodeRecording read(const std::filesystem::path& file, const std::string& sensor) const;
+    /// Every sensor in the file (one for a one-node format).
+    std::vector<NodeRecording> readAll(const std::filesystem::path& file) const;
+    /// The sensor of `all` that `sensor` names, as read(file, sensor) picks it.
+    static const NodeRecording& pick(const std::vector<NodeRecording>& all,
+                                     const std::string& sensor, const std::filesystem::path& file);
 
 private:
+    const RecordingReader& require(const std::filesystem::path& file) const;
     std::vector<std::unique_ptr<RecordingReader>> readers_;
 };
 

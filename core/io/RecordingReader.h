@@ -26,6 +26,14 @@ public:
         return score(file, head) > 0;
     }
     virtual NodeRecording read(const std::filesystem::path& file) const = 0;
+    /// Every sensor in the file, each with NodeRecording::sensor set when the format holds
+    /// several (APDM); a one-node format gives read(file).
+    virtual std::vector<NodeRecording> readAll(const std::filesystem::path& file) const
+    {
+        std::vector<NodeRecording> all;
+        all.push_back(read(file));
+        return all;
+    }
 };
 
 } // namespace inertialab

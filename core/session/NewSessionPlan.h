@@ -21,6 +21,9 @@ struct NewSessionNode {
     /// a generic CSV, the layout it guesses is kept in session.json, so that the session reads
     /// the same with a later InertiaLab).
     std::optional<CsvLayout> csvLayout;
+    /// The sensor in a file of several (APDM), by its id or label; empty for a file of one
+    /// node. Nodes of one file share one copy of it in the session.
+    std::string sensor;
 };
 
 struct NewSessionVideo {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace inertialab {
 namespace {
@@ -16,9 +17,20 @@ std::string nodeName(const ManifestNode& n)
     return "node " + std::to_string(n.id) + " (" + toLabel(n.location) + ")";
 }
 
+/// Files of several sensors (APDM) already read, so that each is read once for all its nodes.
+using SensorFiles = std::map<std::filesystem::path, std::vector<NodeRecording>>;
+
 /// By the manifest's CSV layout when it has one, else by the reader registry's choice.
-NodeRecording readRecording(const ManifestNode& entry, const std::filesystem::path& file)
+NodeRecording readRecording(const ManifestNode& entry, const std::filesystem::path& file,
+                            SensorFiles& sensorFiles)
 {
+    if (!entry.sensor.empty()) {
+        auto at = sensorFiles.find(file);
+        if (at == sensorFiles.end()) {
+            at = sensorFiles.emplace(file, ReaderRegistry::instance().readAll(file)).first;
+        }
+        return ReaderRegistry::pick(at->second, entry.sensor, file);
+    }
     if (!entry.csvLayout) {
         return ReaderRegistry::instance().read(file);
     }
@@ -103,6 +115,7 @@ Session Session::open(const std::filesystem::path& folderOrManifest, const Progr
     s.manifest_ = SessionManifest::load(manifestFile);
 
     const std::size_t total = s.manifest_.nodes.size();
+    SensorFiles sensorFiles;
     for (const ManifestNode& entry : s.manifest_.nodes) {
         const std::filesystem::path dataFile = s.resolve(entry.dataFile);
         if (!std::filesystem::exists(dataFile, ec)) {
@@ -110,7 +123,8 @@ Session Session::open(const std::filesystem::path& folderOrManifest, const Progr
                                    entry.dataFile.generic_string() + "') does not exist.",
                                dataFile);
         }
-        SessionNode node{entry, readRecording(entry, dataFile), NodeCalibration::factory()};
+        SessionNode node{entry, readRecording(entry, dataFile, sensorFiles),
+                         NodeCalibration::factory()};
         if (node.recording.raw) {
             node.recording.nominalRateHz = s.manifest_.samplingRateHz;
         }

@@ -77,6 +77,13 @@ std::filesystem::path named(const std::filesystem::path& folder, const std::stri
     return folder / (stem + source.extension().string());
 }
 
+std::filesystem::path canonicalOf(const std::filesystem::path& file)
+{
+    std::error_code ec;
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
+    return ec ? file : canonical;
+}
+
 bool isPlainName(const std::string& name)
 {
     return !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) {
@@ -91,7 +98,7 @@ void check(const NewSessionPlan& plan)
         throw SessionError("a session needs at least one node recording.");
     }
     std::map<Segment, const NewSessionNode*> places;
-    std::set<std::filesystem::path> files;
+    std::set<std::pair<std::filesystem::path, std::string>> files;
     for (const NewSessionNode& node : plan.nodes) {
         const Segment segment = NodePlacement::segmentOf(node.location);
         if (const auto [at, isNew] = places.emplace(segment, &node); !isNew) {
@@ -105,10 +112,11 @@ void check(const NewSessionPlan& plan)
                           std::string(toKey(segment)) + "; each body segment takes one node.",
                 node.file);
         }
-        std::error_code ec;
-        const std::filesystem::path canonical = std::filesystem::weakly_canonical(node.file, ec);
-        if (!files.insert(ec ? node.file : canonical).second) {
-            throw SessionError("is given for two nodes; each node has its own recording.",
+        if (!files.insert({canonicalOf(node.file), node.sensor}).second) {
+            throw SessionError(node.sensor.empty()
+                                   ? "is given for two nodes; each node has its own recording."
+                                   : "is given twice with the sensor '" + node.sensor +
+                                         "'; each node has its own sensor.",
                                node.file);
         }
     }
@@ -165,14 +173,25 @@ CreatedSession SessionCreator::create(const NewSessionPlan& plan,
         }
     };
 
-    // Read everything first: a damaged recording is refused before a byte is written.
+    // Read everything first: a damaged recording is refused before a byte is written. A file
+    // of several sensors is read once for all its nodes.
+    std::map<std::filesystem::path, std::vector<NodeRecording>> sensorFiles;
     std::vector<NodeRecording> recordings;
     std::vector<std::optional<CsvLayout>> layouts;
     std::vector<std::string> warnings;
     for (const NewSessionNode& node : plan.nodes) {
         TextFile::requireFile(node.file);
         layouts.push_back(node.csvLayout);
-        if (node.csvLayout) {
+        if (!node.sensor.empty()) {
+            auto at = sensorFiles.find(canonicalOf(node.file));
+            if (at == sensorFiles.end()) {
+                at = sensorFiles
+                         .emplace(canonicalOf(node.file),
+                                  ReaderRegistry::instance().readAll(node.file))
+                         .first;
+            }
+            recordings.push_back(ReaderRegistry::pick(at->second, node.sensor, node.file));
+        } else if (node.csvLayout) {
             recordings.push_back(
                 GenericCsvReader::parse(TextFile::readAll(node.file), node.file, *node.csvLayout));
         } else {
@@ -225,6 +244,7 @@ CreatedSession SessionCreator::create(const NewSessionPlan& plan,
     manifest.samplingRateHz = rateHz;
     manifest.protocol.adl = plan.adl;
     manifest.protocol.description = plan.description;
+    std::map<std::filesystem::path, std::filesystem::path> shared; // source -> in the session
     for (std::size_t i = 0; i < plan.nodes.size(); ++i) {
         const NewSessionNode& node = plan.nodes[i];
         const std::string stem(toKey(node.location));
@@ -233,8 +253,22 @@ CreatedSession SessionCreator::create(const NewSessionPlan& plan,
         entry.serial = node.serial;
         entry.location = node.location;
         entry.csvLayout = layouts[i];
-        entry.dataFile = named("nodes", stem, node.file);
-        place(node.file, made.path() / entry.dataFile, plan.placement);
+        if (node.sensor.empty()) {
+            entry.dataFile = named("nodes", stem, node.file);
+            place(node.file, made.path() / entry.dataFile, plan.placement);
+        } else {
+            // Its sensor by id, as the file names it: a label may be given to more than one.
+            entry.sensor = recordings[i].sensor;
+            entry.serial = node.serial.empty() ? entry.sensor : node.serial;
+            auto at = shared.find(canonicalOf(node.file));
+            if (at == shared.end()) {
+                const std::filesystem::path placed =
+                    named("nodes", "sensors-" + std::to_string(shared.size() + 1), node.file);
+                place(node.file, made.path() / placed, plan.placement);
+                at = shared.emplace(canonicalOf(node.file), placed).first;
+            }
+            entry.dataFile = at->second;
+        }
         if (node.calibration) {
             entry.calibrationFile = named("calibration", stem, *node.calibration);
             place(*node.calibration, made.path() / *entry.calibrationFile, plan.placement);

@@ -192,7 +192,7 @@ SessionManifest SessionManifest::parse(std::string_view text, const std::filesys
         top.fail("'nodes' must be a non-empty array of node objects.");
     }
     std::set<int> ids;
-    std::set<std::filesystem::path> dataFiles;
+    std::set<std::pair<std::filesystem::path, std::string>> dataFiles;
     std::map<Segment, ManifestNode> places; // the node on each segment: one a segment
     for (std::size_t i = 0; i < nodes.size(); ++i) {
         const FieldReader n(nodes[i], "nodes[" + std::to_string(i) + "]", file);
@@ -226,8 +226,12 @@ SessionManifest SessionManifest::parse(std::string_view text, const std::filesys
                    "; each body segment takes one node, which drives it.");
         }
         node.dataFile = n.relativePath("data");
-        if (!dataFiles.insert(node.dataFile).second) {
-            n.fail("'" + n.keyPath("data") + "' names the same file as another node.");
+        node.sensor = n.string("sensor", false);
+        if (!dataFiles.insert({node.dataFile, node.sensor}).second) {
+            n.fail(node.sensor.empty()
+                       ? "'" + n.keyPath("data") + "' names the same file as another node."
+                       : "'" + n.keyPath("sensor") + "' names the same sensor of " +
+                             node.dataFile.generic_string() + " as another node.");
         }
         if (n.has("calibration")) {
             node.calibrationFile = n.relativePath("calibration");
@@ -273,6 +277,9 @@ nlohmann::json SessionManifest::toJson() const
                      {"data", n.dataFile.generic_string()}};
         if (n.calibrationFile) {
             node["calibration"] = n.calibrationFile->generic_string();
+        }
+        if (!n.sensor.empty()) {
+            node["sensor"] = n.sensor;
         }
         if (n.csvLayout) {
             node["csv"] = n.csvLayout->toJson();

@@ -20,6 +20,9 @@ struct ManifestNode {
     std::string serial; ///< hardware serial, for people and calibration bookkeeping
     BodyLocation location = BodyLocation::Waist;
     std::filesystem::path dataFile;
+    /// The sensor in a data file of several (APDM: its id under /Sensors); empty for a file of
+    /// one node.
+    std::string sensor;
     std::optional<std::filesystem::path> calibrationFile;
     /// How to read a generic CSV recording (`"csv"`); empty: the reader registry decides.
     std::optional<CsvLayout> csvLayout;

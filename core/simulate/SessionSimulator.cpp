@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/calibration/CalibrationEstimator.h"
+#include "core/io/ApdmWriter.h"
 #include "core/io/AtomicFile.h"
 #include "core/io/ConsensysWriter.h"
 #include "core/io/ShimmerCsvWriter.h"
@@ -235,16 +236,15 @@ void SessionSimulator::writeStaticRecording(const std::filesystem::path& file, d
     writer.close();
 }
 
-void SessionSimulator::writeConsensys(const SimulatedNode& n,
-                                      const std::filesystem::path& file) const
+SessionSimulator::PhysicalRecording SessionSimulator::physicalOf(const SimulatedNode& n) const
 {
-    // What Consensys exports: the counts in physical units through the unit's own calibration
-    // (its true levels), every sample stamped by the one clock the nodes share.
+    // What Consensys and Mobility Lab export: the counts in physical units through the unit's
+    // own calibration (its true levels), every sample stamped by the one clock the nodes share.
     const NodeErrorModel& e = n.errors;
-    CalibratedStream s;
-    std::vector<std::int64_t> stamps;
+    PhysicalRecording out;
+    CalibratedStream& s = out.stream;
     s.reserve(n.raw.size());
-    stamps.reserve(n.raw.size());
+    out.unixNs.reserve(n.raw.size());
     std::size_t dropped = 0;
     for (std::size_t k = 0; k < n.ideal.size(); ++k) {
         if (dropped < n.dropped.size() && n.dropped[dropped] == k) {
@@ -263,9 +263,31 @@ void SessionSimulator::writeConsensys(const SimulatedNode& n,
         s.time.push_back(static_cast<TimeNs>(std::llround((t - n.clock.timeOf(0)) * 1e9)));
         s.acc.push_back(acc);
         s.gyr.push_back(gyr);
-        stamps.push_back(options_.unixStartMs * 1'000'000 + std::llround(t * 1e9));
+        out.unixNs.push_back(options_.unixStartMs * 1'000'000 + std::llround(t * 1e9));
     }
-    ConsensysWriter::write(s, stamps, "Shimmer_" + std::to_string(1000 + n.id), file);
+    return out;
+}
+
+std::string SessionSimulator::apdmLabel(BodyLocation location)
+{
+    switch (location) {
+    case BodyLocation::RightThigh: return "Right Upper Leg";
+    case BodyLocation::LeftThigh: return "Left Upper Leg";
+    case BodyLocation::RightCalf: return "Right Lower Leg";
+    case BodyLocation::LeftCalf: return "Left Lower Leg";
+    case BodyLocation::RightLowerArm: return "Right Forearm";
+    case BodyLocation::LeftLowerArm: return "Left Forearm";
+    case BodyLocation::Pelvis: return "Lumbar";
+    case BodyLocation::Back: return "Upper Back";
+    default: break;
+    }
+    std::string label = toLabel(location); // "right foot" -> "Right Foot"
+    for (std::size_t i = 0; i < label.size(); ++i) {
+        if (i == 0 || label[i - 1] == ' ') {
+            label[i] = static_cast<char>(std::toupper(static_cast<unsigned char>(label[i])));
+        }
+    }
+    return label;
 }
 
 double SessionSimulator::write(const std::filesystem::path& folder, const Progress& progress) const
@@ -282,7 +304,9 @@ double SessionSimulator::write(const std::filesystem::path& folder, const Progre
 
     // Calibration: each unit on the table in six poses, as in thesis 5.1, then our estimator.
     std::vector<NodeCalibration> calibrations(nodes.size(), NodeCalibration::factory());
-    const bool consensys = options_.format == SimulationOptions::Format::Consensys;
+    // Consensys and APDM export physical units: no calibration of ours.
+    const bool consensys = options_.format != SimulationOptions::Format::ShimmerCsv;
+    const bool apdm = options_.format == SimulationOptions::Format::Apdm;
     if (options_.calibrationRecordings && !consensys) {
         std::filesystem::create_directories(folder / "calibration");
         const NodeOrientationMotion table = NodeOrientationMotion::sixPoses();
@@ -406,10 +430,19 @@ double SessionSimulator::write(const std::filesystem::path& folder, const Progre
         firstSlot = std::min(firstSlot, n.clock.firstSlot());
     }
     json truthNodes = json::array();
+    std::vector<ApdmSensor> opals; // APDM: one file for the set, written after the loop
     for (const SimulatedNode& n : nodes) {
-        const std::string data = "nodes/node" + std::to_string(n.id) + ".csv";
-        if (consensys) {
-            writeConsensys(n, folder / data);
+        const std::string data =
+            apdm ? std::string("nodes/opals.h5") : "nodes/node" + std::to_string(n.id) + ".csv";
+        if (apdm) {
+            PhysicalRecording r = physicalOf(n);
+            opals.push_back({"XI-" + std::to_string(100000 + n.id), apdmLabel(n.location),
+                             options_.rateHz, std::move(r.stream),
+                             r.unixNs.empty() ? 0 : r.unixNs.front()});
+        } else if (consensys) {
+            const PhysicalRecording r = physicalOf(n);
+            ConsensysWriter::write(r.stream, r.unixNs, "Shimmer_" + std::to_string(1000 + n.id),
+                                   folder / data);
         } else {
             ShimmerCsvWriter::write(n.raw, folder / data);
         }
@@ -418,6 +451,9 @@ double SessionSimulator::write(const std::filesystem::path& folder, const Progre
         entry.serial = "SIM-" + std::to_string(options_.seed) + "-" + std::to_string(n.id);
         entry.location = n.location;
         entry.dataFile = data;
+        if (apdm) {
+            entry.sensor = opals.back().id;
+        }
         if (options_.calibrationRecordings && !consensys) {
             entry.calibrationFile = "calibration/node" + std::to_string(n.id) + ".json";
         }
@@ -449,6 +485,9 @@ double SessionSimulator::write(const std::filesystem::path& folder, const Progre
              {"gyro_bias_rad_s",
               {n.gyroBiasAtStartRadS.x(), n.gyroBiasAtStartRadS.y(), n.gyroBiasAtStartRadS.z()}},
              {"errors", n.errors.toJson()}});
+    }
+    if (apdm) {
+        ApdmWriter::write(opals, folder / "nodes/opals.h5");
     }
     AtomicFile::write(folder / "session.json", manifest.toJson().dump(2) + "\n");
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/io/CalibratedStream.h"
 #include "core/io/RawStream.h"
 #include "core/io/SegmentLengths.h"
 #include "core/session/AdlProtocol.h"
@@ -55,9 +56,10 @@ struct SimulationOptions {
     /// activity starts `trialQuietS` after the last node.
     std::optional<TrialPlan> trial;
     double trialQuietS = 1.0;
-    /// Node files as SHIMMER SD logs (raw counts, free-running counters) or as a Shimmer
-    /// Consensys export (physical units, every sample stamped by one clock, Unix ms).
-    enum class Format { ShimmerCsv, Consensys } format = Format::ShimmerCsv;
+    /// Node files as SHIMMER SD logs (raw counts, free-running counters), as a Shimmer
+    /// Consensys export (physical units, every sample stamped by one clock, Unix ms) or as one
+    /// APDM Opal file for the whole set (physical units, one clock, Unix us; ApdmWriter).
+    enum class Format { ShimmerCsv, Consensys, Apdm } format = Format::ShimmerCsv;
     std::int64_t unixStartMs = 1'700'000'000'000; ///< Consensys: the clock at session time 0
 
     /// Sway, onset stagger and a tempo of their own: a subject who moves like people
@@ -120,8 +122,16 @@ public:
 
     const SimulationOptions& options() const { return options_; }
 
+    /// The label Mobility Lab gives a sensor at `location` ("Left Upper Leg", "Lumbar").
+    static std::string apdmLabel(BodyLocation location);
+
 private:
-    void writeConsensys(const SimulatedNode& node, const std::filesystem::path& file) const;
+    struct PhysicalRecording {
+        CalibratedStream stream;
+        std::vector<std::int64_t> unixNs; ///< the shared clock, per sample
+    };
+    /// A node's recording as Consensys or Mobility Lab exports it.
+    PhysicalRecording physicalOf(const SimulatedNode& node) const;
     SimulationOptions options_;
 };
 

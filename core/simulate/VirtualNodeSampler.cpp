@@ -50,8 +50,10 @@ std::vector<std::vector<IdealSample>> VirtualNodeSampler::sample(const std::vect
     // One grid step of margin before the first window, for the first specific force.
     const auto firstGrid = static_cast<std::int64_t>(std::floor(earliest * kGridHz)) - 1;
     const auto lastGrid = static_cast<std::int64_t>(std::ceil(latest * kGridHz)) + 1;
-    const std::int64_t frameStep =
-        frameRateHz > 0.0 ? std::llround(kGridHz / frameRateHz) : std::int64_t{0};
+    // Truth frames fall at k / frameRateHz exactly, on the grid or between its points (128 Hz
+    // does not divide 1 kHz: rounding the step made a 125 Hz truth that claimed 128 Hz).
+    std::int64_t nextFrame = 0;
+    auto frameTime = [&](std::int64_t k) { return static_cast<double>(k) / frameRateHz; };
 
     auto evaluate = [&](std::int64_t m, int slot) {
         const double t = static_cast<double>(m) * h;
@@ -62,8 +64,9 @@ std::vector<std::vector<IdealSample>> VirtualNodeSampler::sample(const std::vect
             state[n].q[slot] = pose[mount.segment] * mount.rotation;
             state[n].p[slot] = model_.pointPosition(pose, joints, mount.segment, mount.point);
         }
-        if (frameStep > 0 && m >= 0 && m % frameStep == 0 && onFrame) {
-            onFrame(t, pose);
+        while (frameRateHz > 0.0 && onFrame && frameTime(nextFrame) <= t + 0.5e-9) {
+            const double tf = frameTime(nextFrame++);
+            onFrame(tf, std::abs(tf - t) < 0.5e-9 ? pose : motion_.pose(tf));
         }
     };
 

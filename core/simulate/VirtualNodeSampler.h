@@ -35,7 +35,8 @@ public:
     VirtualNodeSampler(const MotionSource& motion, const BodyModel& model);
 
     /// Ideal samples per node (same order as `nodes`). `frameRateHz` > 0 calls onFrame at that
-    /// rate from t = 0 while sweeping (must divide the 1 kHz grid).
+    /// rate from t = 0 while sweeping, at any rate (frames between grid points are evaluated
+    /// there).
     std::vector<std::vector<IdealSample>> sample(const std::vector<Node>& nodes,
                                                  double frameRateHz = 0.0,
                                                  const FrameCallback& onFrame = {}) const;

@@ -83,11 +83,58 @@ private slots:
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("--copy and --link exclude each other"), r.err);
         r = cli({"new-session", "-o", dir.filePath("bad")});
-        QCOMPARE(r.exitCode, 2);
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("--node LOCATION=FILE once a node, or --sensors FILE"), r.err);
         QVERIFY(!QFileInfo::exists(dir.filePath("bad")));
         r = cli({"new-session", "-o", out, "--node", "waist=" + s + "/nodes/node1.csv"});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("is there already and is not empty"), r.err);
+    }
+
+    void newSessionFromAnApdmFile()
+    {
+        // Issue 23: the seven-sensor clinical set at 128 Hz in one Mobility Lab file, each
+        // sensor placed where its label says, synchronized by the shared clock.
+        QTemporaryDir dir;
+        const QString sim = dir.filePath("sim");
+        Run r = cli({"simulate", "--adl", "4", "--repetitions", "1", "--locations", "lower-body",
+                     "--format", "apdm", "--rate", "128", "-o", sim});
+        QCOMPARE(r.exitCode, 0);
+        const QString file = sim + "/nodes/opals.h5";
+        const QString out = dir.filePath("P08");
+        r = cli({"new-session", "-o", out, "--sensors", file, "--json"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject made = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(made["sampling_rate_hz"].toDouble(), 128.0);
+        const QJsonArray nodes = made["nodes"].toArray();
+        QCOMPARE(nodes.size(), 7);
+        QStringList locations;
+        for (const auto& n : nodes) {
+            const QJsonObject o = n.toObject();
+            QCOMPARE(o["format"].toString(), QString("APDM HDF5"));
+            QCOMPARE(o["data"].toString(), QString("nodes/sensors-1.h5"));
+            QVERIFY(o["sensor"].toString().startsWith("XI-"));
+            locations << o["location"].toString();
+        }
+        locations.sort();
+        QCOMPARE(locations, QStringList({"left_calf", "left_foot", "left_thigh", "pelvis",
+                                         "right_calf", "right_foot", "right_thigh"}));
+        r = cli({"sync", out});
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(r.out.count("shared_clock"), 6); // the seventh is the reference
+
+        // One sensor by its label; a name the file has not; a file of several without one.
+        r = cli({"new-session", "-o", dir.filePath("one"), "--node",
+                 "left_foot=" + file + ":left foot", "--json"});
+        QCOMPARE(r.exitCode, 0);
+        r = cli(
+            {"new-session", "-o", dir.filePath("bad"), "--node", "left_foot=" + file + ":XI-9"});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("has no sensor 'XI-9'; its sensors are XI-"), r.err);
+        r = cli({"new-session", "-o", dir.filePath("bad"), "--node", "left_foot=" + file});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("holds 7 sensors") && r.err.contains("FILE:SENSOR"), r.err);
+        QVERIFY(!QFileInfo::exists(dir.filePath("bad")));
     }
 
     void inspectJson()

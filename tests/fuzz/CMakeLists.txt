@@ -3,7 +3,7 @@
 # and every input that ever crashed or hung) as a CTest test; under the fuzz preset
 # (INERTIALAB_FUZZ, clang) it is linked with libFuzzer instead, for `./run-tests fuzz SECONDS`.
 set(INERTIALAB_FUZZ_HARNESSES
-  annotations_csv annotations_eaf annotations_json broad_hdf5 bvh cache_file calibration
+  annotations_csv annotations_eaf annotations_json apdm_hdf5 broad_hdf5 bvh cache_file calibration
   consensys generic_csv manifest mounting processing_settings shimmer_csv sync_report
   video_sync
   CACHE INTERNAL "")
@@ -25,6 +25,6 @@ foreach(harness IN LISTS INERTIALAB_FUZZ_HARNESSES)
 endforeach()
 # libhdf5 handles a failed malloc of the sizes a broken header gives (run-fuzzers.sh).
 if(NOT INERTIALAB_FUZZ)
-  set_tests_properties(fuzz_broad_hdf5 PROPERTIES ENVIRONMENT
+  set_tests_properties(fuzz_broad_hdf5 fuzz_apdm_hdf5 PROPERTIES ENVIRONMENT
     "ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=2048:detect_leaks=1:abort_on_error=1")
 endif()

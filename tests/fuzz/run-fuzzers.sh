@@ -23,7 +23,7 @@ run_one() {
   # -timeout: an input that takes over 10 s is a hang; -malloc_limit_mb: no input of a few KB
   # may ask for 512 MB at once; -rss_limit_mb: nor grow the process past 2 GB.
   local malloc_limit=512 asan=${ASAN_OPTIONS:-} more=()
-  if [[ $h == broad_hdf5 ]]; then
+  if [[ $h == broad_hdf5 || $h == apdm_hdf5 ]]; then
     # libhdf5 sizes its buffers from the file's header and handles a failed malloc (a
     # petabyte asked for is an error, not a crash): let a malloc over 2 GB fail, as it does
     # without overcommit. With overcommit it succeeds and is never touched (51 MB peak in the

@@ -1,6 +1,8 @@
 // Issue 23: the same motion through another importer gives the same body. A simulated session
 // (ground truth behind it) is exported as another logger would write it, made into a session
 // with SessionCreator, and its joint angles are compared with the original's.
+#include "core/io/ApdmWriter.h"
+#include "core/io/BodyLocationLabel.h"
 #include "core/io/ConsensysReader.h"
 #include "core/pipeline/ProcessedSession.h"
 #include "core/session/SessionCreator.h"
@@ -39,6 +41,56 @@ void writeSpreadsheetCsv(const NodeRecording& r, const std::filesystem::path& fi
     }
 }
 
+/// The common clinical set of seven (sacrum, thighs, shanks, feet), stamped by one clock,
+/// walking (ADL 4), as Consensys exports at `rateHz`.
+void simulateLowerBody(const std::filesystem::path& folder, double rateHz)
+{
+    SimulationOptions o;
+    o.adl = 4;
+    o.seed = 11;
+    o.repetitions = 1;
+    o.rateHz = rateHz;
+    o.format = SimulationOptions::Format::Consensys;
+    o.locations = {BodyLocation::Pelvis,    BodyLocation::RightThigh, BodyLocation::LeftThigh,
+                   BodyLocation::RightCalf, BodyLocation::LeftCalf,   BodyLocation::RightFoot,
+                   BodyLocation::LeftFoot};
+    o.makeRealistic();
+    SessionSimulator(o).write(folder);
+}
+
+/// The largest difference of the lower-body joint angles of two sessions of the same motion,
+/// frame by frame, deg.
+double worstAngleDifference(const std::filesystem::path& a, const std::filesystem::path& b)
+{
+    const ProcessedSession sa = ProcessedSession::open(a);
+    const ProcessedSession sb = ProcessedSession::open(b);
+    const PoseTrack& pa = sa.pose({})->pose;
+    const PoseTrack& pb = sb.pose({})->pose;
+    if (pa.size() != pb.size() || pa.size() < 1000) {
+        qWarning("frames: %zu and %zu", pa.size(), pb.size());
+        return 1e9;
+    }
+    for (Segment s : {Segment::Pelvis, Segment::RightThigh, Segment::LeftCalf, Segment::RightFoot,
+                      Segment::LeftFoot}) {
+        if (!pa.tracked(s) || !pb.tracked(s)) {
+            return 1e9;
+        }
+    }
+    if (pb.tracked(Segment::Trunk)) {
+        return 1e9;
+    }
+    double worst = 0.0;
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+        for (JointAngle j : {JointAngle::RightHipFlexion, JointAngle::RightHipAbduction,
+                             JointAngle::LeftHipFlexion, JointAngle::LeftHipAbduction,
+                             JointAngle::RightKneeFlexion, JointAngle::LeftKneeFlexion}) {
+            worst = std::max(worst, std::abs(pa.angles[i][j] - pb.angles[i][j]));
+        }
+    }
+    qInfo("worst lower-body joint angle difference: %.4f deg over %zu frames", worst, pa.size());
+    return worst;
+}
+
 } // namespace
 
 class TstImportedSessions : public QObject {
@@ -51,19 +103,8 @@ private:
 private slots:
     void initTestCase()
     {
-        // The common clinical set of seven (sacrum, thighs, shanks, feet), stamped by one
-        // clock, walking (ADL 4).
-        SimulationOptions o;
-        o.adl = 4;
-        o.seed = 11;
-        o.repetitions = 1;
-        o.format = SimulationOptions::Format::Consensys;
-        o.locations = {BodyLocation::Pelvis,    BodyLocation::RightThigh, BodyLocation::LeftThigh,
-                       BodyLocation::RightCalf, BodyLocation::LeftCalf,   BodyLocation::RightFoot,
-                       BodyLocation::LeftFoot};
-        o.makeRealistic();
         original_ = dir_.filePath("original").toStdString();
-        SessionSimulator(o).write(original_);
+        simulateLowerBody(original_, 50.0);
 
         const SessionManifest manifest = SessionManifest::load(original_ / "session.json");
         const std::filesystem::path exports = dir_.filePath("exports").toStdString();
@@ -73,7 +114,7 @@ private slots:
         for (const ManifestNode& n : manifest.nodes) {
             const std::filesystem::path file = exports / (std::string(toKey(n.location)) + ".csv");
             writeSpreadsheetCsv(ConsensysReader().read(original_ / n.dataFile), file);
-            plan.nodes.push_back({n.location, file, std::nullopt, n.serial, std::nullopt});
+            plan.nodes.push_back({n.location, file, std::nullopt, n.serial, std::nullopt, ""});
         }
         imported_ = dir_.filePath("imported").toStdString();
         const CreatedSession made = SessionCreator::create(plan, imported_);
@@ -88,29 +129,58 @@ private slots:
 
     void theLowerBodySetGivesTheSameAnglesAsTheOriginal()
     {
-        const ProcessedSession a = ProcessedSession::open(original_);
-        const ProcessedSession b = ProcessedSession::open(imported_);
-        const PoseTrack& pa = a.pose({})->pose;
-        const PoseTrack& pb = b.pose({})->pose;
-        QCOMPARE(pb.size(), pa.size());
-        QVERIFY(pa.size() > 1000);
-        for (Segment s : {Segment::Pelvis, Segment::RightThigh, Segment::LeftCalf,
-                          Segment::RightFoot, Segment::LeftFoot}) {
-            QVERIFY(pa.tracked(s));
-            QVERIFY(pb.tracked(s));
+        QVERIFY(worstAngleDifference(original_, imported_) < 0.5);
+    }
+
+    void anApdmFileGivesTheSameAnglesAtItsOwnRate_data()
+    {
+        QTest::addColumn<double>("rateHz");
+        QTest::newRow("128 Hz (APDM Opal)") << 128.0;
+        QTest::newRow("100 Hz") << 100.0;
+    }
+
+    void anApdmFileGivesTheSameAnglesAtItsOwnRate()
+    {
+        // The seven recordings as one Mobility Lab file, sensors labelled as APDM labels them,
+        // float32 samples and microsecond time stamps; each placed where its label says.
+        QFETCH(double, rateHz);
+        const std::string tag = std::to_string(std::lround(rateHz));
+        const std::filesystem::path original =
+            dir_.filePath(("consensys" + tag).c_str()).toStdString();
+        simulateLowerBody(original, rateHz);
+        const SessionManifest manifest = SessionManifest::load(original / "session.json");
+        std::vector<ApdmSensor> sensors;
+        for (const ManifestNode& n : manifest.nodes) {
+            const NodeRecording r = ConsensysReader().read(original / n.dataFile);
+            QVERIFY(std::abs(r.nominalRateHz - rateHz) < 0.01);
+            sensors.push_back({"XI-" + std::to_string(900 + n.id),
+                               SessionSimulator::apdmLabel(n.location), rateHz, *r.physical,
+                               r.unixStartNs});
         }
-        QVERIFY(!pb.tracked(Segment::Trunk));
-        double worst = 0.0;
-        for (std::size_t i = 0; i < pa.size(); ++i) {
-            for (JointAngle j : {JointAngle::RightHipFlexion, JointAngle::RightHipAbduction,
-                                 JointAngle::LeftHipFlexion, JointAngle::LeftHipAbduction,
-                                 JointAngle::RightKneeFlexion, JointAngle::LeftKneeFlexion}) {
-                worst = std::max(worst, std::abs(pa.angles[i][j] - pb.angles[i][j]));
-            }
+        const std::filesystem::path file =
+            dir_.filePath(("opals" + tag + ".h5").c_str()).toStdString();
+        ApdmWriter::write(sensors, file);
+
+        NewSessionPlan plan;
+        plan.lengths = manifest.segmentLengths;
+        for (const ApdmSensor& s : sensors) {
+            const auto location = bodyLocationFromLabel(s.label);
+            QVERIFY2(location.has_value(), s.label.c_str());
+            NewSessionNode node;
+            node.location = *location;
+            node.file = file;
+            node.sensor = s.id;
+            plan.nodes.push_back(node);
         }
-        qInfo("worst lower-body joint angle difference: %.4f deg over %zu frames", worst,
-              pa.size());
-        QVERIFY(worst < 0.5);
+        const std::filesystem::path imported = dir_.filePath(("apdm" + tag).c_str()).toStdString();
+        const CreatedSession made = SessionCreator::create(plan, imported);
+        QCOMPARE(made.manifest.samplingRateHz, rateHz);
+        QCOMPARE(made.manifest.nodes.size(), std::size_t(7));
+        // One copy of the file for the seven nodes.
+        QCOMPARE(std::distance(std::filesystem::directory_iterator(imported / "nodes"),
+                               std::filesystem::directory_iterator()),
+                 std::ptrdiff_t(1));
+        QVERIFY(worstAngleDifference(original, imported) < 0.5);
     }
 };
 

@@ -201,7 +201,7 @@ private slots:
         const std::filesystem::path file = path(dir) / "Session1_Shimmer_5E2A_Calibrated_SD.csv";
         ConsensysWriter::write(stream, unix, "Shimmer_5E2A", file);
         NewSessionPlan plan;
-        plan.nodes.push_back({BodyLocation::Waist, file, std::nullopt, "5E2A", std::nullopt});
+        plan.nodes.push_back({BodyLocation::Waist, file, std::nullopt, "5E2A", std::nullopt, ""});
         const CreatedSession made = SessionCreator::create(plan, path(dir) / "s");
         QCOMPARE(made.manifest.samplingRateHz, 51.2);
         QVERIFY(!made.nodes[0].rawCounts);
