@@ -43,6 +43,7 @@ add_library(inertialab_core STATIC
   io/GenericCsvReader.cpp
   io/IsolatedCall.cpp
   io/ReaderRegistry.cpp
+  io/XsensDotReader.cpp
   io/SegmentLengths.cpp
   io/ShimmerCsvReader.cpp
   io/ConsensysWriter.cpp

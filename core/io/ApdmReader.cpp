@@ -89,7 +89,7 @@ NodeRecording readSensor(hid_t h5, const std::string& id, const std::filesystem:
         s.gyr.push_back(w);
     }
     if (!s.time.empty()) {
-        r.unixStartNs = time[0] * 1000;
+        r.clockStartNs = time[0] * 1000;
     }
     if (rate) {
         if (!(*rate >= 1.0 && *rate <= 10000.0)) {
@@ -120,7 +120,7 @@ void encode(const std::vector<NodeRecording>& all, ByteWriter& w)
         w.putText(r.sensor);
         w.putText(r.label);
         w.put(r.nominalRateHz);
-        w.put(r.unixStartNs);
+        w.put(r.clockStartNs);
         w.putAll(r.physical->time);
         w.putAll(r.physical->acc);
         w.putAll(r.physical->gyr);
@@ -137,7 +137,7 @@ std::vector<NodeRecording> decode(std::string_view bytes, const std::filesystem:
         n.sensor = r.getText();
         n.label = r.getText();
         n.nominalRateHz = r.get<double>();
-        n.unixStartNs = r.get<std::int64_t>();
+        n.clockStartNs = r.get<std::int64_t>();
         CalibratedStream s;
         s.time = r.getAll<TimeNs>();
         s.acc = r.getAll<Eigen::Vector3d>();

@@ -58,7 +58,7 @@ void writeSensor(hid_t sensors, const ApdmSensor& s, const std::filesystem::path
     std::vector<std::uint64_t> us(n);
     for (std::size_t i = 0; i < n; ++i) {
         us[i] = static_cast<std::uint64_t>(
-            std::llround(static_cast<double>(s.unixStartNs + s.stream.time[i]) / 1000.0));
+            std::llround(static_cast<double>(s.clockStartNs + s.stream.time[i]) / 1000.0));
     }
     writeTable(group.get(), "Time", H5T_STD_U64LE, H5T_NATIVE_UINT64, n, 1, us.data(), file);
 

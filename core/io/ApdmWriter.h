@@ -14,8 +14,8 @@ struct ApdmSensor {
     std::string id;    ///< the group's name under /Sensors, e.g. "XI-001234"
     std::string label; ///< "Label 0", e.g. "Left Foot"
     double rateHz = 128.0;
-    CalibratedStream stream;      ///< m/s^2, rad/s; time in ns from the first sample
-    std::int64_t unixStartNs = 0; ///< the shared clock at the first sample
+    CalibratedStream stream;       ///< m/s^2, rad/s; time in ns from the first sample
+    std::int64_t clockStartNs = 0; ///< the shared clock at the first sample
 };
 
 /// Writes an APDM Opal file in the layout ApdmReader reads (HDF5 file format version 5,

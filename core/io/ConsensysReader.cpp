@@ -177,7 +177,7 @@ NodeRecording ConsensysReader::parse(std::string_view text, const std::filesyste
         throw FormatError("the export has its header rows but no samples.", file, 3,
                           Error::Where::Line);
     }
-    recording.unixStartNs = firstNs;
+    recording.clockStartNs = firstNs;
     if (stream.size() > 1) {
         const double spanS = toSeconds(stream.time.back());
         recording.nominalRateHz = static_cast<double>(stream.size() - 1) / spanS;

@@ -253,6 +253,9 @@ json CsvLayout::toJson() const
                 {"unit", key(gyrUnit)}}}};
     if (time) {
         j["time"] = {{"column", columnJson(*time)}, {"unit", key(timeUnit)}};
+        if (timeWrap > 0.0) {
+            j["time"]["wraps_at"] = timeWrap;
+        }
     } else {
         j["rate_hz"] = rateHz;
     }
@@ -302,6 +305,14 @@ CsvLayout CsvLayout::fromJson(const json& j, const std::filesystem::path& file,
                               std::array{CsvTimeUnit::Seconds, CsvTimeUnit::Milliseconds,
                                          CsvTimeUnit::Microseconds, CsvTimeUnit::Nanoseconds},
                               where + ".time.unit", file);
+        if (const auto wrap = it->find("wraps_at"); wrap != it->end()) {
+            if (!wrap->is_number() || !(wrap->get<double>() >= 1.0) ||
+                !(wrap->get<double>() <= 1e19)) {
+                throw FormatError("'" + where + ".time.wraps_at' must be a number from 1 to 1e19.",
+                                  file);
+            }
+            l.timeWrap = wrap->get<double>();
+        }
     } else {
         const auto rate = j.find("rate_hz");
         if (rate == j.end() || !rate->is_number() || !(rate->get<double>() >= 1.0) ||

@@ -36,6 +36,9 @@ struct CsvLayout {
     std::size_t headerLine = 1;    ///< 1-based line of the column names; 0: the file has none
     std::optional<CsvColumn> time; ///< empty: samples at rateHz
     CsvTimeUnit timeUnit = CsvTimeUnit::Seconds;
+    /// The time column is a counter that wraps at this value, in its unit (Xsens's
+    /// SampleTimeFine: 2^32 us, 71.6 minutes); 0: it does not wrap.
+    double timeWrap = 0.0;
     double rateHz = 0.0; ///< Hz, only without a time column
     std::array<CsvColumn, 3> acc;
     std::array<CsvColumn, 3> gyr;

@@ -138,6 +138,13 @@ NodeRecording GenericCsvReader::parse(std::string_view text, const std::filesyst
     double firstNs = 0.0;
     std::int64_t firstExact = 0;
     bool exactTimes = true;
+    // A wrapping counter (layout.timeWrap) adds one wrap each time it falls back.
+    const double unitNs = layout.timeUnit == CsvTimeUnit::Seconds        ? 1e9
+                          : layout.timeUnit == CsvTimeUnit::Milliseconds ? 1e6
+                          : layout.timeUnit == CsvTimeUnit::Microseconds ? 1e3
+                                                                         : 1.0;
+    const auto wrapNs = static_cast<TimeNs>(std::llround(layout.timeWrap * unitNs));
+    TimeNs wrapped = 0;
     while (cursor.next()) {
         if (cursor.line().find_first_not_of(" \t\r") == std::string_view::npos) {
             continue;
@@ -183,7 +190,11 @@ NodeRecording GenericCsvReader::parse(std::string_view text, const std::filesyst
                 firstExact = exact;
             }
             exactTimes = exactTimes && isExact;
-            t = exactTimes ? exact - firstExact : std::llround(ns - firstNs);
+            t = (exactTimes ? exact - firstExact : std::llround(ns - firstNs)) + wrapped;
+            if (wrapNs > 0 && stream.size() > 0 && stream.time.back() - t > wrapNs / 2) {
+                wrapped += wrapNs;
+                t += wrapNs;
+            }
             if (stream.size() > 0 && t <= stream.time.back()) {
                 throw FormatError("the time does not increase from the previous sample.", file,
                                   cursor.lineNumber(), Error::Where::Line);
@@ -217,7 +228,7 @@ NodeRecording GenericCsvReader::parse(std::string_view text, const std::filesyst
     // A time from the Unix epoch (after 2001) is kept: it places the node on a shared clock.
     const double startNs = exactTimes ? static_cast<double>(firstExact) : firstNs;
     if (layout.time && startNs > 1e18) {
-        recording.unixStartNs = exactTimes ? firstExact : std::llround(firstNs);
+        recording.clockStartNs = exactTimes ? firstExact : std::llround(firstNs);
     }
     recording.physical = std::move(stream);
     return recording;

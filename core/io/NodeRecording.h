@@ -18,7 +18,12 @@ struct NodeRecording {
     double nominalRateHz = 50.0; ///< sampling rate the file claims or the manifest states
     std::optional<RawStream> raw;
     std::optional<CalibratedStream> physical;
-    std::int64_t unixStartNs = 0; ///< Unix time of the first sample, 0 when unknown
+    /// Time of the first sample on a clock every sensor of the set shares, ns, 0 when unknown:
+    /// Unix time (Consensys, APDM, a CSV with Unix time stamps) or the DOT sensors' synced
+    /// SampleTimeFine. Synchronization aligns by it when every node has it.
+    std::int64_t clockStartNs = 0;
+    /// That clock wraps at this many ns (DOT: 2^32 us); 0 when it does not.
+    std::int64_t clockWrapNs = 0;
     /// The file's last line, cut off mid-write (no line ending and too few values: a battery
     /// that died while logging), which was left out; 0 when the file ends cleanly.
     std::int64_t cutOffLine = 0;

@@ -6,6 +6,7 @@
 #include "core/io/GenericCsvReader.h"
 #include "core/io/ShimmerCsvReader.h"
 #include "core/io/TextFile.h"
+#include "core/io/XsensDotReader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -20,6 +21,7 @@ const ReaderRegistry& ReaderRegistry::instance()
         r.add(std::make_unique<ConsensysReader>());
         r.add(std::make_unique<GenericCsvReader>());
         r.add(std::make_unique<ApdmReader>());
+        r.add(std::make_unique<XsensDotReader>());
         return r;
     }();
     return registry;

@@ -366,8 +366,16 @@ std::vector<SyncInput> SessionSynchronizer::inputsOf(const Session& session,
         if (n.recording.raw && !n.recording.raw->counter.empty()) {
             in.firstCounter = n.recording.raw->counter.front();
         }
-        if (n.recording.unixStartNs != 0) {
-            in.clockStartNs = n.recording.unixStartNs;
+        if (n.recording.clockStartNs != 0) {
+            in.clockStartNs = n.recording.clockStartNs;
+            // A wrapping clock (DOT's 32-bit us): the start nearest the first node's, since
+            // the set started within minutes, not within a wrap (71.6 min) of each other.
+            const std::int64_t wrap = n.recording.clockWrapNs;
+            if (wrap > 0 && !out.empty() && out.front().clockStartNs) {
+                const std::int64_t d = *in.clockStartNs - *out.front().clockStartNs;
+                *in.clockStartNs -= wrap * static_cast<std::int64_t>(std::llround(
+                                               static_cast<double>(d) / static_cast<double>(wrap)));
+            }
         }
         out.push_back(std::move(in));
     }

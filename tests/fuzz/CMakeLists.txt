@@ -5,7 +5,7 @@
 set(INERTIALAB_FUZZ_HARNESSES
   annotations_csv annotations_eaf annotations_json apdm_hdf5 broad_hdf5 bvh cache_file calibration
   consensys generic_csv manifest mounting processing_settings shimmer_csv sync_report
-  video_sync
+  video_sync xsens_dot
   CACHE INTERNAL "")
 
 add_library(inertialab_fuzz_input STATIC FuzzInput.cpp)

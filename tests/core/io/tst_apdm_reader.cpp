@@ -28,7 +28,7 @@ ApdmSensor sensor(const std::string& id, const std::string& label, double rateHz
     s.id = id;
     s.label = label;
     s.rateHz = rateHz;
-    s.unixStartNs = kUnixStartNs;
+    s.clockStartNs = kUnixStartNs;
     for (int i = 0; i < samples; ++i) {
         s.stream.time.push_back(std::llround(i * 1e9 / rateHz / 1000.0) * 1000);
         s.stream.acc.emplace_back(0.1 * std::sin(0.01 * i), -0.2, 9.81);
@@ -129,7 +129,7 @@ private slots:
             QCOMPARE(r.label, w.label);
             QCOMPARE(r.format, std::string("APDM HDF5"));
             QCOMPARE(r.nominalRateHz, w.rateHz);
-            QCOMPARE(r.unixStartNs, kUnixStartNs); // the shared clock: sync aligns by it
+            QCOMPARE(r.clockStartNs, kUnixStartNs); // the shared clock: sync aligns by it
             QVERIFY(!r.raw && r.physical);
             QCOMPARE(r.size(), w.stream.size());
             double worst = 0.0;

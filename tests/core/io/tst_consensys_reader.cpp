@@ -40,7 +40,7 @@ private slots:
         QCOMPARE(s.size(), std::size_t(3));
         QCOMPARE(s.time[0], TimeNs(0));
         QCOMPARE(s.time[1], TimeNs(19'531'000));
-        QCOMPARE(r.unixStartNs, std::int64_t(1'600'000'000'000'000'000));
+        QCOMPARE(r.clockStartNs, std::int64_t(1'600'000'000'000'000'000));
         QVERIFY(std::abs(s.gyr[0].x() - M_PI) < 1e-12);
         QVERIFY(std::abs(s.gyr[0].y() + M_PI / 2) < 1e-12);
         QVERIFY(std::abs(s.gyr[1].z() - 1.0) < 1e-8);

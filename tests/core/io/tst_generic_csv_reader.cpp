@@ -209,9 +209,9 @@ private slots:
         compare(r, t);
         QCOMPARE(r.format, std::string("CSV"));
         if (which == 4) {
-            QCOMPARE(r.unixStartNs, std::int64_t(1'700'000'000'000'000'000));
+            QCOMPARE(r.clockStartNs, std::int64_t(1'700'000'000'000'000'000));
         } else {
-            QCOMPARE(r.unixStartNs, std::int64_t(0));
+            QCOMPARE(r.clockStartNs, std::int64_t(0));
         }
         // What came from the numbers is said, and only that.
         QCOMPARE(guess.notes.empty(), which == 0 || which == 1 || which == 4);

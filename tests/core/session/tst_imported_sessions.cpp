@@ -4,9 +4,11 @@
 #include "core/io/ApdmWriter.h"
 #include "core/io/BodyLocationLabel.h"
 #include "core/io/ConsensysReader.h"
+#include "core/io/ReaderRegistry.h"
 #include "core/pipeline/ProcessedSession.h"
 #include "core/session/SessionCreator.h"
 #include "core/simulate/SessionSimulator.h"
+#include "tests/support/DotCsvWriter.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -14,6 +16,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 
 using namespace inertialab;
 
@@ -30,7 +33,7 @@ void writeSpreadsheetCsv(const NodeRecording& r, const std::filesystem::path& fi
     constexpr double kDeg = 180.0 / 3.14159265358979323846;
     char line[256];
     for (std::size_t i = 0; i < s.size(); ++i) {
-        const double t = static_cast<double>(r.unixStartNs + s.time[i]) / 1e9;
+        const double t = static_cast<double>(r.clockStartNs + s.time[i]) / 1e9;
         std::snprintf(line, sizeof line, "%.6f;%.9g;%.9g;%.9g;%.9g;%.9g;%.9g\n", t,
                       s.acc[i].x() / kStandardGravity, s.acc[i].y() / kStandardGravity,
                       s.acc[i].z() / kStandardGravity, s.gyr[i].x() * kDeg, s.gyr[i].y() * kDeg,
@@ -155,7 +158,7 @@ private slots:
             QVERIFY(std::abs(r.nominalRateHz - rateHz) < 0.01);
             sensors.push_back({"XI-" + std::to_string(900 + n.id),
                                SessionSimulator::apdmLabel(n.location), rateHz, *r.physical,
-                               r.unixStartNs});
+                               r.clockStartNs});
         }
         const std::filesystem::path file =
             dir_.filePath(("opals" + tag + ".h5").c_str()).toStdString();
@@ -180,6 +183,41 @@ private slots:
         QCOMPARE(std::distance(std::filesystem::directory_iterator(imported / "nodes"),
                                std::filesystem::directory_iterator()),
                  std::ptrdiff_t(1));
+        QVERIFY(worstAngleDifference(original, imported) < 0.5);
+    }
+
+    void aMovellaDotSetGivesTheSameAnglesAt60Hz()
+    {
+        // One DOT export a sensor, at DOT's 60 Hz, each tagged with its Xsens segment name; the
+        // set synced, so SampleTimeFine is one clock, which wraps 3 s after the first start.
+        const std::filesystem::path original = dir_.filePath("consensys60").toStdString();
+        simulateLowerBody(original, 60.0);
+        const SessionManifest manifest = SessionManifest::load(original / "session.json");
+        const std::filesystem::path exports = dir_.filePath("dot").toStdString();
+        std::filesystem::create_directories(exports);
+        NewSessionPlan plan;
+        plan.lengths = manifest.segmentLengths;
+        std::int64_t firstStartUs = std::numeric_limits<std::int64_t>::max();
+        for (const ManifestNode& n : manifest.nodes) {
+            firstStartUs = std::min(
+                firstStartUs, ConsensysReader().read(original / n.dataFile).clockStartNs / 1000);
+        }
+        for (const ManifestNode& n : manifest.nodes) {
+            std::string tag = SessionSimulator::apdmLabel(n.location);
+            std::erase(tag, ' '); // "Left Upper Leg" -> "LeftUpperLeg", as Xsens names it
+            const NodeRecording r = ConsensysReader().read(original / n.dataFile);
+            const std::filesystem::path file = exports / ("D4" + std::to_string(n.id) + ".csv");
+            const auto firstUs = static_cast<std::uint64_t>(r.clockStartNs / 1000 - firstStartUs) +
+                                 (std::uint64_t{1} << 32) - 3'000'000;
+            std::ofstream(file) << test::dotCsv(*r.physical, tag, firstUs);
+            const NodeRecording read = ReaderRegistry::instance().read(file);
+            const auto location = bodyLocationFromLabel(read.label);
+            QVERIFY2(location == n.location, read.label.c_str());
+            plan.nodes.push_back({*location, file, std::nullopt, "", std::nullopt, ""});
+        }
+        const std::filesystem::path imported = dir_.filePath("dot-session").toStdString();
+        const CreatedSession made = SessionCreator::create(plan, imported);
+        QVERIFY(std::abs(made.manifest.samplingRateHz - 60.0) < 0.01);
         QVERIFY(worstAngleDifference(original, imported) < 0.5);
     }
 };
