@@ -102,6 +102,7 @@ add_library(inertialab_core STATIC
   simulate/VirtualNodeSampler.cpp
   sync/MotionOnsetDetector.cpp
   sync/SessionSynchronizer.cpp
+  sync/RateConverter.cpp
   sync/SlotGrid.cpp
   sync/SyncReport.cpp
   sync/ZeroErrorCompensation.cpp

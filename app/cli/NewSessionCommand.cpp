@@ -206,6 +206,7 @@ int runNewSession(const NewSessionOptions& options)
                              {"data", n.dataFile.generic_string()},
                              {"format", s.format},
                              {"raw_counts", s.rawCounts},
+                             {"file_units", s.fileUnits},
                              {"rate_hz", s.rateHz},
                              {"samples", s.samples},
                              {"duration_s", s.durationS}});
@@ -227,9 +228,8 @@ int runNewSession(const NewSessionOptions& options)
         const ManifestNode& n = made.manifest.nodes[i];
         table.addRow({std::to_string(n.id), std::string(toKey(n.location)),
                       s.file.filename().string() + (n.sensor.empty() ? "" : ":" + n.sensor),
-                      s.format, s.rawCounts ? "ADC counts" : "m/s^2, rad/s",
-                      TextTable::number(s.rateHz, 2), std::to_string(s.samples),
-                      TextTable::number(s.durationS, 2)});
+                      s.format, s.fileUnits, TextTable::number(s.rateHz, 2),
+                      std::to_string(s.samples), TextTable::number(s.durationS, 2)});
     }
     table.print(std::cout);
     for (const std::string& w : made.warnings) {

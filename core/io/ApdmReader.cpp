@@ -48,6 +48,7 @@ NodeRecording readSensor(hid_t h5, const std::string& id, const std::filesystem:
     NodeRecording r;
     r.file = file;
     r.format = "APDM HDF5";
+    r.fileUnits = "m/s^2, rad/s";
     r.sensor = id;
     std::optional<double> rate;
     if (H5Lexists(h5, (group + "/Configuration").c_str(), H5P_DEFAULT) > 0) {
@@ -134,6 +135,7 @@ std::vector<NodeRecording> decode(std::string_view bytes, const std::filesystem:
     for (NodeRecording& n : all) {
         n.file = file;
         n.format = "APDM HDF5";
+        n.fileUnits = "m/s^2, rad/s";
         n.sensor = r.getText();
         n.label = r.getText();
         n.nominalRateHz = r.get<double>();
@@ -213,6 +215,7 @@ std::vector<NodeRecording> ApdmReader::readInProcess(const std::filesystem::path
                           file);
     }
     std::vector<NodeRecording> all;
+    all.reserve(ids.size());
     for (const std::string& id : ids) {
         all.push_back(readSensor(h5.get(), id, file));
     }

@@ -120,6 +120,7 @@ NodeRecording ConsensysReader::parse(std::string_view text, const std::filesyste
     NodeRecording recording;
     recording.file = file;
     recording.format = "Shimmer Consensys export";
+    recording.fileUnits = "m/s^2, deg/s";
     CalibratedStream stream;
     stream.reserve(text.size() / 120 + 16);
     std::int64_t firstNs = 0;

@@ -133,6 +133,9 @@ NodeRecording GenericCsvReader::parse(std::string_view text, const std::filesyst
     NodeRecording recording;
     recording.file = file;
     recording.format = "CSV";
+    recording.fileUnits =
+        std::string(layout.accUnit == CsvAccelUnit::StandardGravity ? "g" : "m/s^2") + ", " +
+        (layout.gyrUnit == CsvGyroUnit::DegreesPerSecond ? "deg/s" : "rad/s");
     CalibratedStream stream;
     stream.reserve(text.size() / 60 + 16);
     double firstNs = 0.0;

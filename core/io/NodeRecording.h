@@ -14,7 +14,10 @@ namespace inertialab {
 /// ours to do); Consensys exports are already in physical units with Unix time stamps.
 struct NodeRecording {
     std::filesystem::path file;
-    std::string format;          ///< reader name, e.g. "SHIMMER CSV"
+    std::string format; ///< reader name, e.g. "SHIMMER CSV"
+    /// The units the file itself holds, for people ("ADC counts", "g, deg/s"); the samples are
+    /// converted to m/s^2 and rad/s on reading.
+    std::string fileUnits;
     double nominalRateHz = 50.0; ///< sampling rate the file claims or the manifest states
     std::optional<RawStream> raw;
     std::optional<CalibratedStream> physical;

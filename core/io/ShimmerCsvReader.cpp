@@ -97,6 +97,7 @@ NodeRecording ShimmerCsvReader::read(const std::filesystem::path& file) const
     NodeRecording recording;
     recording.file = file;
     recording.format = name();
+    recording.fileUnits = "ADC counts";
     recording.raw = parse(TextFile::readAll(file), file, &recording.cutOffLine);
     return recording;
 }

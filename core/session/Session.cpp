@@ -149,7 +149,9 @@ Session Session::open(const std::filesystem::path& folderOrManifest, const Progr
             s.warnings_.push_back(nodeName(entry) + " was recorded at " +
                                   std::to_string(node.recording.nominalRateHz) +
                                   " Hz, not the session's " +
-                                  std::to_string(s.manifest_.samplingRateHz) + " Hz.");
+                                  std::to_string(s.manifest_.samplingRateHz) +
+                                  " Hz; it is resampled to the session's rate when "
+                                  "synchronized.");
         }
         if (node.recording.cutOffLine > 0) {
             s.warnings_.push_back(nodeName(entry) + ": the last line of " +

@@ -150,6 +150,7 @@ RecordingSummary RecordingSummary::of(const NodeRecording& recording, double rat
     s.file = recording.file;
     s.format = recording.format;
     s.rawCounts = recording.raw.has_value();
+    s.fileUnits = recording.fileUnits;
     s.samples = recording.size();
     s.rateHz = s.rawCounts ? rateHz : recording.nominalRateHz;
     if (recording.physical && recording.physical->size() > 1) {

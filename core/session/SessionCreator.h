@@ -18,6 +18,7 @@ struct RecordingSummary {
     std::filesystem::path file;
     std::string format;     ///< the reader's name, e.g. "SHIMMER CSV"
     bool rawCounts = false; ///< ADC counts that need a calibration, not physical units
+    std::string fileUnits;  ///< as the file holds them, e.g. "g, deg/s"
     double rateHz = 0.0;
     std::size_t samples = 0;
     double durationS = 0.0;

@@ -4,6 +4,7 @@
 #include "core/body/NodePlacement.h"
 #include "core/calibration/StreamCalibrator.h"
 #include "core/session/Session.h"
+#include "core/sync/RateConverter.h"
 #include "core/sync/SlotGrid.h"
 
 #include <algorithm>
@@ -431,11 +432,18 @@ SynchronizedSession SessionSynchronizer::run(std::vector<SyncInput> inputs,
         if (in.stream.size() > 1 && step <= 0.0) {
             throw SyncError("the time stamps do not advance from sample to sample.", in.file);
         }
+        // A node at another rate (an APDM set at 128 Hz beside SHIMMER nodes at 50 Hz) is
+        // brought to the session's; its counter no longer counts the session's samples.
+        std::string resampled;
         if (step > 0 && std::abs(step * rateHz_ / 1e9 - 1.0) > 0.02) {
+            const double fromHz = 1e9 / step;
+            inputs[i].stream = RateConverter::convert(inputs[i].stream, fromHz, rateHz_);
+            inputs[i].firstCounter.reset();
             std::ostringstream o;
-            o << "it is sampled at " << std::lround(1e9 / step * 10.0) / 10.0
-              << " Hz, but the session's rate is " << rateHz_ << " Hz.";
-            throw SyncError(o.str(), in.file);
+            o << "recorded at " << std::lround(fromHz * 10.0) / 10.0
+              << " Hz, resampled to the session's " << rateHz_ << " Hz"
+              << (fromHz > rateHz_ ? " (low-passed at 0.4 x that rate first)" : "") << ".";
+            resampled = o.str();
         }
         NodeWork& w = work[i];
         w.grid = SlotGrid::place(std::move(inputs[i].stream), rateHz_);
@@ -459,6 +467,9 @@ SynchronizedSession SessionSynchronizer::run(std::vector<SyncInput> inputs,
         }
         r.gaps = w.grid.gaps;
         r.bridgedSamples = w.grid.bridgedSamples;
+        if (!resampled.empty()) {
+            r.warnings.push_back(resampled);
+        }
         if (!r.gaps.empty()) {
             r.warnings.push_back(std::to_string(r.gaps.size()) + " dropped run(s), " +
                                  std::to_string(r.bridgedSamples) +

@@ -56,6 +56,7 @@ private slots:
         QCOMPARE(nodes.size(), 2);
         QCOMPARE(nodes[0].toObject()["data"].toString(), QString("nodes/right_thigh.csv"));
         QCOMPARE(nodes[1].toObject()["samples"].toInt(), 500);
+        QCOMPARE(nodes[1].toObject()["file_units"].toString(), QString("ADC counts"));
         // The second node has no calibration: opening says so.
         QCOMPARE(made["warnings"].toArray().size(), 1);
         r = cli({"inspect", out, "--json"});
@@ -112,6 +113,7 @@ private slots:
         for (const auto& n : nodes) {
             const QJsonObject o = n.toObject();
             QCOMPARE(o["format"].toString(), QString("APDM HDF5"));
+            QCOMPARE(o["file_units"].toString(), QString("m/s^2, rad/s"));
             QCOMPARE(o["data"].toString(), QString("nodes/sensors-1.h5"));
             QVERIFY(o["sensor"].toString().startsWith("XI-"));
             locations << o["location"].toString();

@@ -1,6 +1,7 @@
 // Issue 23: the same motion through another importer gives the same body. A simulated session
 // (ground truth behind it) is exported as another logger would write it, made into a session
 // with SessionCreator, and its joint angles are compared with the original's.
+#include "core/body/NodePlacement.h"
 #include "core/io/ApdmWriter.h"
 #include "core/io/BodyLocationLabel.h"
 #include "core/io/ConsensysReader.h"
@@ -219,6 +220,60 @@ private slots:
         const CreatedSession made = SessionCreator::create(plan, imported);
         QVERIFY(std::abs(made.manifest.samplingRateHz - 60.0) < 0.01);
         QVERIFY(worstAngleDifference(original, imported) < 0.5);
+    }
+
+    void nodesAtTwoRatesMakeOneSession()
+    {
+        // The shanks and feet from a 100 Hz set, the pelvis and thighs from the 50 Hz one, of
+        // the same motion and clock: the 100 Hz nodes are resampled to the session's 50 Hz.
+        const std::filesystem::path fast = dir_.filePath("consensys100-mixed").toStdString();
+        simulateLowerBody(fast, 100.0);
+        const SessionManifest slow = SessionManifest::load(original_ / "session.json");
+        NewSessionPlan plan;
+        plan.lengths = slow.segmentLengths;
+        for (const ManifestNode& n : slow.nodes) {
+            const bool lower = NodePlacement::segmentOf(n.location) == Segment::RightCalf ||
+                               NodePlacement::segmentOf(n.location) == Segment::LeftCalf ||
+                               NodePlacement::segmentOf(n.location) == Segment::RightFoot ||
+                               NodePlacement::segmentOf(n.location) == Segment::LeftFoot;
+            plan.nodes.push_back({n.location, (lower ? fast : original_) / n.dataFile, std::nullopt,
+                                  "", std::nullopt, ""});
+        }
+        const std::filesystem::path mixed = dir_.filePath("mixed").toStdString();
+        const CreatedSession made = SessionCreator::create(plan, mixed);
+        QVERIFY(std::abs(made.manifest.samplingRateHz - 50.0) < 0.05); // the first node's
+        const ProcessedSession a = ProcessedSession::open(original_);
+        const ProcessedSession b = ProcessedSession::open(mixed);
+        const auto resampled =
+            std::count_if(b.sync->nodes.begin(), b.sync->nodes.end(), [](const auto& r) {
+                return std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+                    return w.find("resampled to the session's 50") != std::string::npos;
+                });
+            });
+        QCOMPARE(resampled, 4);
+        const PoseTrack& pa = a.pose({})->pose;
+        const PoseTrack& pb = b.pose({})->pose;
+        QVERIFY(std::abs(static_cast<double>(pa.size()) - static_cast<double>(pb.size())) <= 2);
+        const std::size_t n = std::min(pa.size(), pb.size());
+        double hipWorst = 0.0;
+        double kneeSquares = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            for (JointAngle j : {JointAngle::RightHipFlexion, JointAngle::LeftHipFlexion}) {
+                hipWorst = std::max(hipWorst, std::abs(pa.angles[i][j] - pb.angles[i][j]));
+            }
+            for (JointAngle j : {JointAngle::RightKneeFlexion, JointAngle::LeftKneeFlexion}) {
+                kneeSquares += std::pow(pa.angles[i][j] - pb.angles[i][j], 2);
+            }
+        }
+        const double kneeRms = std::sqrt(kneeSquares / (2.0 * static_cast<double>(n)));
+        qInfo("hip flexion worst difference %.3f deg; knee flexion RMS difference %.3f deg "
+              "(its shank at 100 Hz, with its own noise)",
+              hipWorst, kneeRms);
+        // The 100 Hz shanks are other recordings of the motion (their own noise and drift),
+        // so the knees differ by what two recordings do (0.59 deg measured); a resampling that
+        // lagged or stretched time would make it degrees.
+        QVERIFY(hipWorst < 0.01);
+        QVERIFY(kneeRms < 1.0);
     }
 };
 

@@ -1,6 +1,7 @@
 // Eq 6.1 motion starts and zero-error compensation (thesis 6.1.1, 6.1.3) against known truth.
 #include "core/Error.h"
 #include "core/sync/MotionOnsetDetector.h"
+#include "core/sync/RateConverter.h"
 #include "core/sync/SyncReport.h"
 #include "core/sync/ZeroErrorCompensation.h"
 
@@ -50,6 +51,42 @@ CalibratedStream stillMoveStill(double stillS, double moveS, double degrees, dou
 class TstSynchronizer : public QObject {
     Q_OBJECT
 private slots:
+    void aNodeAtAnotherRateIsBroughtToTheSessions()
+    {
+        // 128 Hz to 50 Hz: a 2 Hz movement survives, a 40 Hz vibration (above the new
+        // Nyquist frequency, 25 Hz) does not alias into it, and a dropped run stays a gap.
+        CalibratedStream in;
+        for (int i = 0; i < 1280; ++i) {
+            if (i >= 600 && i < 610) {
+                continue; // ten samples lost
+            }
+            const double t = i / 128.0;
+            in.time.push_back(std::llround(t * 1e9));
+            const double slow = std::sin(2 * std::numbers::pi * 2.0 * t);
+            const double fast = 0.5 * std::sin(2 * std::numbers::pi * 40.0 * t);
+            in.gyr.emplace_back(slow + fast, slow, 0.0);
+            in.acc.emplace_back(0.0, 0.0, 9.81);
+        }
+        const CalibratedStream out = RateConverter::convert(in, 128.0, 50.0);
+        double worst = 0.0;
+        std::size_t inGap = 0;
+        for (std::size_t k = 0; k < out.size(); ++k) {
+            const double t = static_cast<double>(out.time[k]) / 1e9;
+            QCOMPARE(out.time[k] % 20'000'000, std::int64_t(0)); // on the 50 Hz grid
+            inGap += t > 599.0 / 128 && t < 610.0 / 128 ? 1 : 0;
+            if (t > 0.5 && t < 9.5) { // away from the filter's ends
+                const double slow = std::sin(2 * std::numbers::pi * 2.0 * t);
+                worst = std::max(worst, std::abs(out.gyr[k].x() - slow));
+            }
+        }
+        QCOMPARE(inGap, std::size_t(0));
+        QVERIFY(out.size() > 480 && out.size() < 500);
+        QVERIFY2(worst < 0.08, qPrintable(QString::number(worst))); // of a 0.5 vibration
+        // Up: 50 to 128 Hz interpolates.
+        const CalibratedStream up = RateConverter::convert(out, 50.0, 128.0);
+        QVERIFY(std::abs(static_cast<double>(up.size()) - 128.0 / 50.0 * out.size()) < 40);
+    }
+
     void motionStartTimeCountsBridgedSlots()
     {
         // Node started 30 samples after the first; it moved at its file's sample 200, after
