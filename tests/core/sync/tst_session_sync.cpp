@@ -744,22 +744,34 @@ private slots:
         }
     }
 
-    void aNodeAtAnotherRateIsNamed()
+    void aNodeAtAnotherRateIsResampledAndSaysSo()
     {
         Simulated s = simulate(optionsFor(6, 8));
-        // Node 2's time stamps as if it sampled at 51.2 Hz (a Consensys default).
-        CalibratedStream& c = s.inputs[1].stream;
-        for (std::size_t k = 0; k < c.size(); ++k) {
-            c.time[k] = std::llround(static_cast<double>(k) * 1e9 / 51.2);
+        // Node 2 at 100 Hz (each sample twice, midway stamps interpolated), no counter: it is
+        // brought to the session's 50 Hz and aligned as before.
+        const CalibratedStream original = s.inputs[1].stream;
+        CalibratedStream fast;
+        for (std::size_t k = 0; k + 1 < original.size(); ++k) {
+            fast.time.push_back(original.time[k]);
+            fast.acc.push_back(original.acc[k]);
+            fast.gyr.push_back(original.gyr[k]);
+            fast.time.push_back((original.time[k] + original.time[k + 1]) / 2);
+            fast.acc.push_back((original.acc[k] + original.acc[k + 1]) / 2);
+            fast.gyr.push_back((original.gyr[k] + original.gyr[k + 1]) / 2);
         }
+        s.inputs[1].stream = fast;
         s.inputs[1].firstCounter.reset();
-        try {
-            SessionSynchronizer().run(std::move(s.inputs));
-            QFAIL("a node at another rate was synchronized");
-        } catch (const SyncError& e) {
-            QCOMPARE(e.file(), std::filesystem::path("nodes/node2.csv"));
-            QVERIFY2(e.sentence().find("51.2 Hz") != std::string::npos, e.what());
-        }
+        const std::int64_t delay = s.startDelay[1];
+        const SynchronizedSession out = SessionSynchronizer().run(std::move(s.inputs));
+        const auto& warnings = out.report.nodes[1].warnings;
+        QVERIFY2(std::any_of(warnings.begin(), warnings.end(),
+                             [](const std::string& w) {
+                                 return w.find("recorded at 100") != std::string::npos &&
+                                        w.find("resampled to the session's 50 Hz (low-passed") !=
+                                            std::string::npos;
+                             }),
+                 warnings.empty() ? "no warning" : warnings.front().c_str());
+        QVERIFY(std::abs(out.report.nodes[1].delaySamples - delay) <= 1);
     }
 
     void slotGridBridgesGapsAndDropsRepeats()
