@@ -237,16 +237,28 @@ private slots:
         QVERIFY2(error.find(expected.toStdString()) != std::string::npos, error.c_str());
     }
 
+    void aFileThatCrashesLibhdf5IsASentence_data()
+    {
+        QTest::addColumn<QString>("source");
+        // Fuzzing finds (docs/fuzzing.md) that crash libhdf5 whoever opens them.
+        QTest::newRow("BROAD's") << "broad_hdf5/libhdf5-segfaults-in-H5Dopen2-shared-message.hdf5";
+        QTest::newRow("APDM's") << "apdm_hdf5/libhdf5-segfaults-in-H5G__stab_lookup.h5";
+    }
+
     void aFileThatCrashesLibhdf5IsASentence()
     {
-        // The BROAD fuzzing find (docs/fuzzing.md) crashes libhdf5 whoever opens it.
-        const std::filesystem::path source =
-            std::filesystem::path(INERTIALAB_TEST_DATA) /
-            "../fuzz/upstream/broad_hdf5/libhdf5-segfaults-in-H5Dopen2-shared-message.hdf5";
+        QFETCH(QString, source);
+        const std::filesystem::path from =
+            std::filesystem::path(INERTIALAB_TEST_DATA) / "../fuzz/upstream" / source.toStdString();
         const std::filesystem::path file = path("crash.h5");
-        std::filesystem::copy_file(source, file);
+        std::filesystem::remove(file);
+        std::filesystem::copy_file(from, file);
         const std::string error = errorOf([&] { ApdmReader().readAll(file); });
         QVERIFY2(error.find("crash.h5") != std::string::npos, error.c_str());
+        // And the process goes on reading good files.
+        const std::filesystem::path good = path("good.h5");
+        ApdmWriter::write({sensor("XI-3", "Head", 128.0, 30, 1.0)}, good);
+        QCOMPARE(ApdmReader().readAll(good).size(), std::size_t(1));
     }
 
     void labelsProposeLocations_data()
