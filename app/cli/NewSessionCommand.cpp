@@ -77,14 +77,15 @@ std::vector<NewSessionNode> nodesOfSensors(const std::filesystem::path& file)
     return out;
 }
 
-/// A SHIMMER log or a Consensys export: their readers know them by their first line, and
-/// --csv-layout is for the other recordings.
+/// A file a reader of its own knows by its first bytes (a SHIMMER log, a Consensys or DOT export,
+/// an APDM file: each scores 30 or more), so that --csv-layout is for the other recordings.
+/// SHIMMER's reader scores any other .csv 10, below that.
 bool knownByItsHeader(const std::filesystem::path& file)
 {
     const std::string head = TextFile::readHead(file, 4096);
     const auto& readers = ReaderRegistry::instance().readers();
     return std::any_of(readers.begin(), readers.end(), [&](const auto& reader) {
-        return reader->name() != GenericCsvReader().name() && reader->score(file, head) >= 100;
+        return reader->name() != GenericCsvReader().name() && reader->score(file, head) >= 30;
     });
 }
 

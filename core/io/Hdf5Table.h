@@ -63,7 +63,7 @@ std::optional<double> numberAttribute(hid_t object, const char* name);
 /// An attribute holding a string (fixed-length or variable), when `object` has it; trailing
 /// NULs and spaces removed. At most 4096 bytes are taken.
 std::optional<std::string> stringAttribute(hid_t object, const char* name);
-/// The names of the links directly under a group, in the file's order; at most `limit`.
+/// The names of the links directly under a group, in name order; at most `limit`.
 std::vector<std::string> childNames(hid_t group, std::size_t limit);
 
 } // namespace inertialab::hdf5

@@ -3,6 +3,7 @@
 #include "core/Error.h"
 
 #include <cerrno>
+#include <csignal>
 #include <cstdint>
 #include <cstring>
 #include <fcntl.h>
@@ -45,6 +46,12 @@ IsolatedCall::Outcome IsolatedCall::run(const std::function<std::string()>& work
     }
     if (child == 0) {
         ::close(channel[0]);
+        // A crash here is the outcome the parent reads, not the parent's to handle: its
+        // handlers (QtTest's stack printer, which attaches gdb; a sanitizer's report) would run
+        // in the child and could do what the parent does on a crash.
+        for (const int crash : {SIGSEGV, SIGBUS, SIGFPE, SIGILL}) {
+            std::signal(crash, SIG_DFL);
+        }
         const std::string bytes = work();
         // The length first: a child that dies mid-write leaves a message the parent sees short.
         const std::uint64_t size = bytes.size();

@@ -137,6 +137,25 @@ private slots:
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("holds 7 sensors") && r.err.contains("FILE:SENSOR"), r.err);
         QVERIFY(!QFileInfo::exists(dir.filePath("bad")));
+
+        // --csv-layout is for CSV recordings: a file of one Opal beside it is still read as
+        // APDM.
+        const QString one = dir.filePath("one-opal");
+        r = cli({"simulate", "--adl", "4", "--repetitions", "1", "--locations", "left_foot",
+                 "--format", "apdm", "--rate", "128", "-o", one});
+        QCOMPARE(r.exitCode, 0);
+        const QString layout = dir.filePath("layout.json");
+        QFile f(layout);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"time": {"column": "t", "unit": "s"},
+                    "accelerometer": {"columns": ["ax", "ay", "az"], "unit": "g"},
+                    "gyroscope": {"columns": ["gx", "gy", "gz"], "unit": "deg/s"}})");
+        f.close();
+        r = cli({"new-session", "-o", dir.filePath("with-layout"), "--csv-layout", layout, "--node",
+                 "left_foot=" + one + "/nodes/opals.h5", "--json"});
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(QJsonDocument::fromJson(r.out)["nodes"][0]["format"].toString(),
+                 QString("APDM HDF5"));
     }
 
     void inspectJson()
