@@ -70,6 +70,12 @@ std::vector<T> readRows(hid_t file, const TableSpec& spec, hid_t memType,
     return out;
 }
 
+/// The attribute, or -1 when `object` has none of that name (H5Aopen would push an error).
+hid_t openAttribute(hid_t object, const char* name)
+{
+    return H5Aexists(object, name) > 0 ? H5Aopen(object, name, H5P_DEFAULT) : hid_t{-1};
+}
+
 } // namespace
 
 hid_t openReadOnly(const std::filesystem::path& file)
@@ -105,10 +111,7 @@ std::vector<Eigen::Vector3d> vectors(const std::vector<double>& flat)
 
 std::optional<double> numberAttribute(hid_t object, const char* name)
 {
-    if (H5Aexists(object, name) <= 0) {
-        return std::nullopt;
-    }
-    const Handle attr(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
+    const Handle attr(openAttribute(object, name), H5Aclose);
     if (!attr.ok()) {
         return std::nullopt;
     }
@@ -127,10 +130,7 @@ std::optional<double> numberAttribute(hid_t object, const char* name)
 std::optional<std::string> stringAttribute(hid_t object, const char* name)
 {
     constexpr std::size_t kMaxBytes = 4096;
-    if (H5Aexists(object, name) <= 0) {
-        return std::nullopt;
-    }
-    const Handle attr(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
+    const Handle attr(openAttribute(object, name), H5Aclose);
     if (!attr.ok()) {
         return std::nullopt;
     }
