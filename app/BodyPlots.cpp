@@ -78,6 +78,11 @@ BodyPlots BodyPlots::joints(const SessionDocument& document, const PoseTrack& tr
                               {series(JointAngle::RightAnkleDorsiflexion, right),
                                series(JointAngle::LeftAnkleDorsiflexion, left)}});
     }
+    if (track.tracked(Segment::RightHand) || track.tracked(Segment::LeftHand)) {
+        plots.rows.push_back({QObject::tr("wrists (deg)"),
+                              {series(JointAngle::RightWristFlexion, right),
+                               series(JointAngle::LeftWristFlexion, left)}});
+    }
     return plots;
 }
 

@@ -108,6 +108,21 @@ vtkSmartPointer<vtkPolyData> segmentShape(const BodyModel& m, Segment s)
     }
     case Segment::RightFoot:
     case Segment::LeftFoot: addCapsule(append, V::Zero(), axis, 0.035); break;
+    case Segment::RightHand:
+    case Segment::LeftHand: {
+        // Palm and fingers, flattened across the palm (the y axis: the palms face the thighs).
+        auto hand = vtkSmartPointer<vtkAppendPolyData>::New();
+        addCapsule(hand, 0.2 * axis, 0.5 * axis, 0.036);
+        addCapsule(hand, 0.5 * axis, 0.85 * axis, 0.03);
+        auto flatten = vtkSmartPointer<vtkTransform>::New();
+        flatten->Scale(1.0, 0.42, 1.0);
+        auto flat = vtkSmartPointer<vtkTransformPolyDataFilter>::New();
+        flat->SetInputConnection(hand->GetOutputPort());
+        flat->SetTransform(flatten);
+        flat->Update();
+        append->AddInputData(flat->GetOutput());
+        break;
+    }
     default: addCapsule(append, V::Zero(), axis, limbRadius(s)); break;
     }
     append->Update();
@@ -131,6 +146,8 @@ vtkSmartPointer<vtkPolyData> jointShape(Segment s)
     case Segment::LeftCalf: radius = 1.1 * limbRadius(Segment::LeftThigh); break;
     case Segment::RightFoot: radius = 1.1 * limbRadius(Segment::RightCalf); break;
     case Segment::LeftFoot: radius = 1.1 * limbRadius(Segment::LeftCalf); break;
+    case Segment::RightHand: radius = 1.1 * limbRadius(Segment::RightLowerArm); break;
+    case Segment::LeftHand: radius = 1.1 * limbRadius(Segment::LeftLowerArm); break;
     default: return nullptr;
     }
     auto sphere = vtkSmartPointer<vtkSphereSource>::New();

@@ -76,6 +76,7 @@ LabMannequin::LabMannequin(BodyModel model)
         const double length = axis.norm();
         V centre = 0.5 * axis;
         V radii(limbRadius(s), limbRadius(s), 0.5 * length);
+        V along = axis.normalized();
         switch (s) {
         case Segment::Pelvis:
             centre = 0.5 * (model_.jointInParent(Segment::RightThigh) +
@@ -90,14 +91,21 @@ LabMannequin::LabMannequin(BodyModel model)
             break;
         case Segment::RightFoot:
         case Segment::LeftFoot: radii = V(0.04, 0.035, 0.5 * length); break;
+        case Segment::RightHand:
+        case Segment::LeftHand: // a mitten, flat across the palm
+            centre = 0.45 * axis;
+            radii = V(0.04, 0.016, 0.45 * length);
+            along = V::UnitZ(); // the same ellipsoid as -z, without a turn that moves its y
+            break;
         default: break;
         }
-        segments_[index(s)] = ellipsoid(centre, axis.normalized(), radii, kWood);
+        segments_[index(s)] = ellipsoid(centre, along, radii, kWood);
         const bool ballJoint = s != Segment::Pelvis && s != Segment::Trunk && s != Segment::Head;
         if (ballJoint) {
+            const bool hand = s == Segment::RightHand || s == Segment::LeftHand;
             const double r = s == Segment::RightFoot || s == Segment::LeftFoot
                                  ? 0.045
-                                 : 0.8 * limbRadius(s) + 0.012;
+                                 : (hand ? 0.03 : 0.8 * limbRadius(s) + 0.012);
             joints_.emplace_back(s, ellipsoid(V::Zero(), V::UnitZ(), V(r, r, r), kJointWood));
         }
     }

@@ -35,7 +35,7 @@ std::vector<int> adlList(const std::string& text)
     return {adl};
 }
 
-/// "thesis", "lower-body" or location keys separated by commas; one node a segment.
+/// "thesis", "lower-body", "full-body" or location keys separated by commas; one node a segment.
 std::vector<BodyLocation> locationList(const std::string& text)
 {
     if (text == "thesis") {
@@ -47,6 +47,14 @@ std::vector<BodyLocation> locationList(const std::string& text)
                 BodyLocation::RightCalf, BodyLocation::LeftCalf,   BodyLocation::RightFoot,
                 BodyLocation::LeftFoot};
     }
+    if (text == "full-body") {
+        // Every segment of the model, as Xsens MVN straps its 17 but for the shoulders.
+        return {BodyLocation::Pelvis,        BodyLocation::Sternum,       BodyLocation::Head,
+                BodyLocation::RightUpperArm, BodyLocation::RightLowerArm, BodyLocation::RightHand,
+                BodyLocation::LeftUpperArm,  BodyLocation::LeftLowerArm,  BodyLocation::LeftHand,
+                BodyLocation::RightThigh,    BodyLocation::RightCalf,     BodyLocation::RightFoot,
+                BodyLocation::LeftThigh,     BodyLocation::LeftCalf,      BodyLocation::LeftFoot};
+    }
     std::vector<BodyLocation> out;
     std::map<Segment, BodyLocation> driven;
     std::size_t start = 0;
@@ -55,7 +63,8 @@ std::vector<BodyLocation> locationList(const std::string& text)
         const std::string key = text.substr(start, comma - start);
         const auto location = bodyLocationFromKey(key);
         if (!location) {
-            throw Error("--locations names '" + key + "'; give thesis, lower-body or locations " +
+            throw Error("--locations names '" + key +
+                        "'; give thesis, lower-body, full-body or locations " +
                         "separated by commas: " + allBodyLocationKeys() + ".");
         }
         const Segment segment = NodePlacement::segmentOf(*location);
@@ -259,7 +268,7 @@ void addSimulateCommand(CLI::App& app, Runner& selected)
     simulateCmd
         ->add_option("--locations", simulate->locations,
                      "Where the nodes are: thesis (its ten), lower-body (sacrum, thighs, shanks, "
-                     "feet) or keys separated by commas")
+                     "feet), full-body (all 15 segments) or keys separated by commas")
         ->capture_default_str();
     simulateCmd->add_option("--rate", simulate->rateHz, "Sampling rate, Hz")
         ->capture_default_str()

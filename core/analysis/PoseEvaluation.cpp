@@ -64,14 +64,16 @@ PoseScores PoseEvaluation::evaluate(const std::filesystem::path& sessionFolder,
         tracked += both ? 1 : 0;
     }
     out.meanJointAngleRmseDeg = tracked > 0 ? sum / tracked : 0.0;
-    const std::array<std::pair<Segment, Segment>, 7> pairs = {
+    const std::array<std::pair<Segment, Segment>, 9> pairs = {
         {{Segment::RightThigh, Segment::RightCalf},
          {Segment::LeftThigh, Segment::LeftCalf},
          {Segment::RightUpperArm, Segment::RightLowerArm},
          {Segment::LeftUpperArm, Segment::LeftLowerArm},
          {Segment::Pelvis, Segment::Trunk},
          {Segment::Pelvis, Segment::RightThigh},
-         {Segment::Pelvis, Segment::LeftThigh}}};
+         {Segment::Pelvis, Segment::LeftThigh},
+         {Segment::RightLowerArm, Segment::RightHand},
+         {Segment::LeftLowerArm, Segment::LeftHand}}};
     for (const auto& [a, b] : pairs) {
         if (!track.tracked(a) || !track.tracked(b) || track.size() < 2) {
             continue;

@@ -33,6 +33,10 @@ BodyModel::BodyModel(const SegmentLengths& l)
     set(Segment::LeftCalf, Segment::LeftThigh, V(0, 0, -l.leftThigh), V(0, 0, -l.leftCalf));
     set(Segment::LeftFoot, Segment::LeftCalf, V(0, 0, -l.leftCalf),
         V(kFootLength, 0, -kAnkleHeight));
+    // Hands hang on from the wrists, palms towards the thighs.
+    set(Segment::RightHand, Segment::RightLowerArm, V(0, 0, -l.rightLowerArm),
+        V(0, 0, -l.rightHand));
+    set(Segment::LeftHand, Segment::LeftLowerArm, V(0, 0, -l.leftLowerArm), V(0, 0, -l.leftHand));
 
     points_ = {{"hip_centre", Segment::Pelvis, V::Zero()},
                {"waist", Segment::Trunk, V::Zero()},
@@ -51,7 +55,9 @@ BodyModel::BodyModel(const SegmentLengths& l)
                {"left_hip", Segment::LeftThigh, V::Zero()},
                {"left_knee", Segment::LeftCalf, V::Zero()},
                {"left_ankle", Segment::LeftFoot, V::Zero()},
-               {"left_toe", Segment::LeftFoot, axis(Segment::LeftFoot)}};
+               {"left_toe", Segment::LeftFoot, axis(Segment::LeftFoot)},
+               {"right_fingertips", Segment::RightHand, axis(Segment::RightHand)},
+               {"left_fingertips", Segment::LeftHand, axis(Segment::LeftHand)}};
 }
 
 double BodyModel::standingHipHeight() const

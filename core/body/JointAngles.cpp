@@ -48,6 +48,8 @@ std::string_view toKey(JointAngle angle)
     case JointAngle::TrunkLateralBend: return "trunk_lateral_bend";
     case JointAngle::RightAnkleDorsiflexion: return "right_ankle_dorsiflexion";
     case JointAngle::LeftAnkleDorsiflexion: return "left_ankle_dorsiflexion";
+    case JointAngle::RightWristFlexion: return "right_wrist_flexion";
+    case JointAngle::LeftWristFlexion: return "left_wrist_flexion";
     }
     return "unknown";
 }
@@ -69,6 +71,8 @@ std::pair<Segment, Segment> segmentsOf(JointAngle angle)
     case JointAngle::TrunkLateralBend: return {Segment::Pelvis, Segment::Trunk};
     case JointAngle::RightAnkleDorsiflexion: return {Segment::RightCalf, Segment::RightFoot};
     case JointAngle::LeftAnkleDorsiflexion: return {Segment::LeftCalf, Segment::LeftFoot};
+    case JointAngle::RightWristFlexion: return {Segment::RightLowerArm, Segment::RightHand};
+    case JointAngle::LeftWristFlexion: return {Segment::LeftLowerArm, Segment::LeftHand};
     }
     return {Segment::Pelvis, Segment::Pelvis};
 }
@@ -114,6 +118,15 @@ JointAngles JointAngles::of(const BodyPose& pose)
     };
     set(JointAngle::RightAnkleDorsiflexion, ankle(Segment::RightCalf, Segment::RightFoot));
     set(JointAngle::LeftAnkleDorsiflexion, ankle(Segment::LeftCalf, Segment::LeftFoot));
+    // The fingers' direction in the forearm's frame, in the plane of the palm's normal: towards
+    // the palm (+, flexion) or the back of the hand (-, extension); 0 in line. The palms face
+    // the thighs in the neutral pose, so the palm's side is +y on the right, -y on the left.
+    auto wrist = [&pose](Segment forearm, Segment hand, double palm) {
+        const Eigen::Vector3d d = pose[forearm].conjugate() * (pose[hand] * kDown);
+        return std::atan2(palm * d.y(), -d.z()) * kDeg;
+    };
+    set(JointAngle::RightWristFlexion, wrist(Segment::RightLowerArm, Segment::RightHand, 1.0));
+    set(JointAngle::LeftWristFlexion, wrist(Segment::LeftLowerArm, Segment::LeftHand, -1.0));
     return a;
 }
 

@@ -25,8 +25,10 @@ enum class JointAngle : std::size_t {
     TrunkLateralBend,
     RightAnkleDorsiflexion,
     LeftAnkleDorsiflexion,
+    RightWristFlexion,
+    LeftWristFlexion,
 };
-constexpr std::size_t kJointAngleCount = 14;
+constexpr std::size_t kJointAngleCount = 16;
 
 constexpr std::array<JointAngle, kJointAngleCount> kAllJointAngles = {
     JointAngle::RightHipFlexion,        JointAngle::RightHipAbduction,
@@ -35,7 +37,8 @@ constexpr std::array<JointAngle, kJointAngleCount> kAllJointAngles = {
     JointAngle::RightElbowFlexion,      JointAngle::LeftElbowFlexion,
     JointAngle::RightShoulderElevation, JointAngle::LeftShoulderElevation,
     JointAngle::TrunkInclination,       JointAngle::TrunkLateralBend,
-    JointAngle::RightAnkleDorsiflexion, JointAngle::LeftAnkleDorsiflexion};
+    JointAngle::RightAnkleDorsiflexion, JointAngle::LeftAnkleDorsiflexion,
+    JointAngle::RightWristFlexion,      JointAngle::LeftWristFlexion};
 
 /// File and JSON spelling, e.g. "right_knee_flexion".
 std::string_view toKey(JointAngle angle);

@@ -7,9 +7,9 @@
 
 namespace inertialab {
 
-const std::array<HeadingLink, 7>& JointHeadingCorrection::links()
+const std::array<HeadingLink, 9>& JointHeadingCorrection::links()
 {
-    static const std::array<HeadingLink, 7> kLinks = {{
+    static const std::array<HeadingLink, 9> kLinks = {{
         {Segment::Pelvis, Segment::Trunk, 60.0},
         {Segment::Pelvis, Segment::RightThigh, 60.0},
         {Segment::Pelvis, Segment::LeftThigh, 60.0},
@@ -17,6 +17,8 @@ const std::array<HeadingLink, 7>& JointHeadingCorrection::links()
         {Segment::LeftThigh, Segment::LeftCalf, 10.0},
         {Segment::RightUpperArm, Segment::RightLowerArm, 10.0},
         {Segment::LeftUpperArm, Segment::LeftLowerArm, 10.0},
+        {Segment::RightLowerArm, Segment::RightHand, 10.0, Eigen::Vector3d::UnitX()},
+        {Segment::LeftLowerArm, Segment::LeftHand, 10.0, Eigen::Vector3d::UnitX()},
     }};
     return kLinks;
 }
@@ -38,8 +40,8 @@ void JointHeadingCorrection::apply(std::vector<BodyPose>& poses,
         // Per frame, the angle from the distal's horizontal view of the axis to the
         // proximal's, as a phasor whose length (the product of the views' lengths) weighs it.
         for (std::size_t i = 0; i < n; ++i) {
-            const Eigen::Vector3d p = poses[i][link.proximal] * Eigen::Vector3d::UnitY();
-            const Eigen::Vector3d d = poses[i][link.distal] * Eigen::Vector3d::UnitY();
+            const Eigen::Vector3d p = poses[i][link.proximal] * link.axis;
+            const Eigen::Vector3d d = poses[i][link.distal] * link.axis;
             offset[i] = {d.x() * p.x() + d.y() * p.y(), d.x() * p.y() - d.y() * p.x()};
         }
         ButterworthLowPass<Eigen::Vector2d>(link.tauS, 1.0 / rateHz).filterForwardBackward(offset);

@@ -7,13 +7,15 @@
 
 namespace inertialab {
 
-/// One joint whose two segments' headings are held together: both segments' y axes (the
-/// model's lateral axis, about which knees and elbows flex) are taken to lie in one vertical
-/// plane, exactly at a hinge, on average over tauS at a ball joint.
+/// One joint whose two segments' headings are held together: both segments' views of the joint's
+/// flexion axis (the model's lateral y at the knees, elbows, hips and back; x at the wrists, whose
+/// palms face the thighs) are taken to lie in one vertical plane, exactly at a hinge, on average
+/// over tauS at a ball joint or the two-axis wrist.
 struct HeadingLink {
     Segment proximal;
     Segment distal; ///< the one turned
     double tauS;    ///< zero-phase low-pass of the heading offset, s
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitY(); ///< flexion axis, both segments' frames
 };
 
 /// Keeps segment headings consistent without a magnetometer (docs/body.md). Each node's heading
@@ -30,9 +32,9 @@ struct HeadingLink {
 /// et al. (EMBC 2019); no code copied.
 class JointHeadingCorrection {
 public:
-    /// Pelvis to trunk and thighs first (60 s), then knees and elbows (10 s), so that a calf
-    /// follows its corrected thigh.
-    static const std::array<HeadingLink, 7>& links();
+    /// Pelvis to trunk and thighs first (60 s), then knees and elbows (10 s), then wrists
+    /// (10 s), so that a calf follows its corrected thigh and a hand its corrected forearm.
+    static const std::array<HeadingLink, 9>& links();
 
     /// Corrects every link whose two segments are both tracked. Carried segments (head, feet)
     /// must be set again afterwards.

@@ -22,6 +22,8 @@ Segment NodePlacement::segmentOf(BodyLocation location)
     case BodyLocation::Head: return Segment::Head;
     case BodyLocation::RightFoot: return Segment::RightFoot;
     case BodyLocation::LeftFoot: return Segment::LeftFoot;
+    case BodyLocation::RightHand: return Segment::RightHand;
+    case BodyLocation::LeftHand: return Segment::LeftHand;
     }
     return Segment::Pelvis;
 }
@@ -34,10 +36,12 @@ Eigen::Vector3d NodePlacement::skinNormal(BodyLocation location)
     case BodyLocation::Back: return {-1, 0, 0}; // belt, sacrum, between the shoulder blades
     case BodyLocation::RightUpperArm:
     case BodyLocation::RightLowerArm:
-    case BodyLocation::RightWrist: return {0, -1, 0}; // a watch's place, palm to the thigh
+    case BodyLocation::RightWrist:
+    case BodyLocation::RightHand: return {0, -1, 0}; // a watch's place, palm to the thigh
     case BodyLocation::LeftUpperArm:
     case BodyLocation::LeftLowerArm:
-    case BodyLocation::LeftWrist: return {0, 1, 0};
+    case BodyLocation::LeftWrist:
+    case BodyLocation::LeftHand: return {0, 1, 0};
     case BodyLocation::RightThigh:
     case BodyLocation::LeftThigh:
     case BodyLocation::RightCalf:
@@ -66,6 +70,8 @@ double NodePlacement::surfaceDepth(BodyLocation location)
     case BodyLocation::LeftLowerArm: return 0.035;
     case BodyLocation::RightWrist:
     case BodyLocation::LeftWrist: return 0.025;
+    case BodyLocation::RightHand:
+    case BodyLocation::LeftHand: return 0.015; // half the hand's thickness
     case BodyLocation::RightThigh:
     case BodyLocation::LeftThigh: return 0.075;
     case BodyLocation::RightCalf:
@@ -85,6 +91,8 @@ double NodePlacement::alongSegment(BodyLocation location)
     case BodyLocation::LeftWrist: return 0.9;
     case BodyLocation::RightFoot:
     case BodyLocation::LeftFoot: return 0.4; // the instep, behind the toes' bend
+    case BodyLocation::RightHand:
+    case BodyLocation::LeftHand: return 0.3; // over the metacarpals
     default: return 0.5;
     }
 }

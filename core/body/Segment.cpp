@@ -18,6 +18,8 @@ std::string_view toKey(Segment segment)
     case Segment::LeftThigh: return "left_thigh";
     case Segment::LeftCalf: return "left_calf";
     case Segment::LeftFoot: return "left_foot";
+    case Segment::RightHand: return "right_hand";
+    case Segment::LeftHand: return "left_hand";
     }
     return "unknown";
 }

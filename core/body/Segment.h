@@ -7,8 +7,9 @@
 
 namespace inertialab {
 
-/// The body segments of the model: the thesis's ten tracked ones, plus head and feet, which are
-/// carried by their parents (no node of their own).
+/// The body segments of the model: the thesis's ten, plus head, feet and hands, which are carried
+/// by their parents where no node is on them. The hands came last, so that the first thirteen
+/// keep their numbers (and older ground truth its columns).
 enum class Segment : std::size_t {
     Pelvis,
     Trunk,
@@ -23,14 +24,16 @@ enum class Segment : std::size_t {
     LeftThigh,
     LeftCalf,
     LeftFoot,
+    RightHand,
+    LeftHand,
 };
-constexpr std::size_t kSegmentCount = 13;
+constexpr std::size_t kSegmentCount = 15;
 
 constexpr std::array<Segment, kSegmentCount> kAllSegments = {
     Segment::Pelvis,        Segment::Trunk,        Segment::Head,         Segment::RightUpperArm,
     Segment::RightLowerArm, Segment::LeftUpperArm, Segment::LeftLowerArm, Segment::RightThigh,
     Segment::RightCalf,     Segment::RightFoot,    Segment::LeftThigh,    Segment::LeftCalf,
-    Segment::LeftFoot};
+    Segment::LeftFoot,      Segment::RightHand,    Segment::LeftHand};
 
 constexpr std::size_t index(Segment s)
 {

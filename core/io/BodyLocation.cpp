@@ -24,6 +24,8 @@ std::string_view toKey(BodyLocation location)
     case BodyLocation::LeftFoot: return "left_foot";
     case BodyLocation::RightWrist: return "right_wrist";
     case BodyLocation::LeftWrist: return "left_wrist";
+    case BodyLocation::RightHand: return "right_hand";
+    case BodyLocation::LeftHand: return "left_hand";
     }
     return "unknown";
 }

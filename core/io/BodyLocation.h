@@ -9,7 +9,7 @@ namespace inertialab {
 
 /// Where a node is strapped. The first ten are the thesis's Table 5.2, in the order of its sensor
 /// numbers #1..#10; the others are where today's clinical and commercial sets put theirs (APDM's
-/// sternum, lumbar and feet, Xsens's head, wrists and feet).
+/// sternum, lumbar and feet, a watch's wrists, Xsens's head, hands and feet).
 enum class BodyLocation {
     RightThigh = 1,
     RightUpperArm,
@@ -26,8 +26,10 @@ enum class BodyLocation {
     Pelvis, ///< over the sacrum
     RightFoot,
     LeftFoot,
-    RightWrist,
+    RightWrist, ///< on the forearm, just above the wrist
     LeftWrist,
+    RightHand, ///< on the back of the hand
+    LeftHand,
 };
 
 /// The thesis's ten (Table 5.2), which the simulator straps by default.
@@ -37,13 +39,14 @@ constexpr std::array<BodyLocation, 10> kThesisBodyLocations = {
     BodyLocation::LeftUpperArm, BodyLocation::RightCalf,     BodyLocation::Back,
     BodyLocation::LeftCalf};
 
-constexpr std::array<BodyLocation, 17> kAllBodyLocations = {
+constexpr std::array<BodyLocation, 19> kAllBodyLocations = {
     BodyLocation::RightThigh,   BodyLocation::RightUpperArm, BodyLocation::LeftLowerArm,
     BodyLocation::LeftThigh,    BodyLocation::RightLowerArm, BodyLocation::Waist,
     BodyLocation::LeftUpperArm, BodyLocation::RightCalf,     BodyLocation::Back,
     BodyLocation::LeftCalf,     BodyLocation::Head,          BodyLocation::Sternum,
     BodyLocation::Pelvis,       BodyLocation::RightFoot,     BodyLocation::LeftFoot,
-    BodyLocation::RightWrist,   BodyLocation::LeftWrist};
+    BodyLocation::RightWrist,   BodyLocation::LeftWrist,     BodyLocation::RightHand,
+    BodyLocation::LeftHand};
 
 /// The manifest's spelling, e.g. "right_thigh".
 std::string_view toKey(BodyLocation location);

@@ -65,7 +65,10 @@ std::optional<BodyLocation> bodyLocationFromLabel(std::string_view label)
     if (has("thigh") || has("femur") || (has("leg") && upper)) {
         return sided(BodyLocation::LeftThigh, BodyLocation::RightThigh);
     }
-    if (has("wrist") || has("hand")) {
+    if (has("hand")) {
+        return sided(BodyLocation::LeftHand, BodyLocation::RightHand);
+    }
+    if (has("wrist")) {
         return sided(BodyLocation::LeftWrist, BodyLocation::RightWrist);
     }
     if (has("forearm") || (has("arm") && lower) || (has("fore") && has("arm"))) {

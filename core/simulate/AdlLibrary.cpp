@@ -24,6 +24,7 @@ Posture seated(const BodyModel& m)
     p[Dof::TrunkFlex] = 5 * kDeg;
     p[Dof::RElbowFlex] = p[Dof::LElbowFlex] = 60 * kDeg;
     p[Dof::RShoulderFlex] = p[Dof::LShoulderFlex] = 15 * kDeg;
+    p[Dof::RWristFlex] = p[Dof::LWristFlex] = 10 * kDeg; // hands resting on the thighs
     // Seated on a chair whose front edge is at the knees: feet under the knees.
     return p.plantedAt(m, 0.0, 0.0);
 }
@@ -85,6 +86,7 @@ Posture tyingShoes(const Posture& sit)
     p[Dof::RShoulderFlex] = p[Dof::LShoulderFlex] = 55 * kDeg;
     p[Dof::RElbowFlex] = p[Dof::LElbowFlex] = 35 * kDeg;
     p[Dof::RShoulderAbd] = p[Dof::LShoulderAbd] = 8 * kDeg;
+    p[Dof::RWristFlex] = p[Dof::LWristFlex] = 25 * kDeg;
     return p;
 }
 
@@ -101,6 +103,7 @@ Posture pickingUp()
     p[Dof::RElbowFlex] = 10 * kDeg;
     p[Dof::LShoulderFlex] = 30 * kDeg;
     p[Dof::LElbowFlex] = 30 * kDeg;
+    p[Dof::RWristFlex] = 15 * kDeg; // fingers round the ball
     return p;
 }
 
@@ -109,6 +112,7 @@ Posture reachingForward()
     Posture p;
     p[Dof::RShoulderFlex] = 90 * kDeg;
     p[Dof::RElbowFlex] = 5 * kDeg;
+    p[Dof::RWristFlex] = -15 * kDeg; // the hand opens to the shelf
     p[Dof::TrunkFlex] = 12 * kDeg;
     p[Dof::TrunkTwist] = -8 * kDeg;
     return p;
@@ -120,6 +124,7 @@ Posture reachingUp()
     p[Dof::RShoulderFlex] = 165 * kDeg;
     p[Dof::RShoulderAbd] = 10 * kDeg;
     p[Dof::RElbowFlex] = 5 * kDeg;
+    p[Dof::RWristFlex] = -20 * kDeg;
     p[Dof::TrunkLateral] = -4 * kDeg;
     p[Dof::TrunkFlex] = -4 * kDeg;
     p[Dof::RAnkleFlex] = p[Dof::LAnkleFlex] = -8 * kDeg; // on the toes a little
@@ -168,6 +173,8 @@ void tieShoes(MotionBuilder& b)
         Posture a = down;
         a[Dof::RElbowFlex] += 15 * kDeg;
         a[Dof::LElbowFlex] -= 10 * kDeg;
+        a[Dof::RWristFlex] -= 20 * kDeg;
+        a[Dof::LWristFlex] += 15 * kDeg;
         b.moveTo(a, 0.5, "tie the shoes");
         b.moveTo(down, 0.5, "tie the shoes");
     }

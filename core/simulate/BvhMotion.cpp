@@ -97,6 +97,8 @@ const std::vector<std::string>& BvhMotion::candidateNames(Segment s)
         {"LeftUpLeg", "LeftHip", "lThigh", "LeftUpperLeg", "mixamorig:LeftUpLeg"},
         {"LeftLeg", "LeftKnee", "lShin", "LeftLowerLeg", "mixamorig:LeftLeg"},
         {"LeftFoot", "LeftAnkle", "lFoot", "mixamorig:LeftFoot"},
+        {"RightHand", "RightWrist", "rHand", "mixamorig:RightHand"},
+        {"LeftHand", "LeftWrist", "lHand", "mixamorig:LeftHand"},
     }};
     return names[index(s)];
 }
@@ -126,6 +128,12 @@ BvhMotion::BvhMotion(const BvhFile& bvh, const BodyModel& model, double leadInS,
                 break;
             }
         }
+        if (found < 0 && (s == Segment::RightHand || s == Segment::LeftHand)) {
+            // A skeleton without hands: they follow the forearms, as untracked segments do.
+            const Segment forearm =
+                s == Segment::RightHand ? Segment::RightLowerArm : Segment::LeftLowerArm;
+            found = mapping_[index(forearm)];
+        }
         if (found < 0) {
             std::string list;
             for (const std::string& c : candidateNames(s)) {
@@ -140,13 +148,17 @@ BvhMotion::BvhMotion(const BvhFile& bvh, const BodyModel& model, double leadInS,
     // Rest alignment per segment: our neutral axis onto the BVH bone in the rest pose.
     std::array<Eigen::Quaterniond, kSegmentCount> rest;
     const std::array<Segment, kSegmentCount> next = {
-        Segment::Trunk,         Segment::Head,          Segment::Head,
-        Segment::RightLowerArm, Segment::RightLowerArm, Segment::LeftLowerArm,
-        Segment::LeftLowerArm,  Segment::RightCalf,     Segment::RightFoot,
-        Segment::RightFoot,     Segment::LeftCalf,      Segment::LeftFoot,
-        Segment::LeftFoot};
+        Segment::Trunk,     Segment::Head,         Segment::Head,     Segment::RightLowerArm,
+        Segment::RightHand, Segment::LeftLowerArm, Segment::LeftHand, Segment::RightCalf,
+        Segment::RightFoot, Segment::RightFoot,    Segment::LeftCalf, Segment::LeftFoot,
+        Segment::LeftFoot,  Segment::RightHand,    Segment::LeftHand};
     for (Segment s : kAllSegments) {
         const int joint = mapping_[index(s)];
+        const auto p = model.parent(s);
+        if (p && mapping_[index(*p)] == joint) {
+            rest[index(s)] = rest[index(*p)]; // a hand put on its forearm's joint
+            continue;
+        }
         const int child = next[index(s)] == s ? -1 : mapping_[index(next[index(s)])];
         Eigen::Vector3d bone = c * boneVector(bvh, joint, child);
         if (s == Segment::Pelvis) {

@@ -128,31 +128,39 @@ GroundTruth GroundTruth::load(const std::filesystem::path& sessionFolder)
                           jsonFile);
     }
 
-    // segments.csv: frame, time_ns, then w x y z per segment in kAllSegments order.
+    // segments.csv: frame, time_ns, then w x y z per segment in kAllSegments order. Files from
+    // before the hands stop at the left foot; their hands are taken as their forearms.
     const std::filesystem::path csvFile = truthFolder(sessionFolder) / "segments.csv";
     const std::string text = TextFile::readAll(csvFile);
     TextFile::LineCursor lines(text);
+    constexpr std::size_t kHandlessSegments = index(Segment::RightHand);
+    static_assert(kHandlessSegments + 2 == kSegmentCount, "the hands are the last two segments");
     std::string expected = "frame,time_ns";
+    std::string handless;
     for (Segment s : kAllSegments) {
+        if (index(s) == kHandlessSegments) {
+            handless = expected;
+        }
         for (const char* c : {"qw", "qx", "qy", "qz"}) {
             expected.append(",").append(toKey(s)).append("_").append(c);
         }
     }
-    if (!lines.next() || lines.line() != expected) {
+    if (!lines.next() || (lines.line() != expected && lines.line() != handless)) {
         throw FormatError("the header should be \"frame,time_ns,pelvis_qw,...\" with w, x, y, z "
                           "for every segment.",
                           csvFile, 1, Error::Where::Line);
     }
-    constexpr std::size_t kColumns = 2 + 4 * kSegmentCount;
-    double values[kColumns];
+    const std::size_t segmentsInFile = lines.line() == expected ? kSegmentCount : kHandlessSegments;
+    const std::size_t columns = 2 + 4 * segmentsInFile;
+    double values[2 + 4 * kSegmentCount];
     while (lines.next()) {
         const std::string_view line = lines.line();
         if (line.empty()) {
             continue;
         }
-        readNumbers(line, values, kColumns, csvFile, lines.lineNumber());
-        for (const double v : values) {
-            if (!std::isfinite(v)) {
+        readNumbers(line, values, columns, csvFile, lines.lineNumber());
+        for (std::size_t i = 0; i < columns; ++i) {
+            if (!std::isfinite(values[i])) {
                 throw FormatError("every value should be a finite number.", csvFile,
                                   lines.lineNumber(), Error::Where::Line);
             }
@@ -162,7 +170,8 @@ GroundTruth GroundTruth::load(const std::filesystem::path& sessionFolder)
                                   std::to_string(truth.frames()) + ".",
                               csvFile, lines.lineNumber(), Error::Where::Line);
         }
-        for (std::size_t s = 0; s < kSegmentCount; ++s) {
+        const std::size_t first = truth.segments_.size();
+        for (std::size_t s = 0; s < segmentsInFile; ++s) {
             const double* q = values + 2 + 4 * s;
             const Eigen::Quaterniond quat(q[0], q[1], q[2], q[3]);
             if (std::abs(quat.norm() - 1.0) > 1e-3) {
@@ -171,6 +180,10 @@ GroundTruth GroundTruth::load(const std::filesystem::path& sessionFolder)
                                   csvFile, lines.lineNumber(), Error::Where::Line);
             }
             truth.segments_.push_back(quat.normalized());
+        }
+        if (segmentsInFile == kHandlessSegments) {
+            truth.segments_.push_back(truth.segments_[first + index(Segment::RightLowerArm)]);
+            truth.segments_.push_back(truth.segments_[first + index(Segment::LeftLowerArm)]);
         }
     }
     if (truth.frames() != expectedFrames) {

@@ -41,6 +41,10 @@ BodyPose Posture::toPose() const
     pose[Segment::LeftUpperArm] =
         trunk * ry(-p[Dof::LShoulderFlex]) * rx(p[Dof::LShoulderAbd]) * rz(-p[Dof::LShoulderRot]);
     pose[Segment::LeftLowerArm] = pose[Segment::LeftUpperArm] * ry(-p[Dof::LElbowFlex]);
+    // The palms face the thighs: flexion turns the fingers towards the midline (+y on the
+    // right, -y on the left).
+    pose[Segment::RightHand] = pose[Segment::RightLowerArm] * rx(p[Dof::RWristFlex]);
+    pose[Segment::LeftHand] = pose[Segment::LeftLowerArm] * rx(-p[Dof::LWristFlex]);
     pose[Segment::RightThigh] =
         pelvis * ry(-p[Dof::RHipFlex]) * rx(-p[Dof::RHipAbd]) * rz(p[Dof::RHipRot]);
     pose[Segment::RightCalf] = pose[Segment::RightThigh] * ry(p[Dof::RKneeFlex]);

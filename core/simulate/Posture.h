@@ -39,8 +39,10 @@ enum class Dof : std::size_t {
     LHipRot,
     LKneeFlex,
     LAnkleFlex,
+    RWristFlex, ///< palm towards the forearm's front (+), back of the hand towards it (-)
+    LWristFlex,
 };
-constexpr std::size_t kDofCount = 28;
+constexpr std::size_t kDofCount = 30;
 
 /// A body posture as joint angles: the values procedural motion interpolates between.
 struct Posture {

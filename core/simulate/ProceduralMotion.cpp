@@ -43,6 +43,9 @@ void addGait(Posture& p, Gait gait, double phase, double amplitude)
         p[Dof::LShoulderFlex] += a * 0.28 * sR;
         p[Dof::RElbowFlex] += a * (0.25 + 0.1 * sL);
         p[Dof::LElbowFlex] += a * (0.25 + 0.1 * sR);
+        // The hands lag the swing a little at a loose wrist.
+        p[Dof::RWristFlex] += a * 0.08 * std::sin(phase + kPi - 0.6);
+        p[Dof::LWristFlex] += a * 0.08 * std::sin(phase - 0.6);
     }
     p[Dof::TrunkTwist] += a * 0.06 * sR;
     p[Dof::PelvisRoll] += a * 0.03 * std::sin(phase + 0.5 * kPi);
@@ -73,6 +76,8 @@ template <typename Progress> void addPosturalAdjustment(Posture& p, const Progre
     add(Dof::LShoulderAbd, 9.0);
     add(Dof::RElbowFlex, 8.0);
     add(Dof::LElbowFlex, 8.0);
+    add(Dof::RWristFlex, 6.0);
+    add(Dof::LWristFlex, 6.0);
     add(Dof::RHipFlex, 9.0);
     add(Dof::LHipFlex, 9.0);
     add(Dof::RKneeFlex, 12.0);
@@ -93,11 +98,13 @@ std::size_t groupOf(std::size_t dof)
     case Dof::RShoulderFlex:
     case Dof::RShoulderAbd:
     case Dof::RShoulderRot:
-    case Dof::RElbowFlex: return 3;
+    case Dof::RElbowFlex:
+    case Dof::RWristFlex: return 3;
     case Dof::LShoulderFlex:
     case Dof::LShoulderAbd:
     case Dof::LShoulderRot:
-    case Dof::LElbowFlex: return 4;
+    case Dof::LElbowFlex:
+    case Dof::LWristFlex: return 4;
     case Dof::RHipFlex:
     case Dof::RHipAbd:
     case Dof::RHipRot:

@@ -659,13 +659,15 @@ private slots:
         const QJsonObject root = QJsonDocument::fromJson(r.out).object();
         const double mean = root["mean_joint_angle_rmse_deg"].toDouble();
         QVERIFY2(mean > 0.05 && mean < 2.5, qPrintable(QString::number(mean)));
-        QCOMPARE(root["joint_angle_rmse_deg"].toObject().size(), 14);
+        QCOMPARE(root["joint_angle_rmse_deg"].toObject().size(), 16);
         QVERIFY(root["joint_angle_rmse_deg"].toObject().contains("right_knee_flexion"));
-        // The thesis's ten have no foot nodes: every angle but the ankles' is tracked.
+        // The thesis's ten have no foot or hand nodes: every angle but the ankles' and the
+        // wrists' is tracked.
         const QJsonArray tracked = root["tracked_joint_angles"].toArray();
         QCOMPARE(tracked.size(), 12);
         QVERIFY(!tracked.contains("right_ankle_dorsiflexion"));
-        QCOMPARE(root["segments"].toArray().size(), 13);
+        QVERIFY(!tracked.contains("left_wrist_flexion"));
+        QCOMPARE(root["segments"].toArray().size(), 15);
         // A user's correction in processing/mounting.json is used: tilting the right thigh's
         // node by 20 deg makes that hip's flexion worse.
         QDir().mkpath(session + "/processing");

@@ -2,8 +2,8 @@
 // (calibration files, synchronization, zero-error compensation), against the simulator's truth.
 #include "core/Error.h"
 #include "core/analysis/SessionOrientationEvaluation.h"
-#include "core/simulate/GroundTruth.h"
 #include "core/orientation/EstimatorRegistry.h"
+#include "core/simulate/GroundTruth.h"
 #include "core/simulate/SessionSimulator.h"
 
 #include <QTemporaryDir>
@@ -11,6 +11,7 @@
 
 #include <fstream>
 #include <map>
+#include <sstream>
 
 using namespace inertialab;
 
@@ -172,6 +173,48 @@ private slots:
         QVERIFY(truth.frames() > std::size_t{1000});
         QVERIFY(std::abs(truth.segment(Segment::Pelvis, 0).norm() - 1.0) < 1e-12);
         QVERIFY(truth.node(99) == nullptr);
+    }
+
+    void truthWrittenBeforeTheHandsIsRead()
+    {
+        // Thirteen segments, as the simulator wrote them before the hands: the hands are read
+        // as their forearms. The full file's hands are their own (the wrists flex reaching).
+        QTemporaryDir dir;
+        SimulationOptions o;
+        o.adl = 6;
+        SessionSimulator(o).write(path(dir));
+        const GroundTruth full = GroundTruth::load(path(dir));
+        double wrist = 0;
+        for (std::size_t f = 0; f < full.frames(); ++f) {
+            wrist = std::max(wrist, full.segment(Segment::RightHand, f)
+                                        .angularDistance(full.segment(Segment::RightLowerArm, f)));
+        }
+        QVERIFY2(wrist > 0.2, qPrintable(QString::number(wrist))); // rad: 15 deg of extension
+        const std::filesystem::path csv = path(dir, "ground_truth/segments.csv");
+        std::stringstream handless;
+        {
+            std::ifstream in(csv);
+            for (std::string line; std::getline(in, line);) {
+                // Drop the last eight columns (the hands' w, x, y, z).
+                std::size_t cut = line.size();
+                for (int k = 0; k < 8; ++k) {
+                    cut = line.rfind(',', cut - 1);
+                }
+                handless << line.substr(0, cut) << '\n';
+            }
+        }
+        QVERIFY(handless.str().find("left_foot_qz\n") != std::string::npos);
+        std::ofstream(csv) << handless.str();
+        const GroundTruth old = GroundTruth::load(path(dir));
+        QCOMPARE(old.frames(), full.frames());
+        for (std::size_t f = 0; f < old.frames(); f += 50) {
+            QVERIFY(old.segment(Segment::RightHand, f)
+                        .isApprox(old.segment(Segment::RightLowerArm, f), 1e-12));
+            QVERIFY(old.segment(Segment::LeftHand, f)
+                        .isApprox(old.segment(Segment::LeftLowerArm, f), 1e-12));
+            QVERIFY(old.segment(Segment::LeftFoot, f)
+                        .isApprox(full.segment(Segment::LeftFoot, f), 1e-12));
+        }
     }
 
     void badTruthIsNamed()

@@ -134,6 +134,32 @@ void addLegErrors(std::vector<BodyPose>& poses, double deg, double whiteDeg)
     }
 }
 
+constexpr double kDriftRateHz = 50.0;
+constexpr std::size_t kFiveMinutes = 15000; ///< frames at kDriftRateHz
+
+/// Five minutes of a motion (`motion(t)`, t in s) as the truth, and as a tracker would see it
+/// with heading drift (`drift(t, pose)` turns the pose's segments away).
+template <typename Motion, typename Drift>
+std::pair<std::vector<BodyPose>, std::vector<BodyPose>> fiveMinutesOf(Motion motion, Drift drift)
+{
+    std::vector<BodyPose> truth(kFiveMinutes);
+    std::vector<BodyPose> drifted(kFiveMinutes);
+    for (std::size_t i = 0; i < kFiveMinutes; ++i) {
+        const double t = static_cast<double>(i) / kDriftRateHz;
+        truth[i] = motion(t);
+        drifted[i] = truth[i];
+        drift(t, drifted[i]);
+    }
+    return {truth, drifted};
+}
+
+/// How far a segment's heading is from the truth's, deg.
+double headingErrorDeg(const BodyPose& pose, const BodyPose& truth, Segment s)
+{
+    const Eigen::Quaterniond h = MountingCalibration::headingOf(pose[s] * truth[s].conjugate());
+    return std::abs(2 * std::atan2(h.z(), h.w())) / kRad;
+}
+
 } // namespace
 
 class TstBody : public QObject {
@@ -188,7 +214,7 @@ private slots:
 
     void standingRecoversTheTiltOfEveryStrap()
     {
-        // 200 random straps at all 17 locations (the simulator's: +-12 deg about the skin
+        // 200 random straps at all 19 locations (the simulator's: +-12 deg about the skin
         // normal, +-5 deg tilts, the back node pitched 15 deg more): gravity fixes all but the
         // turn about the vertical, the one thing standing cannot show. What is left is that
         // turn, within the strap's +-5 deg roll about the segment axis (feet: below).
@@ -198,7 +224,8 @@ private slots:
         double worstTurn = 0;
         double worstFootTurn = 0;
         for (int k = 0; k < 200; ++k) {
-            const BodyLocation location = kAllBodyLocations[static_cast<std::size_t>(k) % 17];
+            const BodyLocation location =
+                kAllBodyLocations[static_cast<std::size_t>(k) % kAllBodyLocations.size()];
             const NodeMount truth = NodeMount::strap(location, model, rng);
             const Eigen::Vector3d gravity =
                 truth.rotation.conjugate() * Eigen::Vector3d(0, 0, 9.81);
@@ -280,6 +307,13 @@ private slots:
         QVERIFY(std::abs(angle(JointAngle::LeftAnkleDorsiflexion) - 10) < 1e-9);
         p[Segment::LeftFoot] = about({0, 1, 0}, 30);
         QVERIFY(std::abs(angle(JointAngle::LeftAnkleDorsiflexion) + 20) < 1e-9);
+        // The palms face the thighs: the right hand flexed 30 deg (about +x turns -z towards
+        // +y, its palm's side) on the bent forearm; the left extended 20 deg (towards +y, the
+        // back of the left hand).
+        p[Segment::RightHand] = p[Segment::RightLowerArm] * about({1, 0, 0}, 30);
+        QVERIFY(std::abs(angle(JointAngle::RightWristFlexion) - 30) < 1e-9);
+        p[Segment::LeftHand] = about({1, 0, 0}, 20);
+        QVERIFY(std::abs(angle(JointAngle::LeftWristFlexion) + 20) < 1e-9);
         // Every angle is relative to the body: turning the whole body changes none.
         BodyPose turned;
         for (Segment s : kAllSegments) {
@@ -456,35 +490,28 @@ private slots:
         // hip's flexion and abduction together, which tilt the thigh's lateral axis as a turn
         // about it would, and the start, where the low-passed offset that is the reference
         // already carries some later drift (measured: 4.6 deg thigh, 5.0 deg calf).
-        const double rate = 50.0;
-        const std::size_t n = 15000;
-        std::vector<BodyPose> truth(n);
-        std::vector<BodyPose> drifted(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            const double t = static_cast<double>(i) / rate;
-            BodyPose& p = truth[i];
-            p[Segment::Pelvis] = about({0, 0, 1}, 30 * std::sin(0.05 * t));
-            p[Segment::RightThigh] = p[Segment::Pelvis] * about({0, -1, 0}, 40 * std::sin(t)) *
-                                     about({1, 0, 0}, -5 * std::sin(0.7 * t));
-            p[Segment::RightCalf] =
-                p[Segment::RightThigh] * about({0, 1, 0}, 30 + 30 * std::sin(1.3 * t));
-            drifted[i] = p;
-            const double minutes = t / 60.0;
-            const Eigen::Quaterniond thighDrift = about({0, 0, 1}, 10 * minutes);
-            drifted[i][Segment::RightThigh] = thighDrift * p[Segment::RightThigh];
-            drifted[i][Segment::RightCalf] =
-                about({0, 0, 1}, 6 * minutes) * thighDrift * p[Segment::RightCalf];
-        }
+        auto [truth, drifted] = fiveMinutesOf(
+            [](double t) {
+                BodyPose p;
+                p[Segment::Pelvis] = about({0, 0, 1}, 30 * std::sin(0.05 * t));
+                p[Segment::RightThigh] = p[Segment::Pelvis] * about({0, -1, 0}, 40 * std::sin(t)) *
+                                         about({1, 0, 0}, -5 * std::sin(0.7 * t));
+                p[Segment::RightCalf] =
+                    p[Segment::RightThigh] * about({0, 1, 0}, 30 + 30 * std::sin(1.3 * t));
+                return p;
+            },
+            [](double t, BodyPose& p) {
+                const Eigen::Quaterniond thighDrift = about({0, 0, 1}, 10 * t / 60.0);
+                p[Segment::RightThigh] = thighDrift * p[Segment::RightThigh];
+                p[Segment::RightCalf] =
+                    about({0, 0, 1}, 6 * t / 60.0) * thighDrift * p[Segment::RightCalf];
+            });
+        const std::size_t n = truth.size();
         std::array<bool, kSegmentCount> tracked{};
         for (Segment s : {Segment::Pelvis, Segment::RightThigh, Segment::RightCalf}) {
             tracked[index(s)] = true;
         }
-        JointHeadingCorrection::apply(drifted, tracked, rate, 0);
-        auto headingErrorDeg = [&](std::size_t i, Segment s) {
-            const Eigen::Quaterniond h =
-                MountingCalibration::headingOf(drifted[i][s] * truth[i][s].conjugate());
-            return std::abs(2 * std::atan2(h.z(), h.w())) / kRad;
-        };
+        JointHeadingCorrection::apply(drifted, tracked, kDriftRateHz, 0);
         // Away from the ends (the zero-phase low-pass has no past at the start and no future
         // at the end of a recording: a minute there sees half its window).
         double worstThigh = 0;
@@ -492,8 +519,8 @@ private slots:
         double worstEnds = 0;
         for (std::size_t i = 0; i < n; i += 10) {
             const bool inside = i > 3000 && i < n - 3000;
-            const double thigh = headingErrorDeg(i, Segment::RightThigh);
-            const double calf = headingErrorDeg(i, Segment::RightCalf);
+            const double thigh = headingErrorDeg(drifted[i], truth[i], Segment::RightThigh);
+            const double calf = headingErrorDeg(drifted[i], truth[i], Segment::RightCalf);
             if (inside) {
                 worstThigh = std::max(worstThigh, thigh);
                 worstCalf = std::max(worstCalf, calf);
@@ -507,6 +534,35 @@ private slots:
         QVERIFY(worstThigh < 5.5);
         QVERIFY(worstCalf < 6.0);
         QVERIFY(worstEnds < 16.0); // 14.0 measured, against 50 and 80 deg of drift
+    }
+
+    void jointHeadingCorrectionHoldsTheHandsToTheForearms()
+    {
+        // An arm swinging for 5 minutes with the wrist flexing and deviating a little; the
+        // hand's heading drifts away from the forearm's at 10 deg/min. The wrist's flexion axis
+        // (x: the palms face the thighs) is seen from both segments, as at a hinge.
+        auto [truth, drifted] = fiveMinutesOf(
+            [](double t) {
+                BodyPose p;
+                p[Segment::RightLowerArm] = about({0, -1, 0}, 30 + 30 * std::sin(t));
+                p[Segment::RightHand] = p[Segment::RightLowerArm] *
+                                        about({1, 0, 0}, 20 * std::sin(1.7 * t)) *
+                                        about({0, 1, 0}, 5 * std::sin(0.9 * t));
+                return p;
+            },
+            [](double t, BodyPose& p) {
+                p[Segment::RightHand] = about({0, 0, 1}, 10 * t / 60.0) * p[Segment::RightHand];
+            });
+        std::array<bool, kSegmentCount> tracked{};
+        tracked[index(Segment::RightLowerArm)] = true;
+        tracked[index(Segment::RightHand)] = true;
+        JointHeadingCorrection::apply(drifted, tracked, kDriftRateHz, 0);
+        double worst = 0;
+        for (std::size_t i = 3000; i < truth.size() - 3000; i += 10) {
+            worst = std::max(worst, headingErrorDeg(drifted[i], truth[i], Segment::RightHand));
+        }
+        qInfo("5 min of 10 deg/min hand drift: worst heading error left %.2f deg", worst);
+        QVERIFY(worst < 2.0);
     }
 
     void footContactFollowsAPlantedGaitAndClimbs_data()

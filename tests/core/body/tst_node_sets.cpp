@@ -1,11 +1,13 @@
-// Issue 23: any set of body locations at any rate. Realistic simulated walks (ADL 4) with 3, 7
-// and 13 nodes (13: every segment the body model has, head and feet included) at 100 and 128 Hz
+// Issue 23: any set of body locations at any rate. Realistic simulated walks (ADL 4) with 3, 7,
+// 13 and 15 nodes (15: every segment the body model has, head, feet and hands included, as
+// Xsens MVN straps its 17 but for the shoulders) at 100 and 128 Hz
 // go through synchronization, the estimator and the body step; each node drives its segment
 // and no other, the pose has a frame a sample period, and the tracked joint angles match the
 // truth.
 #include "core/analysis/PoseEvaluation.h"
 #include "core/body/NodePlacement.h"
 #include "core/pipeline/ProcessedSession.h"
+#include "core/simulate/GroundTruth.h"
 #include "core/simulate/SessionSimulator.h"
 
 #include <QTemporaryDir>
@@ -52,6 +54,10 @@ private slots:
         QTest::newRow("7 nodes, 128 Hz") << seven << 128.0 << std::uint64_t{8};
         QTest::newRow("13 nodes, 128 Hz") << thirteen << 128.0 << std::uint64_t{3};
         QTest::newRow("13 nodes, 100 Hz") << thirteen << 100.0 << std::uint64_t{8};
+        std::vector<BodyLocation> fifteen = thirteen;
+        fifteen.insert(fifteen.end(), {BodyLocation::RightHand, BodyLocation::LeftHand});
+        QTest::newRow("15 nodes, 100 Hz") << fifteen << 100.0 << std::uint64_t{3};
+        QTest::newRow("15 nodes, 128 Hz") << fifteen << 128.0 << std::uint64_t{8};
     }
 
     void everySetGivesItsAnglesAtItsRate()
@@ -76,7 +82,30 @@ private slots:
         const CalibratedStream& first = processed.requireSynced().nodes.front().stream;
         QCOMPARE(track.size(), first.size());
         QCOMPARE(first.time[1] - first.time[0], std::llround(1e9 / rateHz));
-        QVERIFY(static_cast<double>(track.size()) > 0.5 * durationS * rateHz);
+        // The span every node covers shrinks as more nodes are switched on one after another,
+        // but it holds the whole walk. It starts with the last node (truth time: the first's).
+        const GroundTruth truth = GroundTruth::load(folder);
+        double lastStart = 0.0;
+        for (const GroundTruthNode& n : truth.nodes()) {
+            lastStart = std::max(lastStart, n.startTimeS);
+        }
+        double motionBegin = durationS;
+        double motionEnd = 0.0;
+        for (const GroundTruthPhase& phase : truth.phases()) {
+            if (phase.label != "still") {
+                motionBegin = std::min(motionBegin, phase.beginS);
+                motionEnd = std::max(motionEnd, phase.endS);
+            }
+        }
+        const double begin = lastStart + toSeconds(first.time.front());
+        const double end = lastStart + toSeconds(first.time.back());
+        QVERIFY(motionEnd - motionBegin > 10.0);
+        QVERIFY2(begin <= motionBegin && end >= motionEnd,
+                 qPrintable(QString("%1 to %2 s holds the motion's %3 to %4 s")
+                                .arg(begin)
+                                .arg(end)
+                                .arg(motionBegin)
+                                .arg(motionEnd)));
 
         const PoseScores scores = PoseEvaluation::evaluate(folder, {});
         std::set<Segment> driven;
@@ -88,6 +117,8 @@ private slots:
         }
         int tracked = 0;
         for (const JointAngleScore& j : scores.joints) {
+            const auto [proximal, distal] = segmentsOf(j.angle);
+            QCOMPARE(j.tracked, driven.contains(proximal) && driven.contains(distal));
             if (!j.tracked) {
                 continue;
             }

@@ -292,7 +292,9 @@ private slots:
         QTest::newRow("xsens pelvis") << "Pelvis"
                                       << "pelvis";
         QTest::newRow("xsens hand") << "LeftHand"
-                                    << "left_wrist";
+                                    << "left_hand";
+        QTest::newRow("apdm hand") << "Right Hand"
+                                   << "right_hand";
         // people's spellings
         QTest::newRow("short") << "l_thigh"
                                << "left_thigh";

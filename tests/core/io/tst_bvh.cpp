@@ -6,6 +6,9 @@
 #include <QtTest>
 
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 
 using namespace inertialab;
@@ -189,6 +192,9 @@ private slots:
             bvh.joints()[static_cast<std::size_t>(motion.mapping()[index(Segment::LeftLowerArm)])]
                 .name,
             std::string("LeftForeArm"));
+        QCOMPARE(bvh.joints()[static_cast<std::size_t>(motion.mapping()[index(Segment::RightHand)])]
+                     .name,
+                 std::string("RightHand"));
         // Our segments point along the clip's bones: the right calf runs from knee to ankle.
         for (std::size_t f : {std::size_t(1), std::size_t(200), std::size_t(357)}) {
             const auto global = bvh.globalTransforms(f);
@@ -271,6 +277,36 @@ private slots:
         }
         QVERIFY(std::abs(twice.duration() - motion.duration() -
                          (twice.clipStart(1) - twice.clipStart(0))) < 1e-9);
+    }
+
+    void handsFollowTheForearmsWithoutHandJoints()
+    {
+        // A skeleton without hand joints (the clip's renamed out of reach): the hands take the
+        // forearms' joints and turn with them. With them, the wrists move on their own.
+        std::ifstream in(clip("115_06.bvh"));
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const BvhFile withHands = BvhFile::parse(text, "115_06.bvh");
+        for (const char* name : {"JOINT RightHand", "JOINT LeftHand"}) {
+            const std::size_t at = text.find(name);
+            QVERIFY(at != std::string::npos);
+            text.replace(at, std::strlen(name), std::string(name) + "Palm");
+        }
+        const BvhFile handless = BvhFile::parse(text, "115_06-handless.bvh");
+        const BodyModel model;
+        const BvhMotion ours(handless, model, 2.0, "115_06-handless.bvh");
+        const BvhMotion theirs(withHands, model, 2.0, "115_06.bvh");
+        QCOMPARE(ours.mapping()[index(Segment::RightHand)],
+                 ours.mapping()[index(Segment::RightLowerArm)]);
+        double moved = 0;
+        for (double t = 0.0; t < ours.duration(); t += 0.25) {
+            const BodyPose p = ours.pose(t);
+            QVERIFY(p[Segment::RightHand].isApprox(p[Segment::RightLowerArm], 1e-9));
+            QVERIFY(p[Segment::LeftHand].isApprox(p[Segment::LeftLowerArm], 1e-9));
+            const BodyPose q = theirs.pose(t);
+            moved =
+                std::max(moved, q[Segment::RightHand].angularDistance(q[Segment::RightLowerArm]));
+        }
+        QVERIFY2(moved > 0.1, qPrintable(QString::number(moved)));
     }
 
     void missingSegmentIsNamed()
