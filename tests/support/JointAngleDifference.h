@@ -12,4 +12,9 @@ namespace inertialab::test {
 double worstLowerBodyAngleDifference(const std::filesystem::path& a,
                                      const std::filesystem::path& b);
 
+/// The largest difference of every joint angle the first session tracks (both its segments
+/// driven by nodes), frame by frame, deg; a huge value (with a line on stderr) when the two do
+/// not have the same frames or do not track the same segments.
+double worstTrackedAngleDifference(const std::filesystem::path& a, const std::filesystem::path& b);
+
 } // namespace inertialab::test

@@ -50,7 +50,14 @@ void writeSpreadsheetCsv(const NodeRecording& r, const std::filesystem::path& fi
 
 /// The common clinical set of seven (sacrum, thighs, shanks, feet), stamped by one clock,
 /// walking (ADL 4), as Consensys exports at `rateHz`.
-void simulateLowerBody(const std::filesystem::path& folder, double rateHz)
+const std::vector<BodyLocation> kLowerBody = {BodyLocation::Pelvis,    BodyLocation::RightThigh,
+                                              BodyLocation::LeftThigh, BodyLocation::RightCalf,
+                                              BodyLocation::LeftCalf,  BodyLocation::RightFoot,
+                                              BodyLocation::LeftFoot};
+
+/// A realistic walk (ADL 4) as Consensys exports.
+void simulateWalk(const std::filesystem::path& folder, double rateHz,
+                  const std::vector<BodyLocation>& locations = kLowerBody)
 {
     SimulationOptions o;
     o.adl = 4;
@@ -58,9 +65,7 @@ void simulateLowerBody(const std::filesystem::path& folder, double rateHz)
     o.repetitions = 1;
     o.rateHz = rateHz;
     o.format = SimulationOptions::Format::Consensys;
-    o.locations = {BodyLocation::Pelvis,    BodyLocation::RightThigh, BodyLocation::LeftThigh,
-                   BodyLocation::RightCalf, BodyLocation::LeftCalf,   BodyLocation::RightFoot,
-                   BodyLocation::LeftFoot};
+    o.locations = locations;
     o.makeRealistic();
     SessionSimulator(o).write(folder);
 }
@@ -78,7 +83,7 @@ private slots:
     void initTestCase()
     {
         original_ = dir_.filePath("original").toStdString();
-        simulateLowerBody(original_, 50.0);
+        simulateWalk(original_, 50.0);
 
         const SessionManifest manifest = SessionManifest::load(original_ / "session.json");
         const std::filesystem::path exports = dir_.filePath("exports").toStdString();
@@ -121,7 +126,7 @@ private slots:
         const std::string tag = std::to_string(std::lround(rateHz));
         const std::filesystem::path original =
             dir_.filePath(("consensys" + tag).c_str()).toStdString();
-        simulateLowerBody(original, rateHz);
+        simulateWalk(original, rateHz);
         const SessionManifest manifest = SessionManifest::load(original / "session.json");
         std::vector<ApdmSensor> sensors;
         for (const ManifestNode& n : manifest.nodes) {
@@ -193,12 +198,60 @@ private slots:
         QVERIFY(test::worstLowerBodyAngleDifference(original_, imported) < 0.5);
     }
 
+    void aFullBodyMvnxExportGivesTheSameAngles()
+    {
+        // Xsens MVN's set without its shoulder nodes, 15 sensors named by Xsens's segments,
+        // hands included, at MVN's 60 Hz: every node on its own segment, and all 16 angles.
+        const std::map<BodyLocation, std::string> xsens = {
+            {BodyLocation::Pelvis, "Pelvis"},
+            {BodyLocation::Sternum, "T8"},
+            {BodyLocation::Head, "Head"},
+            {BodyLocation::RightUpperArm, "RightUpperArm"},
+            {BodyLocation::RightLowerArm, "RightForeArm"},
+            {BodyLocation::RightHand, "RightHand"},
+            {BodyLocation::LeftUpperArm, "LeftUpperArm"},
+            {BodyLocation::LeftLowerArm, "LeftForeArm"},
+            {BodyLocation::LeftHand, "LeftHand"},
+            {BodyLocation::RightThigh, "RightUpperLeg"},
+            {BodyLocation::RightCalf, "RightLowerLeg"},
+            {BodyLocation::RightFoot, "RightFoot"},
+            {BodyLocation::LeftThigh, "LeftUpperLeg"},
+            {BodyLocation::LeftCalf, "LeftLowerLeg"},
+            {BodyLocation::LeftFoot, "LeftFoot"}};
+        std::vector<BodyLocation> locations;
+        for (const auto& [location, name] : xsens) {
+            locations.push_back(location);
+        }
+        const std::filesystem::path originalFolder = dir_.filePath("full-body").toStdString();
+        simulateWalk(originalFolder, 60.0, locations);
+        const ProcessedSession original = ProcessedSession::open(originalFolder);
+        std::vector<test::MvnxSensor> sensors;
+        for (const SynchronizedNode& n : original.requireSynced().nodes) {
+            const ManifestNode* m = original.session.manifest().findNode(n.id);
+            QVERIFY(m != nullptr);
+            sensors.push_back(test::mvnxSensorOf(xsens.at(m->location), n.stream));
+        }
+        const std::filesystem::path file = dir_.filePath("full-body.mvnx").toStdString();
+        std::ofstream(file) << test::mvnxText(60.0, sensors, 1'766'000'000'000);
+        NewSessionPlan plan;
+        plan.lengths = original.session.manifest().segmentLengths;
+        for (const NodeRecording& r : ReaderRegistry::instance().readAll(file)) {
+            const auto location = bodyLocationFromLabel(r.label);
+            QVERIFY2(location.has_value(), r.label.c_str());
+            QCOMPARE(xsens.at(*location), r.label);
+            plan.nodes.push_back({*location, file, std::nullopt, "", std::nullopt, r.sensor});
+        }
+        const std::filesystem::path imported = dir_.filePath("full-body-mvnx").toStdString();
+        QCOMPARE(SessionCreator::create(plan, imported).manifest.nodes.size(), std::size_t(15));
+        QVERIFY(test::worstTrackedAngleDifference(originalFolder, imported) < 0.5);
+    }
+
     void aMovellaDotSetGivesTheSameAnglesAt60Hz()
     {
         // One DOT export a sensor, at DOT's 60 Hz, each tagged with its Xsens segment name; the
         // set synced, so SampleTimeFine is one clock, which wraps 3 s after the first start.
         const std::filesystem::path original = dir_.filePath("consensys60").toStdString();
-        simulateLowerBody(original, 60.0);
+        simulateWalk(original, 60.0);
         const SessionManifest manifest = SessionManifest::load(original / "session.json");
         const std::filesystem::path exports = dir_.filePath("dot").toStdString();
         std::filesystem::create_directories(exports);
@@ -233,7 +286,7 @@ private slots:
         // The shanks and feet from a 100 Hz set, the pelvis and thighs from the 50 Hz one, of
         // the same motion and clock: the 100 Hz nodes are resampled to the session's 50 Hz.
         const std::filesystem::path fast = dir_.filePath("consensys100-mixed").toStdString();
-        simulateLowerBody(fast, 100.0);
+        simulateWalk(fast, 100.0);
         const SessionManifest slow = SessionManifest::load(original_ / "session.json");
         NewSessionPlan plan;
         plan.lengths = slow.segmentLengths;
