@@ -72,16 +72,33 @@ BodyPlots BodyPlots::joints(const SessionDocument& document, const PoseTrack& tr
          {series(JointAngle::TrunkInclination, right), series(JointAngle::TrunkLateralBend, left),
           series(JointAngle::RightHipAbduction, third),
           series(JointAngle::LeftHipAbduction, fourth)}});
-    // Only with foot nodes: without them the feet follow the calves and read 0.
-    if (track.tracked(Segment::RightFoot) || track.tracked(Segment::LeftFoot)) {
-        plots.rows.push_back({QObject::tr("ankles (deg)"),
-                              {series(JointAngle::RightAnkleDorsiflexion, right),
-                               series(JointAngle::LeftAnkleDorsiflexion, left)}});
-    }
-    if (track.tracked(Segment::RightHand) || track.tracked(Segment::LeftHand)) {
-        plots.rows.push_back({QObject::tr("wrists (deg)"),
-                              {series(JointAngle::RightWristFlexion, right),
-                               series(JointAngle::LeftWristFlexion, left)}});
+    // Only where tracked (both segments with nodes): without foot or hand nodes the feet and
+    // hands follow the calves and forearms and read 0. One row for both, so that the plot keeps
+    // four rows at most.
+    auto tracked = [&track](JointAngle a) {
+        const auto [proximal, distal] = segmentsOf(a);
+        return track.tracked(proximal) && track.tracked(distal);
+    };
+    const bool ankles =
+        tracked(JointAngle::RightAnkleDorsiflexion) || tracked(JointAngle::LeftAnkleDorsiflexion);
+    const bool wrists =
+        tracked(JointAngle::RightWristFlexion) || tracked(JointAngle::LeftWristFlexion);
+    if (ankles || wrists) {
+        TimeSeriesPlot::Row row{ankles && wrists ? QObject::tr("ankles, wrists (deg)")
+                                : ankles         ? QObject::tr("ankles (deg)")
+                                                 : QObject::tr("wrists (deg)"),
+                                {}};
+        const std::array<QColor, 4> hues = {right, left, third, fourth};
+        std::size_t hue = 0;
+        if (ankles) {
+            row.series.push_back(series(JointAngle::RightAnkleDorsiflexion, hues[hue++]));
+            row.series.push_back(series(JointAngle::LeftAnkleDorsiflexion, hues[hue++]));
+        }
+        if (wrists) {
+            row.series.push_back(series(JointAngle::RightWristFlexion, hues[hue++]));
+            row.series.push_back(series(JointAngle::LeftWristFlexion, hues[hue++]));
+        }
+        plots.rows.push_back(std::move(row));
     }
     return plots;
 }

@@ -42,18 +42,10 @@ std::vector<BodyLocation> locationList(const std::string& text)
         return {kThesisBodyLocations.begin(), kThesisBodyLocations.end()};
     }
     if (text == "lower-body") {
-        // The common clinical set-up of seven: sacrum, thighs, shanks and feet.
-        return {BodyLocation::Pelvis,    BodyLocation::RightThigh, BodyLocation::LeftThigh,
-                BodyLocation::RightCalf, BodyLocation::LeftCalf,   BodyLocation::RightFoot,
-                BodyLocation::LeftFoot};
+        return {kLowerBodyLocations.begin(), kLowerBodyLocations.end()};
     }
     if (text == "full-body") {
-        // Every segment of the model, as Xsens MVN straps its 17 but for the shoulders.
-        return {BodyLocation::Pelvis,        BodyLocation::Sternum,       BodyLocation::Head,
-                BodyLocation::RightUpperArm, BodyLocation::RightLowerArm, BodyLocation::RightHand,
-                BodyLocation::LeftUpperArm,  BodyLocation::LeftLowerArm,  BodyLocation::LeftHand,
-                BodyLocation::RightThigh,    BodyLocation::RightCalf,     BodyLocation::RightFoot,
-                BodyLocation::LeftThigh,     BodyLocation::LeftCalf,      BodyLocation::LeftFoot};
+        return {kFullBodyLocations.begin(), kFullBodyLocations.end()};
     }
     std::vector<BodyLocation> out;
     std::map<Segment, BodyLocation> driven;

@@ -36,7 +36,8 @@ public:
     /// (10 s), so that a calf follows its corrected thigh and a hand its corrected forearm.
     static const std::array<HeadingLink, 9>& links();
 
-    /// Corrects every link whose two segments are both tracked. Carried segments (head, feet)
+    /// Corrects every link whose two segments are both tracked. Carried segments (head, feet,
+    /// hands)
     /// must be set again afterwards.
     static void apply(std::vector<BodyPose>& poses, const std::array<bool, kSegmentCount>& tracked,
                       double rateHz, std::size_t referenceFrame);

@@ -39,6 +39,20 @@ constexpr std::array<BodyLocation, 10> kThesisBodyLocations = {
     BodyLocation::LeftUpperArm, BodyLocation::RightCalf,     BodyLocation::Back,
     BodyLocation::LeftCalf};
 
+/// The common clinical set of seven: sacrum, thighs, shanks and feet.
+constexpr std::array<BodyLocation, 7> kLowerBodyLocations = {
+    BodyLocation::Pelvis,    BodyLocation::RightThigh, BodyLocation::LeftThigh,
+    BodyLocation::RightCalf, BodyLocation::LeftCalf,   BodyLocation::RightFoot,
+    BodyLocation::LeftFoot};
+
+/// One node on every segment of the body model: Xsens MVN's 17 without its shoulder nodes.
+constexpr std::array<BodyLocation, 15> kFullBodyLocations = {
+    BodyLocation::Pelvis,        BodyLocation::Sternum,       BodyLocation::Head,
+    BodyLocation::RightUpperArm, BodyLocation::RightLowerArm, BodyLocation::RightHand,
+    BodyLocation::LeftUpperArm,  BodyLocation::LeftLowerArm,  BodyLocation::LeftHand,
+    BodyLocation::RightThigh,    BodyLocation::RightCalf,     BodyLocation::RightFoot,
+    BodyLocation::LeftThigh,     BodyLocation::LeftCalf,      BodyLocation::LeftFoot};
+
 constexpr std::array<BodyLocation, 19> kAllBodyLocations = {
     BodyLocation::RightThigh,   BodyLocation::RightUpperArm, BodyLocation::LeftLowerArm,
     BodyLocation::LeftThigh,    BodyLocation::RightLowerArm, BodyLocation::Waist,

@@ -24,7 +24,7 @@ Posture seated(const BodyModel& m)
     p[Dof::TrunkFlex] = 5 * kDeg;
     p[Dof::RElbowFlex] = p[Dof::LElbowFlex] = 60 * kDeg;
     p[Dof::RShoulderFlex] = p[Dof::LShoulderFlex] = 15 * kDeg;
-    p[Dof::RWristFlex] = p[Dof::LWristFlex] = 10 * kDeg; // hands resting on the thighs
+    p[Dof::RWristFlex] = p[Dof::LWristFlex] = 10 * kDeg; // relaxed hands, a little flexed
     // Seated on a chair whose front edge is at the knees: feet under the knees.
     return p.plantedAt(m, 0.0, 0.0);
 }

@@ -59,6 +59,43 @@ Eigen::Vector3d boneVector(const BvhFile& bvh, int joint, int preferredChild)
     return j.endSite ? *j.endSite : Eigen::Vector3d(0, 1, 0);
 }
 
+/// Where a joint's bone starts, seen from its parent: its offset, or where it sits at zero
+/// offset (CMU's finger base sits on the wrist), its first child's or End Site's.
+Eigen::Vector3d reach(const BvhFile& bvh, int joint)
+{
+    const BvhFile::Joint& j = bvh.joints()[static_cast<std::size_t>(joint)];
+    if (j.offset.norm() > 1e-9) {
+        return j.offset;
+    }
+    if (!j.children.empty()) {
+        return reach(bvh, j.children.front());
+    }
+    return j.endSite ? *j.endSite : Eigen::Vector3d::Zero();
+}
+
+/// The hand's bone: towards the middle finger's base where the skeleton names it (Mixamo's
+/// first child is the thumb; CMU's finger base leads to its index finger), else the mean of the
+/// children, else the End Site, else in line with the forearm.
+Eigen::Vector3d handBone(const BvhFile& bvh, int hand)
+{
+    const BvhFile::Joint& j = bvh.joints()[static_cast<std::size_t>(hand)];
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int c : j.children) {
+        const std::string& name = bvh.joints()[static_cast<std::size_t>(c)].name;
+        Eigen::Vector3d r = reach(bvh, c);
+        if ((name.find("Middle") != std::string::npos ||
+             name.find("FingerBase") != std::string::npos) &&
+            r.norm() > 1e-9) {
+            return r;
+        }
+        sum += r;
+    }
+    if (sum.norm() > 1e-9) {
+        return sum;
+    }
+    return j.endSite && j.endSite->norm() > 1e-9 ? *j.endSite : j.offset;
+}
+
 /// Walks down from `from` through joints whose offset is zero (e.g. CMU's LHipJoint) until the
 /// joint named `to`; returns the summed offset along the way.
 double chainLength(const BvhFile& bvh, int from, int to)
@@ -160,7 +197,8 @@ BvhMotion::BvhMotion(const BvhFile& bvh, const BodyModel& model, double leadInS,
             continue;
         }
         const int child = next[index(s)] == s ? -1 : mapping_[index(next[index(s)])];
-        Eigen::Vector3d bone = c * boneVector(bvh, joint, child);
+        const bool hand = s == Segment::RightHand || s == Segment::LeftHand;
+        Eigen::Vector3d bone = c * (hand ? handBone(bvh, joint) : boneVector(bvh, joint, child));
         if (s == Segment::Pelvis) {
             bone = Eigen::Vector3d::UnitZ(); // the hips' children spread sideways; keep it upright
         }

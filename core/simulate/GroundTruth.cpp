@@ -147,7 +147,7 @@ GroundTruth GroundTruth::load(const std::filesystem::path& sessionFolder)
     }
     if (!lines.next() || (lines.line() != expected && lines.line() != handless)) {
         throw FormatError("the header should be \"frame,time_ns,pelvis_qw,...\" with w, x, y, z "
-                          "for every segment.",
+                          "for every segment (or for all but the hands, as older files have).",
                           csvFile, 1, Error::Where::Line);
     }
     const std::size_t segmentsInFile = lines.line() == expected ? kSegmentCount : kHandlessSegments;

@@ -39,7 +39,7 @@ enum class Dof : std::size_t {
     LHipRot,
     LKneeFlex,
     LAnkleFlex,
-    RWristFlex, ///< palm towards the forearm's front (+), back of the hand towards it (-)
+    RWristFlex, ///< fingers towards the palm (+: the midline, as the palms face the thighs)
     LWristFlex,
 };
 constexpr std::size_t kDofCount = 30;

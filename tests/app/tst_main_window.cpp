@@ -15,6 +15,7 @@
 #include "core/body/MountingSettings.h"
 #include "core/body/NodePlacement.h"
 #include "core/orientation/EstimatorRegistry.h"
+#include "core/simulate/SessionSimulator.h"
 #include "core/video/FrameCounterStamp.h"
 #include "core/video/VideoMotionOnset.h"
 #include "core/video/VideoReader.h"
@@ -137,13 +138,19 @@ QStringList jointsOutOfView(VtkSceneWidget* view)
 
 void openAndWaitForPose(MainWindow& w, const QString& folder);
 
-/// The window at its default size, shown, with the demo session and its body.
-void showDemo(MainWindow& w)
+/// The window at its default size, shown, with a session and its body.
+void showWith(MainWindow& w, const QString& folder)
 {
     w.resize(1600, 1000);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    openAndWaitForPose(w, qEnvironmentVariable("INERTIALAB_DEMO"));
+    openAndWaitForPose(w, folder);
+}
+
+/// The window at its default size, shown, with the demo session and its body.
+void showDemo(MainWindow& w)
+{
+    showWith(w, qEnvironmentVariable("INERTIALAB_DEMO"));
 }
 
 void openAndWaitForPose(MainWindow& w, const QString& folder)
@@ -363,6 +370,34 @@ private slots:
         choice->setCurrentIndex(inclination);
         QCOMPARE(plot->rowCount(), 1);
         QCOMPARE(plot->graphPointCount(), 10 * static_cast<int>(pose.pose.size()));
+    }
+
+    void aFullBodySessionDrawsItsHandsAndPlotsItsWrists()
+    {
+        // Fifteen nodes, one on every segment, reaching forward: the avatar's hands are
+        // tracked, and the joint angles gain a fourth row, the ankles and the wrists.
+        QTemporaryDir dir;
+        SimulationOptions o;
+        o.adl = 6;
+        o.repetitions = 1;
+        o.locations = {kFullBodyLocations.begin(), kFullBodyLocations.end()};
+        SessionSimulator(o).write(dir.path().toStdString());
+        MainWindow w;
+        showWith(w, dir.path());
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        const BodyAvatar* avatar = w.sceneView()->avatar();
+        QCOMPARE(avatar->nodeCount(), std::size_t(15));
+        for (Segment s : kAllSegments) {
+            QVERIFY2(avatar->tracked(s), toKey(s).data());
+        }
+        auto* choice = w.findChild<QComboBox*>("nodeChoice");
+        choice->setCurrentIndex(choice->findData("joints"));
+        TimeSeriesPlot* plot = w.poseWorkspace()->signalPlot();
+        QCOMPARE(plot->rowCount(), 4);
+        const std::size_t frames = w.poseWorkspace()->pose()->pose.size();
+        QCOMPARE(plot->graphPointCount(), 16 * static_cast<int>(frames));
     }
 
     void dockLayoutIsKeptBetweenRuns()
@@ -680,10 +715,7 @@ private slots:
         QTemporaryDir dir;
         test::TestSessionWriter::write(dir.path().toStdString(), 3, 12.0);
         MainWindow w;
-        w.resize(1600, 1000);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        openAndWaitForPose(w, dir.path());
+        showWith(w, dir.path());
         if (QTest::currentTestFailed()) {
             return;
         }

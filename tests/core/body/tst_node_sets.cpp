@@ -41,10 +41,8 @@ private slots:
         QTest::addColumn<std::uint64_t>("seed");
         const std::vector<BodyLocation> three = {BodyLocation::Waist, BodyLocation::RightThigh,
                                                  BodyLocation::RightCalf};
-        const std::vector<BodyLocation> seven = {BodyLocation::Pelvis,    BodyLocation::RightThigh,
-                                                 BodyLocation::LeftThigh, BodyLocation::RightCalf,
-                                                 BodyLocation::LeftCalf,  BodyLocation::RightFoot,
-                                                 BodyLocation::LeftFoot};
+        const std::vector<BodyLocation> seven(kLowerBodyLocations.begin(),
+                                              kLowerBodyLocations.end());
         std::vector<BodyLocation> thirteen(kThesisBodyLocations.begin(),
                                            kThesisBodyLocations.end());
         thirteen.insert(thirteen.end(),
@@ -54,8 +52,8 @@ private slots:
         QTest::newRow("7 nodes, 128 Hz") << seven << 128.0 << std::uint64_t{8};
         QTest::newRow("13 nodes, 128 Hz") << thirteen << 128.0 << std::uint64_t{3};
         QTest::newRow("13 nodes, 100 Hz") << thirteen << 100.0 << std::uint64_t{8};
-        std::vector<BodyLocation> fifteen = thirteen;
-        fifteen.insert(fifteen.end(), {BodyLocation::RightHand, BodyLocation::LeftHand});
+        const std::vector<BodyLocation> fifteen(kFullBodyLocations.begin(),
+                                                kFullBodyLocations.end());
         QTest::newRow("15 nodes, 100 Hz") << fifteen << 100.0 << std::uint64_t{3};
         QTest::newRow("15 nodes, 128 Hz") << fifteen << 128.0 << std::uint64_t{8};
     }

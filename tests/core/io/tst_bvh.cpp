@@ -211,6 +211,17 @@ private slots:
             // The B-spline smooths frame to frame; allow 3 degrees.
             QVERIFY2(angle < 3.0 * std::numbers::pi / 180.0,
                      qPrintable(QString("frame %1: %2 rad").arg(f).arg(angle)));
+            // The hand points along its bone to the index finger, turned by the wrist (CMU's
+            // finger base sits on the wrist and flexes the fingers on its own).
+            const auto handJoint = static_cast<std::size_t>(bvh.find("RightHand"));
+            const Eigen::Vector3d bone =
+                c * global[handJoint].linear() *
+                bvh.joints()[static_cast<std::size_t>(bvh.find("RightHandIndex1"))].offset;
+            const Eigen::Vector3d hand = pose[Segment::RightHand] * model.axis(Segment::RightHand);
+            const double handAngle = std::acos(
+                std::clamp(hand.normalized().dot(motion.facing() * bone.normalized()), -1.0, 1.0));
+            QVERIFY2(handAngle < 3.0 * std::numbers::pi / 180.0,
+                     qPrintable(QString("frame %1: hand %2 rad").arg(f).arg(handAngle)));
         }
     }
 

@@ -50,14 +50,10 @@ void writeSpreadsheetCsv(const NodeRecording& r, const std::filesystem::path& fi
 
 /// The common clinical set of seven (sacrum, thighs, shanks, feet), stamped by one clock,
 /// walking (ADL 4), as Consensys exports at `rateHz`.
-const std::vector<BodyLocation> kLowerBody = {BodyLocation::Pelvis,    BodyLocation::RightThigh,
-                                              BodyLocation::LeftThigh, BodyLocation::RightCalf,
-                                              BodyLocation::LeftCalf,  BodyLocation::RightFoot,
-                                              BodyLocation::LeftFoot};
-
 /// A realistic walk (ADL 4) as Consensys exports.
 void simulateWalk(const std::filesystem::path& folder, double rateHz,
-                  const std::vector<BodyLocation>& locations = kLowerBody)
+                  const std::vector<BodyLocation>& locations = {kLowerBodyLocations.begin(),
+                                                                kLowerBodyLocations.end()})
 {
     SimulationOptions o;
     o.adl = 4;
