@@ -6,6 +6,7 @@ add_executable(inertialab-cli
   cli/CalibrateCommand.cpp
   cli/DriftCommand.cpp
   cli/EvaluateCommand.cpp
+  cli/ExportCommand.cpp
   cli/InspectCommand.cpp
   cli/NearFallsCommand.cpp
   cli/NewSessionCommand.cpp

@@ -26,6 +26,7 @@ add_library(inertialab_core STATIC
   body/SessionPose.cpp
   body/StanceSequence.cpp
   body/StandingWindowFinder.cpp
+  export/CsvExport.cpp
   io/AtomicFile.cpp
   io/NewFolder.cpp
   io/ApdmReader.cpp

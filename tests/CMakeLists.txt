@@ -54,6 +54,8 @@ inertialab_add_test(tst_cli app/tst_cli.cpp LABELS cli)
 add_dependencies(tst_cli inertialab-cli demo_session)
 target_compile_definitions(tst_cli PRIVATE INERTIALAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 set_property(TEST tst_cli APPEND PROPERTY ENVIRONMENT "INERTIALAB_DEMO=${INERTIALAB_DEMO_DIR}")
+inertialab_add_test(tst_export app/tst_export.cpp LABELS cli)
+add_dependencies(tst_export inertialab-cli)
 
 # Faults (issue 22): killed saves, a read-only session, a full disk, files changed while open.
 add_executable(fault_saver app/fault_saver.cpp)

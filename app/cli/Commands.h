@@ -76,6 +76,16 @@ struct BenchmarkSessionsOptions {
     bool json = false;
 };
 
+struct ExportOptions {
+    std::filesystem::path session;
+    std::string what;   ///< signals, orientations, joint-angles, positions
+    std::string format; ///< csv
+    std::filesystem::path output;
+    std::optional<std::string> estimator; ///< else the session's saved choice
+    std::optional<std::string> root;      ///< fixed or feet; else the saved choice
+    std::optional<std::string> range;     ///< "A:B", session seconds
+};
+
 struct EvaluateOptions {
     std::filesystem::path session;
     std::string estimator = "smoother";
@@ -185,6 +195,7 @@ int runAnnotations(const AnnotationsOptions& options);
 int runBenchmarkBroad(const BenchmarkBroadOptions& options);
 int runBenchmarkSessions(const BenchmarkSessionsOptions& options);
 int runEvaluate(const EvaluateOptions& options);
+int runExport(const ExportOptions& options);
 int runSimulateDrift(const SimulateDriftOptions& options);
 int runNewSession(const NewSessionOptions& options);
 /// Only in builds with the GUI (it renders with VTK).
@@ -205,6 +216,7 @@ void addSyncCommand(CLI::App& app, Runner& selected);
 /// `benchmark broad` and `benchmark sessions`.
 void addBenchmarkCommand(CLI::App& app, Runner& selected);
 void addEvaluateCommand(CLI::App& app, Runner& selected);
+void addExportCommand(CLI::App& app, Runner& selected);
 void addRenderVideoCommand(CLI::App& app, Runner& selected);
 void addExportClipCommand(CLI::App& app, Runner& selected);
 

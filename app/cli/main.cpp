@@ -27,6 +27,7 @@ int run(int argc, char** argv)
     addSyncCommand(app, selected);
     addBenchmarkCommand(app, selected);
     addEvaluateCommand(app, selected);
+    addExportCommand(app, selected);
 #ifdef INERTIALAB_HAVE_LAB_SCENE
     addRenderVideoCommand(app, selected);
     addExportClipCommand(app, selected);

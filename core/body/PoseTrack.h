@@ -17,14 +17,15 @@ enum class RootMotion {
 };
 
 /// The moving body, one frame per synchronized sample: what the avatar, the plots and the
-/// exports read. About 850 bytes per frame (10 minutes at 50 Hz: 26 MB).
+/// exports read. About 1000 bytes per frame (10 minutes at 50 Hz: 30 MB).
 struct PoseTrack {
     double rateHz = 50.0;
     std::vector<BodyPose> poses; ///< segment orientations and the hip centre, earth frame
     std::vector<std::array<Eigen::Vector3d, kSegmentCount>> joints; ///< proximal joints, m
     std::vector<JointAngles> angles;
-    /// The node id driving each segment; empty for a segment that follows its parent (head
-    /// and feet always, any other segment whose node the session lacks).
+    /// The node id driving each segment; empty for a segment that follows its parent (head,
+    /// feet and hands without nodes of their own, any other segment whose node the session
+    /// lacks).
     std::array<std::optional<int>, kSegmentCount> driver{};
 
     std::size_t size() const { return poses.size(); }
