@@ -118,6 +118,8 @@ if(INERTIALAB_BUILD_BENCHMARKS)
                         benchmark::benchmark)
   add_executable(bench_sync benchmarks/bench_sync.cpp)
   target_link_libraries(bench_sync PRIVATE inertialab_core benchmark::benchmark)
+  add_executable(bench_export benchmarks/bench_export.cpp)
+  target_link_libraries(bench_export PRIVATE inertialab_core benchmark::benchmark)
 endif()
 
 # The include check itself must be able to fail: run it on a fixture that includes <QString>.
