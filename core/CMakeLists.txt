@@ -27,6 +27,8 @@ add_library(inertialab_core STATIC
   body/StanceSequence.cpp
   body/StandingWindowFinder.cpp
   export/CsvExport.cpp
+  export/ExportFrames.cpp
+  export/OpenSimExport.cpp
   io/AtomicFile.cpp
   io/NewFolder.cpp
   io/ApdmReader.cpp

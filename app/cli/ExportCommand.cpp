@@ -1,12 +1,14 @@
 #include "app/cli/Commands.h"
 #include "core/Error.h"
 #include "core/export/CsvExport.h"
+#include "core/export/OpenSimExport.h"
 #include "core/io/AtomicFile.h"
 #include "core/orientation/EstimatorRegistry.h"
 #include "core/pipeline/ProcessingSettings.h"
 #include "core/pipeline/ProcessingVersion.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -44,6 +46,12 @@ int runExport(const ExportOptions& options)
         throw Error("--what takes signals, orientations, joint-angles or positions; got '" +
                     options.what + "'.");
     }
+    const bool opensim = options.format == "opensim";
+    if (opensim && *what != ExportWhat::Orientations) {
+        throw Error("--format opensim writes the orientations (OpenSense's IMU orientation "
+                    "table) so far; export " +
+                    options.what + " as csv.");
+    }
     ProcessingSettings settings = ProcessingSettings::ofSession(options.session);
     if (options.estimator) {
         EstimatorRegistry::create(*options.estimator, 0.02); // an unknown id fails here
@@ -79,10 +87,12 @@ int runExport(const ExportOptions& options)
     } else {
         csv.provenance.emplace_back("node frames; calibrated, synchronized, zero error removed");
     }
-    const std::string text = CsvExport::text(session, pose.get(), csv);
+    const std::string text = opensim ? OpenSimExport::imuOrientations(session, *pose, csv.rangeS)
+                                     : CsvExport::text(session, pose.get(), csv);
     AtomicFile::write(options.output, text);
+    const std::size_t headerLines = opensim ? 6 : csv.provenance.size() + 1;
     std::cout << "Wrote " << options.output.generic_string() << " ("
-              << std::count(text.begin(), text.end(), '\n') - csv.provenance.size() - 1
+              << static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) - headerLines
               << " rows of " << toKey(*what) << ")\n";
     return 0;
 }
@@ -96,9 +106,10 @@ void addExportCommand(CLI::App& app, Runner& selected)
     cmd->add_option("--what", options->what,
                     "signals, orientations, joint-angles or positions (docs/exports.md)")
         ->required();
-    cmd->add_option("--format", options->format, "File format: csv")
+    cmd->add_option("--format", options->format,
+                    "csv, or opensim (orientations as OpenSense's IMU orientation table)")
         ->default_val("csv")
-        ->check(CLI::IsMember({"csv"}));
+        ->check(CLI::IsMember({"csv", "opensim"}));
     cmd->add_option("-o,--output", options->output, "The file to write")->required();
     cmd->add_option("--estimator", options->estimator,
                     "Orientation estimator id (default: the session's saved choice)");

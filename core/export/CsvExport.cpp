@@ -2,11 +2,11 @@
 
 #include "core/Error.h"
 #include "core/body/NodePlacement.h"
+#include "core/export/ExportFrames.h"
 
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 
 namespace inertialab {
 namespace {
@@ -26,42 +26,6 @@ void appendNumber(std::string& out, double v, int decimals, bool first = false)
     } else {
         out.append("nan");
     }
-}
-
-std::string secondsText(double s)
-{
-    std::array<char, 32> buffer{};
-    std::snprintf(buffer.data(), buffer.size(), "%.2f", s);
-    return buffer.data();
-}
-
-/// The frames whose time lies in the range: [first, last).
-std::pair<std::size_t, std::size_t> framesIn(const std::vector<TimeNs>& time,
-                                             const std::optional<std::pair<double, double>>& r)
-{
-    if (time.empty()) {
-        throw Error("the session has no synchronized samples to export.");
-    }
-    if (!r) {
-        return {0, time.size()};
-    }
-    const double begin = toSeconds(time.front());
-    const double end = toSeconds(time.back());
-    const double slack = time.size() > 1 ? 0.5 * toSeconds(time[1] - time[0]) : 0.0;
-    if (!(r->first < r->second) || r->first < begin - slack || r->second > end + slack) {
-        throw Error("the range " + secondsText(r->first) + " to " + secondsText(r->second) +
-                    " s is not inside the session's synchronized " + secondsText(begin) + " to " +
-                    secondsText(end) + " s.");
-    }
-    std::size_t first = 0;
-    while (first < time.size() && toSeconds(time[first]) < r->first - 1e-9) {
-        ++first;
-    }
-    std::size_t last = first;
-    while (last < time.size() && toSeconds(time[last]) <= r->second + 1e-9) {
-        ++last;
-    }
-    return {first, last};
 }
 
 std::string headerOf(const CsvExportOptions& options)
@@ -123,7 +87,7 @@ std::string CsvExport::text(const ProcessedSession& session, const SessionPose* 
         out += '\n';
         const std::vector<TimeNs> shared(time.begin(),
                                          time.begin() + static_cast<std::ptrdiff_t>(n));
-        const auto [first, last] = framesIn(shared, options.rangeS);
+        const auto [first, last] = exportFrames(shared, options.rangeS);
         for (std::size_t i = first; i < last; ++i) {
             appendNumber(out, toSeconds(time[i]), 6, true);
             for (const SynchronizedNode& node : synced.nodes) {
@@ -178,7 +142,7 @@ std::string CsvExport::text(const ProcessedSession& session, const SessionPose* 
     const std::vector<TimeNs> frames(
         time.begin(),
         time.begin() + static_cast<std::ptrdiff_t>(std::min(time.size(), track.size())));
-    const auto [first, last] = framesIn(frames, options.rangeS);
+    const auto [first, last] = exportFrames(frames, options.rangeS);
     for (std::size_t i = first; i < last; ++i) {
         appendNumber(out, toSeconds(time[i]), 6, true);
         switch (options.what) {

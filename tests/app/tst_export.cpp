@@ -7,6 +7,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -141,6 +143,70 @@ private slots:
             QVERIFY(std::abs(p.rows[i][knee] - track.joints[i][index(Segment::RightCalf)].z()) <=
                     0.5e-5 + 1e-9);
         }
+    }
+
+    void imuOrientationsForOpenSense()
+    {
+        // The node orientations as OpenSense's IMU orientation table: its header keys, IMUs
+        // named for the full-body model's bodies, one "w,x,y,z" cell each, tab separated.
+        const QString file = dir_.filePath("imu.sto");
+        const test::ProcessRun r =
+            cli({"export", session_, "--what", "orientations", "--format", "opensim", "-o", file});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        std::ifstream in(file.toStdString());
+        std::vector<std::string> lines;
+        for (std::string line; std::getline(in, line);) {
+            lines.push_back(line);
+        }
+        QVERIFY(lines.size() > 7);
+        QCOMPARE(lines[0], std::string("DataRate=50.000000"));
+        QCOMPARE(lines[1], std::string("DataType=Quaternion"));
+        QCOMPARE(lines[2], std::string("version=3"));
+        QVERIFY(lines[3].starts_with("OpenSimVersion=4."));
+        QCOMPARE(lines[4], std::string("endheader"));
+        QCOMPARE(lines[5], std::string("time\tpelvis_imu\ttorso_imu\thumerus_r_imu\tradius_r_imu"
+                                       "\thumerus_l_imu\tradius_l_imu\tfemur_r_imu\ttibia_r_imu"
+                                       "\tfemur_l_imu\ttibia_l_imu"));
+        const ProcessedSession processed = ProcessedSession::open(session_.toStdString());
+        const auto settings = ProcessingSettings::ofSession(session_.toStdString());
+        const SessionPose& pose = *processed.pose(settings.poseOptions());
+        QCOMPARE(lines.size() - 6, pose.pose.size());
+        const std::vector<TimeNs>& time = processed.requireSynced().nodes.front().stream.time;
+        // Column c is the node on that segment: its sensor frame to the earth frame.
+        const std::array<Segment, 10> order = {Segment::Pelvis,        Segment::Trunk,
+                                               Segment::RightUpperArm, Segment::RightLowerArm,
+                                               Segment::LeftUpperArm,  Segment::LeftLowerArm,
+                                               Segment::RightThigh,    Segment::RightCalf,
+                                               Segment::LeftThigh,     Segment::LeftCalf};
+        for (std::size_t i = 0; i < pose.pose.size(); i += 13) {
+            std::stringstream row(lines[6 + i]);
+            std::string cell;
+            std::getline(row, cell, '\t');
+            QVERIFY(std::abs(std::stod(cell) - toSeconds(time[i])) < 0.6e-6);
+            for (Segment s : order) {
+                QVERIFY(std::getline(row, cell, '\t'));
+                double q[4];
+                QCOMPARE(std::sscanf(cell.c_str(), "%lf,%lf,%lf,%lf", &q[0], &q[1], &q[2], &q[3]),
+                         4);
+                std::size_t k = 0;
+                while (pose.pose.driver[index(s)] != pose.nodeIds[k]) {
+                    ++k;
+                }
+                const Eigen::Quaterniond expected = pose.pose.poses[i][s] * pose.mounts[k];
+                QVERIFY(q[0] >= 0.0);
+                QVERIFY2(std::abs(std::abs(Eigen::Quaterniond(q[0], q[1], q[2], q[3])
+                                               .dot(expected.normalized())) -
+                                  1.0) < 1e-6,
+                         toKey(s).data());
+            }
+        }
+        // Joint angles are not an OpenSim export yet: a sentence, not a file.
+        const QString mot = dir_.filePath("angles.mot");
+        const test::ProcessRun angles =
+            cli({"export", session_, "--what", "joint-angles", "--format", "opensim", "-o", mot});
+        QCOMPARE(angles.exitCode, 1);
+        QVERIFY(angles.err.contains("--format opensim writes the orientations"));
+        QVERIFY(!QFileInfo::exists(mot));
     }
 
     void signalsAndARangeOfThem()
