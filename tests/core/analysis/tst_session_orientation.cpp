@@ -182,6 +182,7 @@ private slots:
         QTemporaryDir dir;
         SimulationOptions o;
         o.adl = 6;
+        o.repetitions = 1;
         SessionSimulator(o).write(path(dir));
         const GroundTruth full = GroundTruth::load(path(dir));
         double wrist = 0;

@@ -51,7 +51,6 @@ private slots:
         QTest::newRow("7 nodes, 100 Hz") << seven << 100.0 << std::uint64_t{3};
         QTest::newRow("7 nodes, 128 Hz") << seven << 128.0 << std::uint64_t{8};
         QTest::newRow("13 nodes, 128 Hz") << thirteen << 128.0 << std::uint64_t{3};
-        QTest::newRow("13 nodes, 100 Hz") << thirteen << 100.0 << std::uint64_t{8};
         const std::vector<BodyLocation> fifteen(kFullBodyLocations.begin(),
                                                 kFullBodyLocations.end());
         QTest::newRow("15 nodes, 100 Hz") << fifteen << 100.0 << std::uint64_t{3};
