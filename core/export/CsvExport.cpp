@@ -3,29 +3,20 @@
 #include "core/Error.h"
 #include "core/body/NodePlacement.h"
 #include "core/export/ExportFrames.h"
+#include "core/export/FixedText.h"
 
-#include <array>
-#include <charconv>
 #include <cmath>
 
 namespace inertialab {
 namespace {
 
-/// Appends v with `decimals` places (the fast, locale-free std::to_chars), after a comma unless
-/// it starts the line.
+/// Appends v after a comma, unless it starts the line.
 void appendNumber(std::string& out, double v, int decimals, bool first = false)
 {
-    std::array<char, 64> buffer{};
-    const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v,
-                                         std::chars_format::fixed, decimals);
     if (!first) {
         out.push_back(',');
     }
-    if (ec == std::errc()) {
-        out.append(buffer.data(), end);
-    } else {
-        out.append("nan");
-    }
+    appendFixed(out, v, decimals);
 }
 
 std::string headerOf(const CsvExportOptions& options)

@@ -3,25 +3,9 @@
 #include "core/Error.h"
 #include "core/body/NodePlacement.h"
 #include "core/export/ExportFrames.h"
-
-#include <array>
-#include <charconv>
-#include <cstdio>
+#include "core/export/FixedText.h"
 
 namespace inertialab {
-namespace {
-
-void appendFixed(std::string& out, double v, int decimals)
-{
-    std::array<char, 64> buffer{};
-    const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v,
-                                         std::chars_format::fixed, decimals);
-    out.append(ec == std::errc() ? std::string_view(buffer.data(), end - buffer.data())
-                                 : std::string_view("nan"));
-}
-
-} // namespace
-
 std::optional<std::string_view> OpenSimExport::imuName(Segment segment)
 {
     switch (segment) {
